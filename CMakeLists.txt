@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(acyclic VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Acyclic multi-contact planner for legged robots (Tonneau et al., T-RO 2018)")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ACYCLIC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ACYCLIC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(ACYCLIC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(ACYCLIC_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
+    "Folder with the shared reference data (equilibrium cases); tests needing it are skipped when absent")
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+if(ACYCLIC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(acyclicDependencies)
+
+add_subdirectory(src)
+add_subdirectory(apps/acyclic)
+
+if(ACYCLIC_BUILD_TESTS OR ACYCLIC_BUILD_BENCHMARKS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(acyclicInstall)

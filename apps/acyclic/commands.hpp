@@ -1,0 +1,19 @@
+#pragma once
+// Subcommands of the acyclic CLI. Each registers itself on the app and sets `run`, which
+// returns the exit code: 0 success, 1 planning failure, 2 bad input.
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+
+namespace acyclic::cli {
+
+using Runner = std::function<int()>;
+
+/// Where the robots/scenes/problems shipped with acyclic live (source tree when run from
+/// the build tree, the installed share/acyclic otherwise, or $ACYCLIC_DATA_DIR).
+std::string dataDir();
+
+void registerInfo(CLI::App& app, Runner& run);
+void registerEquilibrium(CLI::App& app, Runner& run);
+
+}  // namespace acyclic::cli

@@ -1,0 +1,22 @@
+#pragma once
+/// @file
+/// File helpers: path resolution relative to the file that names a path, reading whole
+/// files, and atomic writes (temporary file + rename, so an interrupted run never leaves a
+/// truncated output and never destroys the previous one).
+#include <string>
+
+namespace acyclic {
+
+/// Reads a whole file. @throws InputError naming the file if it cannot be read.
+std::string readFile(const std::string& path);
+
+/// Writes `contents` to `path` through `path.tmp.<pid>` and rename(2).
+/// @throws Error naming the file on any failure (the previous file is left untouched).
+void writeFileAtomic(const std::string& path, const std::string& contents);
+
+/// `relative` resolved against the folder of `referencingFile` (absolute paths unchanged).
+std::string resolveRelativeTo(const std::string& referencingFile, const std::string& relative);
+
+bool fileExists(const std::string& path);
+
+}  // namespace acyclic

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs exactly the Debian 12 packages acyclic needs to build, test and view plans.
+# Idempotent: packages already present are left alone; apt-get update runs only when a
+# package is missing. Must run as root (or with sudo available).
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake pkg-config git ccache
+  libeigen3-dev libfcl-dev libccd-dev liboctomap-dev liburdfdom-dev libompl-dev
+  libassimp-dev libqhull-dev coinor-libclp-dev libyaml-cpp-dev nlohmann-json3-dev
+  libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libboost-dev
+  libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  clang-format
+)
+# Optional extras (viewer test in a real browser); installed when ACYCLIC_WITH_BROWSER=1.
+if [[ "${ACYCLIC_WITH_BROWSER:-0}" == "1" ]]; then
+  PACKAGES+=(chromium libjs-three imagemagick)
+fi
+
+SUDO=""
+if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [[ ${#missing[@]} -eq 0 ]]; then
+  echo "install-deps: all ${#PACKAGES[@]} packages already installed"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,177 @@
+#include "core/yaml_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include "acyclic/core/files.hpp"
+#include "acyclic/core/se3.hpp"
+
+namespace acyclic {
+
+YamlReader YamlReader::fromFile(const std::string& path) {
+  const std::string text = readFile(path);
+  return fromString(text, path);
+}
+
+YamlReader YamlReader::fromString(const std::string& text, const std::string& name) {
+  try {
+    YAML::Node n = YAML::Load(text);
+    return YamlReader(n, name, "");
+  } catch (const YAML::Exception& e) {
+    throw InputError(name, "",
+                     "malformed YAML at line " + std::to_string(e.mark.line + 1) + ", column " +
+                         std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+}
+
+void YamlReader::fail(const std::string& message) const {
+  std::string field = path_;
+  if (node_.IsDefined() && node_.Mark().line >= 0)
+    field += (field.empty() ? "" : " ") + std::string("(line ") + std::to_string(node_.Mark().line + 1) + ")";
+  throw InputError(file_, field, message);
+}
+
+std::string YamlReader::describe() const {
+  if (!node_.IsDefined() || node_.IsNull()) return "nothing";
+  if (node_.IsScalar()) return "'" + node_.Scalar() + "'";
+  if (node_.IsSequence()) return "a list";
+  if (node_.IsMap()) return "a map";
+  return "an unknown node";
+}
+
+bool YamlReader::has(const std::string& key) const {
+  return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull();
+}
+
+void YamlReader::expectMap() const {
+  if (!node_.IsMap()) fail("expected a map of fields, got " + describe());
+}
+
+void YamlReader::checkKeys(std::initializer_list<const char*> allowed) const {
+  checkKeys(std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+void YamlReader::checkKeys(const std::vector<std::string>& allowed) const {
+  expectMap();
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      const std::string where = path_.empty() ? key : path_ + "." + key;
+      throw InputError(file_, where, "unknown key (expected one of: " + list + ")");
+    }
+  }
+}
+
+std::vector<std::string> YamlReader::keys() const {
+  expectMap();
+  std::vector<std::string> out;
+  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  return out;
+}
+
+YamlReader YamlReader::operator[](const std::string& key) const {
+  expectMap();
+  const std::string where = path_.empty() ? key : path_ + "." + key;
+  YAML::Node c = node_[key];
+  if (!c.IsDefined() || c.IsNull()) throw InputError(file_, where, "missing required field");
+  return YamlReader(c, file_, where);
+}
+
+std::optional<YamlReader> YamlReader::child(const std::string& key) const {
+  if (!has(key)) return std::nullopt;
+  return (*this)[key];
+}
+
+YamlReader YamlReader::at(std::size_t i) const {
+  return YamlReader(node_[i], file_, path_ + "[" + std::to_string(i) + "]");
+}
+
+std::vector<YamlReader> YamlReader::sequence() const {
+  if (!node_.IsSequence()) fail("expected a list, got " + describe());
+  std::vector<YamlReader> out;
+  for (std::size_t i = 0; i < node_.size(); ++i) out.push_back(at(i));
+  return out;
+}
+
+double YamlReader::asDouble() const {
+  if (!node_.IsScalar()) fail("expected a number, got " + describe());
+  const std::string& s = node_.Scalar();
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || end == s.c_str() || *end != '\0') {
+    // YAML spellings of special values
+    if (s == ".nan" || s == ".NaN" || s == ".inf" || s == "-.inf" || s == ".Inf" || s == "-.Inf")
+      fail("expected a finite number, got '" + s + "'");
+    fail("expected a number, got " + describe());
+  }
+  if (!std::isfinite(v)) fail("expected a finite number, got '" + s + "'");
+  return v;
+}
+
+long long YamlReader::asInt64() const {
+  if (!node_.IsScalar()) fail("expected an integer, got " + describe());
+  const std::string& s = node_.Scalar();
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(s.c_str(), &end, 10);
+  if (s.empty() || *end != '\0' || errno == ERANGE) fail("expected an integer, got " + describe());
+  return v;
+}
+
+int YamlReader::asInt() const {
+  const long long v = asInt64();
+  if (v < -2147483647LL || v > 2147483647LL) fail("integer out of range: " + std::to_string(v));
+  return static_cast<int>(v);
+}
+
+bool YamlReader::asBool() const {
+  if (!node_.IsScalar()) fail("expected true or false, got " + describe());
+  const std::string& s = node_.Scalar();
+  if (s == "true" || s == "True" || s == "yes" || s == "on") return true;
+  if (s == "false" || s == "False" || s == "no" || s == "off") return false;
+  fail("expected true or false, got " + describe());
+}
+
+std::string YamlReader::asString() const {
+  if (!node_.IsScalar()) fail("expected a string, got " + describe());
+  return node_.Scalar();
+}
+
+std::vector<double> YamlReader::asDoubles(int n) const {
+  if (!node_.IsSequence())
+    fail("expected a list of " + (n >= 0 ? std::to_string(n) + " " : std::string()) + "numbers, got " + describe());
+  if (n >= 0 && static_cast<int>(node_.size()) != n)
+    fail("expected a list of " + std::to_string(n) + " numbers, got " + std::to_string(node_.size()));
+  std::vector<double> out;
+  for (std::size_t i = 0; i < node_.size(); ++i) out.push_back(at(i).asDouble());
+  return out;
+}
+
+Vec3 YamlReader::asVec3() const {
+  const auto v = asDoubles(3);
+  return Vec3(v[0], v[1], v[2]);
+}
+
+Iso3 YamlReader::asPose() const {
+  checkKeys({"xyz", "rpy", "quaternion"});
+  const Vec3 p = has("xyz") ? getVec3("xyz") : Vec3::Zero();
+  if (has("rpy") && has("quaternion")) fail("give either rpy or quaternion, not both");
+  Mat3 R = Mat3::Identity();
+  if (has("rpy")) R = rotationFromRpy(getVec3("rpy"));
+  if (has("quaternion")) {
+    const YamlReader q = (*this)["quaternion"];
+    const auto v = q.asDoubles(4);
+    const Vec4 c(v[0], v[1], v[2], v[3]);
+    const double n = c.norm();
+    if (n < 1e-12) q.fail("zero quaternion, expected a unit quaternion [x, y, z, w]");
+    if (std::abs(n - 1.0) > 1e-3)
+      q.fail("quaternion norm is " + std::to_string(n) + ", expected a unit quaternion [x, y, z, w]");
+    R = quatFromXyzw(c / n).toRotationMatrix();
+  }
+  return makeIso(p, R);
+}
+
+}  // namespace acyclic

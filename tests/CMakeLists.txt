@@ -1,0 +1,54 @@
+# Unit tests: one executable per module folder tests/<module>/test_*.cpp, labelled `unit`.
+# Benchmarks: tests/bench/bench_*.cpp, each a Google Benchmark program, labelled `bench`.
+set(ACYCLIC_TEST_DEFINES
+  ACYCLIC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  ACYCLIC_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  ACYCLIC_SHARED_DIR="${ACYCLIC_SHARED_DIR}"
+  ACYCLIC_CLI_PATH="$<TARGET_FILE:acyclic_cli>")
+
+if(ACYCLIC_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  file(GLOB ACYCLIC_TEST_MODULES LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+       ${CMAKE_CURRENT_SOURCE_DIR}/*)
+  foreach(module ${ACYCLIC_TEST_MODULES})
+    if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${module} OR module MATCHES "^(bench|data|packaging)$")
+      continue()
+    endif()
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/test_*.cpp)
+    if(NOT sources)
+      continue()
+    endif()
+    add_executable(test_${module} ${sources})
+    target_include_directories(test_${module} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(test_${module} PRIVATE ${ACYCLIC_TEST_DEFINES})
+    target_link_libraries(test_${module} PRIVATE acyclic GTest::gtest_main GTest::gmock
+                          nlohmann_json::nlohmann_json yaml-cpp fcl)
+    add_dependencies(test_${module} acyclic_cli)
+    gtest_discover_tests(test_${module} PROPERTIES LABELS "unit;${module}" DISCOVERY_TIMEOUT 60)
+  endforeach()
+  add_subdirectory(packaging)
+endif()
+
+if(ACYCLIC_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_*.cpp)
+  foreach(src ${bench_sources})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(${name} PRIVATE ${ACYCLIC_TEST_DEFINES})
+    target_link_libraries(${name} PRIVATE acyclic benchmark::benchmark nlohmann_json::nlohmann_json fcl)
+    # Short runs under ctest (a smoke run that still reports medians); run the binary
+    # directly with its defaults for the figures quoted in the README.
+    add_test(NAME ${name} COMMAND ${name} --benchmark_min_time=0.05 --benchmark_repetitions=3
+             --benchmark_report_aggregates_only=true)
+    set_tests_properties(${name} PROPERTIES LABELS bench)
+  endforeach()
+endif()
+
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+  set_tests_properties(format_check PROPERTIES LABELS "unit;format")
+endif()

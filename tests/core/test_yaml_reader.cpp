@@ -1,0 +1,66 @@
+#include <gtest/gtest.h>
+
+#include "acyclic/core/error.hpp"
+#include "core/yaml_reader.hpp"
+
+using namespace acyclic;
+
+namespace {
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "<no error>";
+}
+}  // namespace
+
+TEST(YamlReader, MalformedYamlNamesFileAndLine) {
+  const std::string msg = errorOf([] { YamlReader::fromString("a: [1, 2\nb: 3\n", "p.yaml"); });
+  EXPECT_NE(msg.find("p.yaml"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("malformed YAML at line"), std::string::npos) << msg;
+}
+
+TEST(YamlReader, UnknownKeyNamesKeyAndAlternatives) {
+  auto r = YamlReader::fromString("seed: 1\nsede: 2\n", "p.yaml");
+  const std::string msg = errorOf([&] { r.checkKeys({"seed", "step"}); });
+  EXPECT_EQ(msg, "p.yaml: sede: unknown key (expected one of: seed, step)");
+}
+
+TEST(YamlReader, MissingFieldNamesDottedPath) {
+  auto r = YamlReader::fromString("params:\n  step: 0.1\n", "p.yaml");
+  const std::string msg = errorOf([&] { r["params"].getDouble("friction"); });
+  EXPECT_EQ(msg, "p.yaml: params.friction: missing required field");
+}
+
+TEST(YamlReader, RejectsNonFiniteAndNonNumbers) {
+  auto r = YamlReader::fromString("a: .nan\nb: .inf\nc: abc\nd: [1, 2]\n", "p.yaml");
+  EXPECT_NE(errorOf([&] { r.getDouble("a"); }).find("finite"), std::string::npos);
+  EXPECT_NE(errorOf([&] { r.getDouble("b"); }).find("finite"), std::string::npos);
+  EXPECT_NE(errorOf([&] { r.getDouble("c"); }).find("expected a number, got 'abc'"), std::string::npos);
+  EXPECT_NE(errorOf([&] { r["d"].asVec3(); }).find("expected a list of 3 numbers, got 2"), std::string::npos);
+}
+
+TEST(YamlReader, DefaultsApplyOnlyWhenAbsent) {
+  auto r = YamlReader::fromString("a: 2.5\nflag: yes\n", "p.yaml");
+  EXPECT_DOUBLE_EQ(r.getDouble("a", 1.0), 2.5);
+  EXPECT_DOUBLE_EQ(r.getDouble("missing", 1.0), 1.0);
+  EXPECT_TRUE(r.getBool("flag", false));
+  EXPECT_EQ(r.getInt("n", 4), 4);
+}
+
+TEST(YamlReader, PoseWithQuaternionIsNormalisedAndChecked) {
+  auto r = YamlReader::fromString(
+      "ok: {xyz: [1, 2, 3], quaternion: [0, 0, 0.7071068, 0.7071068]}\n"
+      "zero: {quaternion: [0, 0, 0, 0]}\n"
+      "far: {quaternion: [0, 0, 0, 2]}\n"
+      "both: {rpy: [0, 0, 0], quaternion: [0, 0, 0, 1]}\n",
+      "p.yaml");
+  const Iso3 X = r["ok"].asPose();
+  EXPECT_TRUE(X.translation().isApprox(Vec3(1, 2, 3)));
+  EXPECT_TRUE((X.linear() * Vec3::UnitX()).isApprox(Vec3::UnitY(), 1e-6));
+  EXPECT_NE(errorOf([&] { r["zero"].asPose(); }).find("zero quaternion"), std::string::npos);
+  EXPECT_NE(errorOf([&] { r["far"].asPose(); }).find("norm is 2"), std::string::npos);
+  EXPECT_NE(errorOf([&] { r["both"].asPose(); }).find("either rpy or quaternion"), std::string::npos);
+}
