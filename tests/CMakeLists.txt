@@ -22,9 +22,14 @@ if(ACYCLIC_BUILD_TESTS)
     add_executable(test_${module} ${sources})
     target_include_directories(test_${module} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(test_${module} PRIVATE ${ACYCLIC_TEST_DEFINES})
-    target_link_libraries(test_${module} PRIVATE acyclic GTest::gtest_main GTest::gmock
+    # A module's tests link that module only (and what it uses), so a module builds and
+    # tests on its own while others are work in progress.
+    set(lib acyclic_${module})
+    if(NOT TARGET ${lib})
+      set(lib acyclic)
+    endif()
+    target_link_libraries(test_${module} PRIVATE ${lib} GTest::gtest_main GTest::gmock
                           nlohmann_json::nlohmann_json yaml-cpp fcl)
-    add_dependencies(test_${module} acyclic_cli)
     gtest_discover_tests(test_${module} PROPERTIES LABELS "unit;${module}" DISCOVERY_TIMEOUT 60)
   endforeach()
   add_subdirectory(packaging)
@@ -38,7 +43,12 @@ if(ACYCLIC_BUILD_BENCHMARKS)
     add_executable(${name} ${src})
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${name} PRIVATE ${ACYCLIC_TEST_DEFINES})
-    target_link_libraries(${name} PRIVATE acyclic benchmark::benchmark nlohmann_json::nlohmann_json fcl)
+    string(REGEX REPLACE "^bench_" "" module ${name})
+    set(lib acyclic_${module})
+    if(NOT TARGET ${lib})
+      set(lib acyclic)
+    endif()
+    target_link_libraries(${name} PRIVATE ${lib} benchmark::benchmark nlohmann_json::nlohmann_json fcl)
     # Short runs under ctest (a smoke run that still reports medians); run the binary
     # directly with its defaults for the figures quoted in the README.
     add_test(NAME ${name} COMMAND ${name} --benchmark_min_time=0.05 --benchmark_repetitions=3
