@@ -1,0 +1,445 @@
+#include "acyclic/guide/guide_planner.hpp"
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateSampler.h>
+#include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SO3StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+
+#include <cmath>
+#include <mutex>
+
+#include "acyclic/core/error.hpp"
+#include "acyclic/core/rng.hpp"
+#include "acyclic/core/se3.hpp"
+#include "acyclic/core/stopwatch.hpp"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace acyclic {
+
+const char* guideStatusName(GuideStatus status) {
+  switch (status) {
+    case GuideStatus::Solved:
+      return "solved";
+    case GuideStatus::InvalidStart:
+      return "invalid start";
+    case GuideStatus::InvalidGoal:
+      return "invalid goal";
+    case GuideStatus::Timeout:
+      return "timeout";
+    case GuideStatus::InvalidKeyConfiguration:
+      return "invalid key configuration";
+  }
+  return "?";
+}
+
+namespace {
+
+// OMPL prints warnings (e.g. "no solution found") to stdout; acyclic reports statuses instead.
+void silenceOmpl() {
+  static std::once_flag once;
+  std::call_once(once, [] { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); });
+}
+
+// State layout: component 0 = R^3 position, 1 = SO(3), 2 = R^n extra joints (when n > 0).
+void toRoot(const ob::State* s, RootConfiguration& q) {
+  const auto* c = s->as<ob::CompoundState>();
+  const auto* p = c->as<ob::RealVectorStateSpace::StateType>(0);
+  const auto* r = c->as<ob::SO3StateSpace::StateType>(1);
+  q.position = Vec3(p->values[0], p->values[1], p->values[2]);
+  q.orientation = Quat(r->w, r->x, r->y, r->z);
+  const int n = static_cast<int>(q.extraJoints.size());
+  if (n > 0) {
+    const auto* e = c->as<ob::RealVectorStateSpace::StateType>(2);
+    for (int i = 0; i < n; ++i) q.extraJoints[i] = e->values[i];
+  }
+}
+
+void fromRoot(const RootConfiguration& q, ob::State* s) {
+  auto* c = s->as<ob::CompoundState>();
+  auto* p = c->as<ob::RealVectorStateSpace::StateType>(0);
+  auto* r = c->as<ob::SO3StateSpace::StateType>(1);
+  for (int i = 0; i < 3; ++i) p->values[i] = q.position[i];
+  const Quat o = q.orientation.normalized();
+  r->x = o.x(), r->y = o.y(), r->z = o.z(), r->w = o.w();
+  for (int i = 0; i < static_cast<int>(q.extraJoints.size()); ++i) {
+    c->as<ob::RealVectorStateSpace::StateType>(2)->values[i] = q.extraJoints[i];
+  }
+}
+
+bool rpyUnrestricted(const GuideParameters& p) {
+  return p.rpyLower[0] <= -kPi && p.rpyUpper[0] >= kPi && p.rpyLower[1] <= -kPi / 2 && p.rpyUpper[1] >= kPi / 2 &&
+         p.rpyLower[2] <= -kPi && p.rpyUpper[2] >= kPi;
+}
+
+// Samples from acyclic's Rng (OMPL's own RNG cannot be seeded per planner in a way that is
+// reproducible across runs of the same process).
+class RootSampler : public ob::StateSampler {
+ public:
+  RootSampler(const ob::StateSpace* space, const GuideParameters& p, int extra)
+      : ob::StateSampler(space), p_(p), extra_(extra), rng_(p.seed), free_(rpyUnrestricted(p)) {}
+
+  void sampleUniform(ob::State* s) override {
+    q_.extraJoints.resize(extra_);
+    for (int i = 0; i < 3; ++i) {
+      q_.position[i] = rng_.uniform(p_.positionBounds.min()[i], p_.positionBounds.max()[i]);
+    }
+    if (free_) {
+      q_.orientation = rng_.quaternion();
+    } else {
+      Vec3 rpy;
+      for (int i = 0; i < 3; ++i) rpy[i] = rng_.uniform(p_.rpyLower[i], p_.rpyUpper[i]);
+      q_.orientation = Quat(rotationFromRpy(rpy));
+    }
+    for (int i = 0; i < extra_; ++i) q_.extraJoints[i] = rng_.uniform(p_.extraLower[i], p_.extraUpper[i]);
+    fromRoot(q_, s);
+  }
+  void sampleUniformNear(ob::State* s, const ob::State* near, double distance) override {
+    toRootSized(near);
+    for (int i = 0; i < 3; ++i) {
+      q_.position[i] = std::clamp(q_.position[i] + rng_.uniform(-distance, distance), p_.positionBounds.min()[i],
+                                  p_.positionBounds.max()[i]);
+    }
+    perturbRotation(rng_.uniform(0, distance));
+    for (int i = 0; i < extra_; ++i) {
+      q_.extraJoints[i] =
+          std::clamp(q_.extraJoints[i] + rng_.uniform(-distance, distance), p_.extraLower[i], p_.extraUpper[i]);
+    }
+    fromRoot(q_, s);
+  }
+  void sampleGaussian(ob::State* s, const ob::State* mean, double stdDev) override {
+    toRootSized(mean);
+    for (int i = 0; i < 3; ++i) {
+      q_.position[i] =
+          std::clamp(q_.position[i] + stdDev * rng_.normal(), p_.positionBounds.min()[i], p_.positionBounds.max()[i]);
+    }
+    perturbRotation(std::abs(stdDev * rng_.normal()));
+    for (int i = 0; i < extra_; ++i) {
+      q_.extraJoints[i] = std::clamp(q_.extraJoints[i] + stdDev * rng_.normal(), p_.extraLower[i], p_.extraUpper[i]);
+    }
+    fromRoot(q_, s);
+  }
+
+ private:
+  void toRootSized(const ob::State* s) {
+    q_.extraJoints.resize(extra_);
+    toRoot(s, q_);
+  }
+  void perturbRotation(double angle) {
+    Vec3 axis(rng_.normal(), rng_.normal(), rng_.normal());
+    if (axis.norm() < 1e-12) axis = Vec3::UnitZ();
+    q_.orientation = (Quat(Eigen::AngleAxisd(angle, axis.normalized())) * q_.orientation).normalized();
+  }
+  const GuideParameters& p_;
+  int extra_;
+  Rng rng_;
+  bool free_;
+  RootConfiguration q_;
+};
+
+// Motion validation by discretisation: the states every `resolution` of weighted distance
+// along the interpolated segment, and its end, must be valid (the start is known valid).
+class ResolutionMotionValidator : public ob::MotionValidator {
+ public:
+  ResolutionMotionValidator(ob::SpaceInformation* si, double resolution)
+      : ob::MotionValidator(si), resolution_(resolution), tmp_(si->allocState()) {}
+  ~ResolutionMotionValidator() override { si_->freeState(tmp_); }
+
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    if (!si_->isValid(s2)) return invalid();
+    const int n = segments(s1, s2);
+    for (int i = 1; i < n; ++i) {
+      si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(i) / n, tmp_);
+      if (!si_->isValid(tmp_)) return invalid();
+    }
+    ++valid_;
+    return true;
+  }
+  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& lastValid) const override {
+    const int n = segments(s1, s2);
+    for (int i = 1; i <= n; ++i) {
+      const double t = static_cast<double>(i) / n;
+      si_->getStateSpace()->interpolate(s1, s2, t, tmp_);
+      if (!si_->isValid(tmp_)) {
+        lastValid.second = static_cast<double>(i - 1) / n;
+        if (lastValid.first) si_->getStateSpace()->interpolate(s1, s2, lastValid.second, lastValid.first);
+        return invalid();
+      }
+    }
+    ++valid_;
+    return true;
+  }
+  int segments(const ob::State* s1, const ob::State* s2) const {
+    const double d = si_->distance(s1, s2);
+    return std::max(1, static_cast<int>(std::ceil(d / resolution_)));
+  }
+
+ private:
+  bool invalid() const {
+    ++invalid_;
+    return false;
+  }
+  double resolution_;
+  ob::State* tmp_;
+};
+
+class SeededRRTConnect : public og::RRTConnect {
+ public:
+  SeededRRTConnect(const ob::SpaceInformationPtr& si, std::uint32_t seed) : og::RRTConnect(si) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+class SeededSimplifier : public og::PathSimplifier {
+ public:
+  SeededSimplifier(const ob::SpaceInformationPtr& si, std::uint32_t seed) : og::PathSimplifier(si) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+std::uint32_t ompl32(std::uint64_t seed, std::uint64_t k) {
+  const std::uint32_t s = static_cast<std::uint32_t>(Rng(seed).split(k).next() >> 32);
+  return s == 0 ? 1u : s;  // OMPL refuses the seed 0
+}
+
+}  // namespace
+
+struct GuidePlanner::Impl {
+  RootValidityFn validity;
+  int extra = 0;
+  std::shared_ptr<ob::CompoundStateSpace> space;
+  ob::SpaceInformationPtr si;
+  std::shared_ptr<SeededRRTConnect> planner;
+  mutable RootConfiguration scratch;
+  mutable long checks = 0;
+};
+
+namespace {
+void checkParameters(const GuideParameters& p, int extra) {
+  const auto& b = p.positionBounds;
+  if (b.isEmpty() || !b.min().allFinite() || !b.max().allFinite() || (b.sizes().array() <= 0).any()) {
+    throw InputError("", "guide.position_bounds", "expected finite bounds with min < max on every axis");
+  }
+  for (int i = 0; i < 3; ++i) {
+    if (!(p.rpyLower[i] <= p.rpyUpper[i]) || !std::isfinite(p.rpyLower[i]) || !std::isfinite(p.rpyUpper[i])) {
+      throw InputError("", "guide.rpy_bounds", "expected finite roll/pitch/yaw bounds with lower <= upper");
+    }
+  }
+  if (p.extraLower.size() != extra || p.extraUpper.size() != extra) {
+    throw InputError("", "guide.extra_joint_bounds",
+                     "expected " + std::to_string(extra) + " lower and upper bounds (one per extra root joint)");
+  }
+  for (int i = 0; i < extra; ++i) {
+    if (!(p.extraLower[i] < p.extraUpper[i]) || !std::isfinite(p.extraLower[i]) || !std::isfinite(p.extraUpper[i])) {
+      throw InputError("", "guide.extra_joint_bounds", "expected finite bounds with lower < upper");
+    }
+  }
+  if (extra > kMaxExtraRootJoints) {
+    throw InputError("", "extra_root_joints", "at most " + std::to_string(kMaxExtraRootJoints) + " are supported");
+  }
+  if (!(p.timeLimit > 0) || !std::isfinite(p.timeLimit)) {
+    throw InputError("", "guide.time_limit", "expected a finite time limit > 0 s");
+  }
+  if (!(p.validationResolution > 0) || !std::isfinite(p.validationResolution)) {
+    throw InputError("", "guide.validation_resolution", "expected a finite resolution > 0");
+  }
+  if (!(p.step > 0) || !std::isfinite(p.step)) throw InputError("", "guide.step", "expected a finite step > 0");
+  if (!(p.range >= 0) || !std::isfinite(p.range)) throw InputError("", "guide.range", "expected a finite range >= 0");
+  if (p.weights.translation <= 0 || p.weights.orientation < 0 || p.weights.extraJoints < 0) {
+    throw InputError("", "guide.weights", "expected translation > 0, orientation >= 0, extra joints >= 0");
+  }
+}
+}  // namespace
+
+GuidePlanner::GuidePlanner(RootValidityFn validity, const GuideParameters& parameters, int extraJoints)
+    : parameters_(parameters), impl_(std::make_unique<Impl>()) {
+  checkParameters(parameters_, extraJoints);
+  silenceOmpl();
+  auto& m = *impl_;
+  m.validity = std::move(validity);
+  m.extra = extraJoints;
+  m.scratch.extraJoints.resize(extraJoints);
+
+  // Weighted distance of root_path.hpp: OMPL's SO(3) distance is the quaternion arc length,
+  // half the rotation angle, hence twice the orientation weight.
+  m.space = std::make_shared<ob::CompoundStateSpace>();
+  auto r3 = std::make_shared<ob::RealVectorStateSpace>(3);
+  ob::RealVectorBounds b3(3);
+  for (int i = 0; i < 3; ++i) {
+    b3.setLow(i, parameters_.positionBounds.min()[i]);
+    b3.setHigh(i, parameters_.positionBounds.max()[i]);
+  }
+  r3->setBounds(b3);
+  m.space->addSubspace(r3, parameters_.weights.translation);
+  m.space->addSubspace(std::make_shared<ob::SO3StateSpace>(), 2.0 * parameters_.weights.orientation);
+  if (extraJoints > 0) {
+    auto rn = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(extraJoints));
+    ob::RealVectorBounds bn(static_cast<unsigned>(extraJoints));
+    for (int i = 0; i < extraJoints; ++i) {
+      bn.setLow(i, parameters_.extraLower[i]);
+      bn.setHigh(i, parameters_.extraUpper[i]);
+    }
+    rn->setBounds(bn);
+    m.space->addSubspace(rn, parameters_.weights.extraJoints);
+  }
+  m.space->lock();
+  const GuideParameters* params = &parameters_;
+  m.space->setStateSamplerAllocator([params, extraJoints](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+    return std::make_shared<RootSampler>(s, *params, extraJoints);
+  });
+
+  m.si = std::make_shared<ob::SpaceInformation>(m.space);
+  Impl* impl = impl_.get();
+  GuidePlanner* self = this;
+  m.si->setStateValidityChecker([impl, self](const ob::State* s) {
+    toRoot(s, impl->scratch);
+    return self->isValid(impl->scratch);
+  });
+  m.si->setMotionValidator(std::make_shared<ResolutionMotionValidator>(m.si.get(), parameters_.validationResolution));
+  m.si->setup();
+}
+
+GuidePlanner::~GuidePlanner() = default;
+
+bool GuidePlanner::withinBounds(const RootConfiguration& q) const {
+  const auto& p = parameters_;
+  if (!q.position.allFinite() || !p.positionBounds.contains(q.position)) return false;
+  if (q.extraJoints.size() != impl_->extra) return false;
+  for (int i = 0; i < impl_->extra; ++i) {
+    if (!(q.extraJoints[i] >= p.extraLower[i] && q.extraJoints[i] <= p.extraUpper[i])) return false;
+  }
+  if (!rpyUnrestricted(p)) {
+    const Vec3 rpy = rpyFromRotation(q.orientation.normalized().toRotationMatrix());
+    for (int i = 0; i < 3; ++i) {
+      if (rpy[i] < p.rpyLower[i] - 1e-12 || rpy[i] > p.rpyUpper[i] + 1e-12) return false;
+    }
+  }
+  return true;
+}
+
+bool GuidePlanner::isValid(const RootConfiguration& q) const {
+  ++impl_->checks;
+  return withinBounds(q) && impl_->validity(q);
+}
+
+GuideResult GuidePlanner::plan(const RootConfiguration& start, const RootConfiguration& goal) {
+  auto& m = *impl_;
+  GuideResult res;
+  if (start.extraJoints.size() != m.extra || goal.extraJoints.size() != m.extra) {
+    throw InputError("", "start/goal", "expected " + std::to_string(m.extra) + " extra root joint values");
+  }
+  Stopwatch sw;
+  m.checks = 0;
+  auto finish = [&](GuideStatus status, std::string message) {
+    res.status = status;
+    res.message = std::move(message);
+    res.planningSeconds = sw.seconds();
+    res.validityChecks = m.checks;
+    return res;
+  };
+  if (!withinBounds(start)) return finish(GuideStatus::InvalidStart, "start root configuration outside the bounds");
+  if (!isValid(start)) return finish(GuideStatus::InvalidStart, "start root configuration violates the condition");
+  if (!withinBounds(goal)) return finish(GuideStatus::InvalidGoal, "goal root configuration outside the bounds");
+  if (!isValid(goal)) return finish(GuideStatus::InvalidGoal, "goal root configuration violates the condition");
+
+  // A fresh problem and a cleared planner for every call: the same inputs give the same path.
+  auto pdef = std::make_shared<ob::ProblemDefinition>(m.si);
+  ob::ScopedState<> s(m.space), g(m.space);
+  fromRoot(start, s.get());
+  fromRoot(goal, g.get());
+  pdef->setStartAndGoalStates(s, g);
+  // A new planner per call as well: RRTConnect's own RNG and trees start from the seed again.
+  m.planner = std::make_shared<SeededRRTConnect>(m.si, ompl32(parameters_.seed, 1));
+  if (parameters_.range > 0) m.planner->setRange(parameters_.range);
+  m.planner->setProblemDefinition(pdef);
+  m.planner->setup();
+  const ob::PlannerStatus st = m.planner->solve(ob::timedPlannerTerminationCondition(parameters_.timeLimit));
+  {
+    ob::PlannerData data(m.si);
+    m.planner->getPlannerData(data);
+    res.treeStates = static_cast<int>(data.numVertices());
+  }
+  if (st != ob::PlannerStatus::EXACT_SOLUTION) {
+    m.planner->clear();
+    return finish(GuideStatus::Timeout, "no guide path found within " + std::to_string(parameters_.timeLimit) + " s (" +
+                                            std::to_string(res.treeStates) + " states explored)");
+  }
+  auto path = std::static_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
+  og::PathGeometric geometric(*path);
+  res.planningSeconds = sw.seconds();
+
+  if (parameters_.simplify) {
+    Stopwatch ssw;
+    SeededSimplifier simplifier(m.si, ompl32(parameters_.seed, 2));
+    for (int pass = 0; pass < parameters_.simplifyPasses && ssw.seconds() < parameters_.simplifyTimeLimit; ++pass) {
+      bool changed = simplifier.reduceVertices(geometric);
+      changed |= simplifier.shortcutPath(geometric);
+      changed |= simplifier.collapseCloseVertices(geometric);
+      if (!changed) break;
+    }
+    res.simplifySeconds = ssw.seconds();
+  }
+
+  RootConfiguration q;
+  q.extraJoints.resize(m.extra);
+  res.path.waypoints.reserve(geometric.getStateCount());
+  for (std::size_t i = 0; i < geometric.getStateCount(); ++i) {
+    toRoot(geometric.getState(i), q);
+    res.path.waypoints.push_back(q);
+  }
+  // Exact endpoints (the OMPL copies went through the quaternion normalisation only).
+  res.path.waypoints.front() = start;
+  res.path.waypoints.back() = goal;
+
+  // Key configurations: each must satisfy the condition. A key between two validated
+  // resolution points of its segment that fails (a thin obstacle between checks) is moved to
+  // the nearer validated point.
+  res.keyConfigurations = res.path.discretize(parameters_.step, parameters_.weights);
+  const auto& w = parameters_.weights;
+  for (auto& key : res.keyConfigurations) {
+    if (isValid(key)) continue;
+    // Find the segment holding the key and snap to the nearest resolution point.
+    bool fixed = false;
+    for (std::size_t i = 1; i < res.path.waypoints.size() && !fixed; ++i) {
+      const auto& a = res.path.waypoints[i - 1];
+      const auto& b = res.path.waypoints[i];
+      const double d = rootDistance(a, b, w);
+      const double da = rootDistance(a, key, w), db = rootDistance(key, b, w);
+      if (d <= 0 || std::abs(da + db - d) > 1e-9 * (1 + d)) continue;
+      const int n = std::max(1, static_cast<int>(std::ceil(d / parameters_.validationResolution)));
+      const double t = da / d;
+      const int lo = static_cast<int>(std::floor(t * n)), hi = lo + 1;
+      for (int k : {(t * n - lo < 0.5 ? lo : hi), (t * n - lo < 0.5 ? hi : lo)}) {
+        const RootConfiguration c = interpolate(a, b, static_cast<double>(std::clamp(k, 0, n)) / n);
+        if (isValid(c)) {
+          key = c;
+          fixed = true;
+          ++res.keyConfigurationsSnapped;
+          break;
+        }
+      }
+    }
+    if (!fixed) {
+      m.planner->clear();
+      return finish(GuideStatus::InvalidKeyConfiguration,
+                    "a key configuration of the guide path violates the condition (lower validation_resolution)");
+    }
+  }
+  m.planner->clear();
+  res.status = GuideStatus::Solved;
+  res.validityChecks = m.checks;
+  return res;
+}
+
+}  // namespace acyclic
