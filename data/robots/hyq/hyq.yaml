@@ -1,0 +1,56 @@
+# HyQ robot description (format: docs/robot-description.md). Figures: /work/shared/robots/FACTS.md §1.
+name: hyq
+urdf: hyq.urdf
+floating_base: true
+limbs:
+  # Point contacts at the foot-sphere centre (FACTS 1.5, 1.7); the foot frame is parallel to the
+  # trunk at q = 0, so +z of the foot is "up" for a foot on flat ground.
+  - name: lf
+    root_joint: lf_haa_joint
+    effector_frame: lf_foot
+    effector_offset: [0, 0, 0]
+    contact_normal: [0, 0, 1]
+    contact_type: point
+    heuristic: manipulability
+  - name: rf
+    root_joint: rf_haa_joint
+    effector_frame: rf_foot
+    effector_offset: [0, 0, 0]
+    contact_normal: [0, 0, 1]
+    contact_type: point
+    heuristic: manipulability
+  - name: lh
+    root_joint: lh_haa_joint
+    effector_frame: lh_foot
+    effector_offset: [0, 0, 0]
+    contact_normal: [0, 0, 1]
+    contact_type: point
+    heuristic: manipulability
+  - name: rh
+    root_joint: rh_haa_joint
+    effector_frame: rh_foot
+    effector_offset: [0, 0, 0]
+    contact_normal: [0, 0, 1]
+    contact_type: point
+    heuristic: manipulability
+# W0 of the paper: the trunk.
+trunk_volume:
+  links: [trunk]
+reference_postures:
+  # SRDF "standing" of example-robot-data (FACTS 1.6): feet centres at the ground under z = 0.5775.
+  standing:
+    root: {xyz: [0, 0, 0.5775], quaternion: [0, 0, 0, 1]}
+    joints:
+      lf_haa_joint: -0.2
+      rf_haa_joint: -0.2
+      lh_haa_joint: -0.2
+      rh_haa_joint: -0.2
+      lf_hfe_joint: 0.75
+      rf_hfe_joint: 0.75
+      lh_hfe_joint: -0.75
+      rh_hfe_joint: -0.75
+      lf_kfe_joint: -1.5
+      rf_kfe_joint: -1.5
+      lh_kfe_joint: 1.5
+      rh_kfe_joint: 1.5
+default_posture: standing

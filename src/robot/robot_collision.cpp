@@ -1,0 +1,195 @@
+#include "acyclic/robot/robot_collision.hpp"
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/collision.h>
+
+#include <algorithm>
+#include <regex>
+#include <set>
+
+#include "acyclic/core/error.hpp"
+#include "acyclic/core/files.hpp"
+
+namespace acyclic {
+
+namespace {
+
+std::shared_ptr<fcl::CollisionGeometryd> makeBvh(const TriangleMesh& mesh) {
+  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  std::vector<fcl::Vector3d> pts(mesh.vertices.begin(), mesh.vertices.end());
+  std::vector<fcl::Triangle> tris;
+  tris.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles) tris.emplace_back(t[0], t[1], t[2]);
+  bvh->beginModel(static_cast<int>(tris.size()), static_cast<int>(pts.size()));
+  bvh->addSubModel(pts, tris);
+  bvh->endModel();
+  bvh->computeLocalAABB();
+  return bvh;
+}
+
+// SRDF: only <disable_collisions link1=".." link2=".."/> is read. A small scanner instead of
+// an XML library: comments are stripped, every disable_collisions tag must name both links.
+std::vector<std::pair<std::string, std::string>> readSrdf(const std::string& path, const RobotModel& model) {
+  std::string text = readFile(path);
+  if (text.find("<robot") == std::string::npos) throw InputError(path, "", "not an SRDF file (no <robot> element)");
+  for (std::size_t a = text.find("<!--"); a != std::string::npos; a = text.find("<!--", a)) {
+    const std::size_t b = text.find("-->", a);
+    if (b == std::string::npos) throw InputError(path, "", "malformed XML: unterminated comment");
+    text.erase(a, b + 3 - a);
+  }
+  std::vector<std::pair<std::string, std::string>> out;
+  static const std::regex tag(R"(<disable_collisions\b([^>]*)>)");
+  static const std::regex link1(R"(\blink1\s*=\s*["']([^"']*)["'])");
+  static const std::regex link2(R"(\blink2\s*=\s*["']([^"']*)["'])");
+  int k = 0;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), tag); it != std::sregex_iterator(); ++it, ++k) {
+    const std::string attrs = (*it)[1];
+    std::smatch m1, m2;
+    const std::string field = "disable_collisions[" + std::to_string(k) + "]";
+    if (!std::regex_search(attrs, m1, link1) || !std::regex_search(attrs, m2, link2))
+      throw InputError(path, field, "expected attributes link1 and link2");
+    for (const std::string& name : {m1[1].str(), m2[1].str()})
+      if (!model.hasFrame(name))
+        throw InputError(path, field, "unknown link '" + name + "' in robot '" + model.name() + "'");
+    out.emplace_back(m1[1].str(), m2[1].str());
+  }
+  return out;
+}
+
+}  // namespace
+
+RobotCollisionModel RobotCollisionModel::build(const RobotModel& model, const CollisionModelOptions& options) {
+  RobotCollisionModel cm;
+  for (const auto& e : model.collisionElements()) {
+    RobotGeometry g;
+    const Frame& f = model.frame(e.frame);
+    g.name = e.name;
+    g.frame = e.frame;
+    g.joint = f.joint;
+    g.X_FG = e.X_FG;
+    g.X_JG = f.X_JF * e.X_FG;
+    g.shape = e.shape;
+    g.size = e.size;
+    switch (e.shape) {
+      case GeometryShape::Box:
+        g.geometry = std::make_shared<fcl::Boxd>(e.size);
+        g.mesh = makeBoxMesh(e.size);
+        break;
+      case GeometryShape::Cylinder:
+        g.geometry = std::make_shared<fcl::Cylinderd>(e.size.x(), e.size.y());
+        g.mesh = makeCylinderMesh(e.size.x(), e.size.y(), options.cylinderSegments);
+        break;
+      case GeometryShape::Sphere:
+        g.geometry = std::make_shared<fcl::Sphered>(e.size.x());
+        g.mesh = makeSphereMesh(e.size.x(), options.sphereSegments);
+        break;
+      case GeometryShape::Mesh: {
+        g.meshPath = e.meshPath;
+        try {
+          MeshLoadOptions lo;
+          lo.scale = e.scale;
+          g.mesh = loadMesh(e.meshPath, lo);
+        } catch (const InputError& err) {
+          throw InputError(model.urdfPath(), "link '" + f.name + "' collision mesh '" + e.meshUri + "'",
+                           std::string("cannot load ") + err.what());
+        }
+        g.geometry = makeBvh(g.mesh);
+        break;
+      }
+    }
+    g.geometry->computeLocalAABB();
+    cm.geometries_.push_back(std::move(g));
+  }
+  std::set<std::pair<std::string, std::string>> disabled;
+  if (!options.srdfPath.empty()) {
+    cm.disabled_ = readSrdf(options.srdfPath, model);
+    for (const auto& [a, b] : cm.disabled_) {
+      disabled.emplace(a, b);
+      disabled.emplace(b, a);
+    }
+  }
+  const int n = cm.ngeometries();
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      const int bi = cm.geometries_[i].joint, bj = cm.geometries_[j].joint;
+      if (bi == bj) continue;
+      if (model.joint(bi).parent == bj || model.joint(bj).parent == bi) continue;
+      if (disabled.count({model.frame(cm.geometries_[i].frame).name, model.frame(cm.geometries_[j].frame).name}))
+        continue;
+      cm.pairs_.emplace_back(i, j);
+    }
+  }
+  return cm;
+}
+
+std::vector<int> RobotCollisionModel::geometriesOfJoints(const std::vector<int>& joints) const {
+  std::vector<int> out;
+  for (int i = 0; i < ngeometries(); ++i)
+    if (std::find(joints.begin(), joints.end(), geometries_[i].joint) != joints.end()) out.push_back(i);
+  return out;
+}
+
+std::vector<int> RobotCollisionModel::geometriesOfFrame(int frame) const {
+  std::vector<int> out;
+  for (int i = 0; i < ngeometries(); ++i)
+    if (geometries_[i].frame == frame) out.push_back(i);
+  return out;
+}
+
+std::size_t RobotCollisionModel::triangleCount() const {
+  std::size_t n = 0;
+  for (const auto& g : geometries_) n += g.mesh.triangles.size();
+  return n;
+}
+
+RobotCollisionData::RobotCollisionData(const RobotCollisionModel& collisionModel) {
+  objects.reserve(collisionModel.ngeometries());
+  for (const auto& g : collisionModel.geometries()) objects.emplace_back(g.geometry);
+  mask.assign(collisionModel.ngeometries(), 0);
+  request.num_max_contacts = 1;
+  request.enable_contact = false;
+  result.clear();
+}
+
+void RobotCollisionData::update(const RobotModel& model, const RobotCollisionModel& collisionModel,
+                                const RobotData& kinematics) {
+  const auto& geoms = collisionModel.geometries();
+  const std::size_t n = geoms.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Iso3 X_WG = kinematics.X_WJ[geoms[i].joint] * geoms[i].X_JG;
+    objects[i].setTransform(X_WG);
+    objects[i].computeAABB();
+  }
+}
+
+void selfCollision(const RobotModel& model, const RobotCollisionModel& collisionModel,
+                   RobotCollisionData& collisionData, const SelfCollisionRequest& request,
+                   SelfCollisionResult& result) {
+  result = SelfCollisionResult();
+  const bool subset = request.geometries != nullptr;
+  if (subset)
+    for (int g : *request.geometries) collisionData.mask[g] = 1;
+  for (const auto& [a, b] : collisionModel.selfCollisionPairs()) {
+    if (subset && !collisionData.mask[a] && !collisionData.mask[b]) continue;
+    ++result.pairsTested;
+    const auto& oa = collisionData.objects[a];
+    const auto& ob = collisionData.objects[b];
+    if (!oa.getAABB().overlap(ob.getAABB())) continue;
+    collisionData.result.clear();
+    fcl::collide(&oa, &ob, collisionData.request, collisionData.result);
+    if (collisionData.result.isCollision()) {
+      result.collision = true;
+      result.first = a;
+      result.second = b;
+      break;
+    }
+  }
+  if (subset)
+    for (int g : *request.geometries) collisionData.mask[g] = 0;
+}
+
+}  // namespace acyclic
