@@ -1,0 +1,275 @@
+#include "acyclic/scene/scene_query.hpp"
+
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace acyclic {
+
+namespace {
+
+const Obstacle* obstacleOf(const fcl::CollisionObjectd* o) { return static_cast<const Obstacle*>(o->getUserData()); }
+
+// ---------------------------------------------------------------------------- collision
+
+struct CollideContext {
+  const fcl::CollisionObjectd* query;
+  const CollisionRequest* request;
+  CollisionResult* result;
+  SceneQueryData* data;
+  int objectIndex;
+};
+
+// The dynamic AABB tree calls back with (scene object, query object); which one is the
+// query is checked by address rather than assumed.
+bool collideCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* cdata) {
+  auto& c = *static_cast<CollideContext*>(cdata);
+  fcl::CollisionObjectd* sceneObject = (a == c.query) ? b : a;
+  const Obstacle* obstacle = obstacleOf(sceneObject);
+  if (!obstacle || !c.request->filter.accepts(*obstacle)) return false;
+  CollisionResult& r = *c.result;
+  const std::size_t wanted = std::max<std::size_t>(1, c.request->maxContacts);
+  auto& req = c.data->fclCollisionRequest;
+  auto& res = c.data->fclCollisionResult;
+  req.num_max_contacts = wanted - r.hits.size();
+  req.enable_contact = false;  // triangle ids are enough; contact points cost a GJK/EPA each
+  res.clear();
+  // Obstacle first so that b1 is always the obstacle triangle.
+  if (fcl::collide(sceneObject, c.query, req, res) == 0) return false;
+  for (std::size_t k = 0; k < res.numContacts() && r.hits.size() < wanted; ++k) {
+    const fcl::Contactd& ct = res.getContact(k);
+    SceneHit h;
+    h.object = c.objectIndex;
+    h.obstacle = obstacle->index();
+    h.triangle = static_cast<int>(ct.b1);
+    h.objectPrimitive = ct.b2 == fcl::Contactd::NONE ? -1 : static_cast<int>(ct.b2);
+    if (!r.collision) {
+      r.collision = true;
+      r.object = h.object;
+      r.obstacle = h.obstacle;
+      r.triangle = h.triangle;
+    }
+    r.hits.push_back(h);
+  }
+  return r.hits.size() >= wanted;  // true stops the broad phase
+}
+
+void collideOne(const Scene& scene, const fcl::CollisionObjectd& object, int index, const CollisionRequest& request,
+                CollisionResult& result, SceneQueryData& data) {
+  CollideContext c{&object, &request, &result, &data, index};
+  // FCL's broad phase takes a non-const pointer but does not modify the query object.
+  scene.broadPhase().collide(const_cast<fcl::CollisionObjectd*>(&object), &c, collideCallback);
+}
+
+// ---------------------------------------------------------------------------- distance
+
+struct DistanceContext {
+  const fcl::CollisionObjectd* query;
+  const DistanceRequest* request;
+  DistanceResult* result;
+  SceneQueryData* data;
+  int objectIndex;
+};
+
+bool distanceCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* cdata, double& dist) {
+  auto& c = *static_cast<DistanceContext*>(cdata);
+  DistanceResult& r = *c.result;
+  const double bound = std::min(r.distance, c.request->maxDistance);
+  dist = std::min(dist, bound);  // prunes broad-phase nodes farther than the best so far
+  fcl::CollisionObjectd* sceneObject = (a == c.query) ? b : a;
+  const Obstacle* obstacle = obstacleOf(sceneObject);
+  if (!obstacle || !c.request->filter.accepts(*obstacle)) return false;
+  // The first leaf is reported without an AABB test: skip obstacles beyond the bound.
+  if (sceneObject->getAABB().distance(c.query->getAABB()) >= bound) return false;
+  auto& req = c.data->fclDistanceRequest;
+  auto& res = c.data->fclDistanceResult;
+  req.enable_nearest_points = true;
+  req.enable_signed_distance = false;
+  req.rel_err = c.request->relativeError;
+  req.abs_err = c.request->absoluteError;
+  res.clear();
+  fcl::distance(sceneObject, c.query, req, res);
+  // FCL reports intersecting pairs with a distance <= 0 (BVH pairs: 0, GJK: -1).
+  const bool hit = res.min_distance <= 0;
+  const double d = hit ? 0.0 : res.min_distance;
+  if (d < bound || (hit && !r.collision)) {
+    r.distance = d;
+    r.collision = hit;
+    r.pointScene = res.nearest_points[0];
+    r.pointObject = res.nearest_points[1];
+    r.object = c.objectIndex;
+    r.obstacle = obstacle->index();
+    r.triangle = res.b1 == fcl::DistanceResultd::NONE ? -1 : static_cast<int>(res.b1);
+    r.objectPrimitive = res.b2 == fcl::DistanceResultd::NONE ? -1 : static_cast<int>(res.b2);
+  }
+  dist = std::min(dist, r.distance);
+  return hit;  // nothing is closer than an intersection
+}
+
+double distanceOne(const Scene& scene, const fcl::CollisionObjectd& object, int index, const DistanceRequest& request,
+                   DistanceResult& result, SceneQueryData& data) {
+  DistanceContext c{&object, &request, &result, &data, index};
+  scene.broadPhase().distance(const_cast<fcl::CollisionObjectd*>(&object), &c, distanceCallback);
+  return result.distance;
+}
+
+// ---------------------------------------------------------------------------- nearest point
+
+// Distance from p to an oriented box (a lower bound for every triangle inside it).
+double pointObbDistance(const Vec3& p, const fcl::OBBd& obb) {
+  const Vec3 d = obb.axis.transpose() * (p - obb.To);
+  return (d.cwiseAbs() - obb.extent).cwiseMax(0.0).norm();
+}
+
+double pointAabbDistance(const Vec3& p, const Eigen::AlignedBox3d& b) {
+  return (b.min() - p).cwiseMax(p - b.max()).cwiseMax(0.0).norm();
+}
+
+Vec3 closestOnSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double l2 = ab.squaredNorm();
+  if (l2 <= 0) return a;
+  return a + std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) * ab;
+}
+
+}  // namespace
+
+Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  // Voronoi-region walk (Ericson, "Real-Time Collision Detection", 2005, section 5.1.5).
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + (d1 / (d1 - d3)) * ab;
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + (d2 / (d2 - d6)) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  const double denom = va + vb + vc;
+  if (!(denom > 0)) {
+    // Degenerate (zero-area) triangle: the nearest of its edges.
+    const Vec3 q1 = closestOnSegment(p, a, b), q2 = closestOnSegment(p, b, c), q3 = closestOnSegment(p, c, a);
+    const double e1 = (p - q1).squaredNorm(), e2 = (p - q2).squaredNorm(), e3 = (p - q3).squaredNorm();
+    return e1 <= e2 && e1 <= e3 ? q1 : (e2 <= e3 ? q2 : q3);
+  }
+  const double v = vb / denom, w = vc / denom;
+  return a + v * ab + w * ac;
+}
+
+bool collide(const Scene& scene, const fcl::CollisionObjectd& object, const CollisionRequest& request,
+             CollisionResult& result, SceneQueryData& data) {
+  result.clear();
+  collideOne(scene, object, 0, request, result, data);
+  return result.collision;
+}
+
+bool collide(const Scene& scene, const std::vector<fcl::CollisionObjectd>& objects, const std::vector<int>& subset,
+             const CollisionRequest& request, CollisionResult& result, SceneQueryData& data) {
+  result.clear();
+  const std::size_t wanted = std::max<std::size_t>(1, request.maxContacts);
+  const std::size_t n = subset.empty() ? objects.size() : subset.size();
+  for (std::size_t k = 0; k < n && result.hits.size() < wanted; ++k) {
+    const int i = subset.empty() ? static_cast<int>(k) : subset[k];
+    collideOne(scene, objects.at(static_cast<std::size_t>(i)), i, request, result, data);
+  }
+  return result.collision;
+}
+
+double distance(const Scene& scene, const fcl::CollisionObjectd& object, const DistanceRequest& request,
+                DistanceResult& result, SceneQueryData& data) {
+  result.clear();
+  return distanceOne(scene, object, 0, request, result, data);
+}
+
+double distance(const Scene& scene, const std::vector<fcl::CollisionObjectd>& objects, const std::vector<int>& subset,
+                const DistanceRequest& request, DistanceResult& result, SceneQueryData& data) {
+  result.clear();
+  const std::size_t n = subset.empty() ? objects.size() : subset.size();
+  for (std::size_t k = 0; k < n && !result.collision; ++k) {
+    const int i = subset.empty() ? static_cast<int>(k) : subset[k];
+    distanceOne(scene, objects.at(static_cast<std::size_t>(i)), i, request, result, data);
+  }
+  return result.distance;
+}
+
+bool nearestSurfacePoint(const Scene& scene, const Vec3& p_W, const NearestPointRequest& request,
+                         NearestPointResult& result, SceneQueryData& data) {
+  result = NearestPointResult();
+  double best = request.maxDistance;
+  if (!(best >= 0) || !p_W.allFinite()) return false;
+  auto& candidates = data.candidates;
+  candidates.clear();
+  for (std::size_t i = 0; i < scene.size(); ++i) {
+    const Obstacle& o = scene.obstacle(i);
+    if (!request.filter.accepts(o)) continue;
+    const double lb = pointAabbDistance(p_W, o.bounds());
+    if (lb <= best) candidates.emplace_back(lb, static_cast<int>(i));
+  }
+  std::sort(candidates.begin(), candidates.end());
+  int bestObstacle = -1, bestTriangle = -1;
+  Vec3 bestPoint_O = Vec3::Zero();
+  auto& stack = data.stack;
+  for (const auto& [lb, oi] : candidates) {
+    if (lb > best) break;
+    const Obstacle& o = scene.obstacle(static_cast<std::size_t>(oi));
+    const Vec3 p_O = o.pose().inverse() * p_W;
+    const ObstacleBvh& bvh = *o.bvh();
+    const auto& verts = o.localMesh().vertices;
+    const auto& tris = o.localMesh().triangles;
+    stack.clear();
+    stack.emplace_back(pointObbDistance(p_O, bvh.getBV(0).bv.obb), 0);
+    while (!stack.empty()) {
+      const auto [bound, id] = stack.back();
+      stack.pop_back();
+      if (bound > best) continue;
+      const auto& node = bvh.getBV(id);
+      if (node.isLeaf()) {
+        const int t = node.primitiveId();
+        const Vec3i& tri = tris[static_cast<std::size_t>(t)];
+        const Vec3 q = closestPointOnTriangle(p_O, verts[tri[0]], verts[tri[1]], verts[tri[2]]);
+        const double d = (q - p_O).norm();
+        // Ties go to the lower (obstacle, triangle) so results do not depend on BVH order.
+        const bool better =
+            d < best ||
+            (d == best && (bestObstacle < 0 || std::make_pair(oi, t) < std::make_pair(bestObstacle, bestTriangle)));
+        if (better) {
+          best = d;
+          bestObstacle = oi;
+          bestTriangle = t;
+          bestPoint_O = q;
+        }
+        continue;
+      }
+      const int c1 = node.leftChild(), c2 = node.rightChild();
+      const double b1 = pointObbDistance(p_O, bvh.getBV(c1).bv.obb);
+      const double b2 = pointObbDistance(p_O, bvh.getBV(c2).bv.obb);
+      // Push the farther child first so the nearer one is explored first.
+      if (b1 <= b2) {
+        if (b2 <= best) stack.emplace_back(b2, c2);
+        if (b1 <= best) stack.emplace_back(b1, c1);
+      } else {
+        if (b1 <= best) stack.emplace_back(b1, c1);
+        if (b2 <= best) stack.emplace_back(b2, c2);
+      }
+    }
+  }
+  if (bestObstacle < 0) return false;
+  const Obstacle& o = scene.obstacle(static_cast<std::size_t>(bestObstacle));
+  result.found = true;
+  result.distance = best;
+  result.point = o.pose() * bestPoint_O;
+  result.normal = o.worldNormals()[static_cast<std::size_t>(bestTriangle)];
+  result.obstacle = bestObstacle;
+  result.triangle = bestTriangle;
+  return true;
+}
+
+}  // namespace acyclic

@@ -1,0 +1,237 @@
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "acyclic/core/rng.hpp"
+#include "acyclic/core/se3.hpp"
+#include "acyclic/scene/scene_query.hpp"
+
+using namespace acyclic;
+
+namespace {
+// A 4 x 4 x 0.1 floor whose top face is the plane z = 0.
+Scene floorScene() {
+  Scene s;
+  s.add(Obstacle::box("floor", Vec3(4, 4, 0.1), makeIso(Vec3(0, 0, -0.05))));
+  return s;
+}
+
+fcl::CollisionObjectd boxObject(const Vec3& size, const Iso3& X) {
+  fcl::CollisionObjectd o(std::make_shared<fcl::Boxd>(size), X);
+  o.computeAABB();
+  return o;
+}
+
+// A query object that is itself a mesh (robot links loaded from files are BVHs).
+fcl::CollisionObjectd meshBoxObject(const Vec3& size, const Iso3& X) {
+  Obstacle tmp("tmp", makeBoxMesh(size));
+  fcl::CollisionObjectd o(tmp.bvh(), X);
+  o.computeAABB();
+  return o;
+}
+
+// Reference: nearest point by scanning every triangle of every obstacle.
+double bruteForceNearest(const Scene& s, const Vec3& p, int& obstacle, int& triangle) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const TriangleMesh& m = s.obstacle(i).worldMesh();
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+      const auto& tri = m.triangles[t];
+      const double d =
+          (closestPointOnTriangle(p, m.vertices[tri[0]], m.vertices[tri[1]], m.vertices[tri[2]]) - p).norm();
+      if (d < best) {
+        best = d;
+        obstacle = static_cast<int>(i);
+        triangle = static_cast<int>(t);
+      }
+    }
+  }
+  return best;
+}
+}  // namespace
+
+TEST(SceneQuery, BoxAbovePlaneIsFreeAtTheRightDistance) {
+  const Scene s = floorScene();
+  SceneQueryData data;
+  for (const bool mesh : {false, true}) {
+    SCOPED_TRACE(mesh ? "mesh query" : "primitive query");
+    const Iso3 X = makeIso(Vec3(0.3, -0.2, 0.5));  // bottom face at z = 0.4
+    const fcl::CollisionObjectd box = mesh ? meshBoxObject(Vec3(0.2, 0.2, 0.2), X) : boxObject(Vec3(0.2, 0.2, 0.2), X);
+    CollisionResult cr;
+    EXPECT_FALSE(collide(s, box, CollisionRequest{}, cr, data));
+    EXPECT_EQ(cr.obstacle, -1);
+    EXPECT_TRUE(cr.hits.empty());
+
+    DistanceResult dr;
+    EXPECT_NEAR(distance(s, box, DistanceRequest{}, dr, data), 0.4, 1e-6);
+    EXPECT_FALSE(dr.collision);
+    EXPECT_EQ(dr.obstacle, 0);
+    EXPECT_NEAR(dr.pointScene.z(), 0.0, 1e-6);
+    EXPECT_NEAR(dr.pointObject.z(), 0.4, 1e-6);
+    // The witness points are in the world frame: the object's point lies under the box.
+    EXPECT_NEAR(dr.pointObject.x(), 0.3, 0.1 + 1e-6);
+    EXPECT_NEAR(dr.pointObject.y(), -0.2, 0.1 + 1e-6);
+    ASSERT_GE(dr.triangle, 0);
+    EXPECT_NEAR(s.obstacle("floor").worldNormals()[dr.triangle].z(), 1.0, 1e-9);
+
+    DistanceRequest near;
+    near.maxDistance = 0.3;  // nothing within 30 cm
+    EXPECT_TRUE(std::isinf(distance(s, box, near, dr, data)));
+    EXPECT_EQ(dr.obstacle, -1);
+  }
+}
+
+TEST(SceneQuery, BoxThroughPlaneCollidesWithTheTopFace) {
+  const Scene s = floorScene();
+  SceneQueryData data;
+  for (const bool mesh : {false, true}) {
+    SCOPED_TRACE(mesh ? "mesh query" : "primitive query");
+    // Spans z in [-0.03, 0.07]: crosses the top face only.
+    const Iso3 X = makeIso(Vec3(0.5, 0.5, 0.02), Quat(Eigen::AngleAxisd(0.4, Vec3::UnitZ())));
+    const fcl::CollisionObjectd box = mesh ? meshBoxObject(Vec3(0.1, 0.1, 0.1), X) : boxObject(Vec3(0.1, 0.1, 0.1), X);
+    CollisionResult cr;
+    ASSERT_TRUE(collide(s, box, CollisionRequest{}, cr, data));
+    EXPECT_EQ(cr.obstacle, 0);
+    EXPECT_EQ(cr.object, 0);
+    ASSERT_EQ(cr.hits.size(), 1u);
+    ASSERT_GE(cr.triangle, 0);
+    ASSERT_LT(cr.triangle, 12);
+    EXPECT_NEAR(s.obstacle(0).worldNormals()[cr.triangle].z(), 1.0, 1e-9) << "hit a face other than the top";
+    if (mesh)
+      EXPECT_GE(cr.hits[0].objectPrimitive, 0);
+    else
+      EXPECT_EQ(cr.hits[0].objectPrimitive, -1);
+
+    // More hits when asked: the top face is two triangles, both crossed by a box at the centre.
+    CollisionRequest many;
+    many.maxContacts = 100;
+    const fcl::CollisionObjectd centred = boxObject(Vec3(0.5, 0.5, 0.1), makeIso(Vec3(0, 0, 0.02)));
+    ASSERT_TRUE(collide(s, centred, many, cr, data));
+    EXPECT_EQ(cr.hits.size(), 2u);
+    for (const auto& h : cr.hits) EXPECT_NEAR(s.obstacle(0).worldNormals()[h.triangle].z(), 1.0, 1e-9);
+
+    DistanceResult dr;
+    EXPECT_EQ(distance(s, box, DistanceRequest{}, dr, data), 0.0);
+    EXPECT_TRUE(dr.collision);
+    EXPECT_EQ(dr.obstacle, 0);
+  }
+}
+
+TEST(SceneQuery, FiltersSelectObstacles) {
+  Scene s = floorScene();
+  Obstacle wall = Obstacle::box("wall", Vec3(0.1, 4, 2), makeIso(Vec3(1, 0, 1)));
+  wall.setContact(false);
+  s.add(std::move(wall));
+  SceneQueryData data;
+  // Touches the wall only.
+  const fcl::CollisionObjectd box = boxObject(Vec3(0.2, 0.2, 0.2), makeIso(Vec3(1, 0, 1)));
+  CollisionResult cr;
+  ASSERT_TRUE(collide(s, box, CollisionRequest{}, cr, data));
+  EXPECT_EQ(cr.obstacle, 1);
+  CollisionRequest contactOnly;
+  contactOnly.filter.contactOnly = true;
+  EXPECT_FALSE(collide(s, box, contactOnly, cr, data));
+  CollisionRequest floorOnly;
+  floorOnly.filter.mask = {true, false};
+  EXPECT_FALSE(collide(s, box, floorOnly, cr, data));
+  CollisionRequest wallOnly;
+  wallOnly.filter.mask = {false, true};
+  EXPECT_TRUE(collide(s, box, wallOnly, cr, data));
+
+  // Distance and nearest point skip the filtered wall: the floor is then nearest.
+  DistanceRequest dreq;
+  dreq.filter.contactOnly = true;
+  DistanceResult dr;
+  EXPECT_NEAR(distance(s, box, dreq, dr, data), 0.9, 1e-6);
+  EXPECT_EQ(dr.obstacle, 0);
+  NearestPointRequest nreq;
+  nreq.filter.contactOnly = true;
+  NearestPointResult nr;
+  ASSERT_TRUE(nearestSurfacePoint(s, Vec3(0.9, 0, 1), nreq, nr, data));
+  EXPECT_EQ(nr.obstacle, 0);
+  EXPECT_NEAR(nr.distance, 1.0, 1e-12);
+  ASSERT_TRUE(nearestSurfacePoint(s, Vec3(0.9, 0, 1), NearestPointRequest{}, nr, data));
+  EXPECT_EQ(nr.obstacle, 1);
+  EXPECT_NEAR(nr.distance, 0.05, 1e-12);
+  EXPECT_TRUE(nr.normal.isApprox(Vec3(-1, 0, 0), 1e-12));
+}
+
+TEST(SceneQuery, SetOfObjectsReportsWhichObject) {
+  const Scene s = floorScene();
+  SceneQueryData data;
+  std::vector<fcl::CollisionObjectd> objects;
+  objects.push_back(boxObject(Vec3(0.1, 0.1, 0.1), makeIso(Vec3(0, 0, 1.0))));  // free
+  objects.push_back(boxObject(Vec3(0.1, 0.1, 0.1), makeIso(Vec3(0, 0, 0.3))));  // free, nearest
+  objects.push_back(boxObject(Vec3(0.1, 0.1, 0.1), makeIso(Vec3(1, 1, 0.0))));  // through the floor
+  CollisionResult cr;
+  ASSERT_TRUE(collide(s, objects, {}, CollisionRequest{}, cr, data));
+  EXPECT_EQ(cr.object, 2);
+  EXPECT_FALSE(collide(s, objects, {0, 1}, CollisionRequest{}, cr, data));
+  DistanceResult dr;
+  EXPECT_NEAR(distance(s, objects, {0, 1}, DistanceRequest{}, dr, data), 0.25, 1e-6);
+  EXPECT_EQ(dr.object, 1);
+  EXPECT_EQ(distance(s, objects, {}, DistanceRequest{}, dr, data), 0.0);
+  EXPECT_EQ(dr.object, 2);
+}
+
+TEST(SceneQuery, NearestSurfacePointMatchesBruteForce) {
+  Scene s;
+  Rng rng(7);
+  s.add(Obstacle::box("floor", Vec3(4, 4, 0.1), makeIso(Vec3(0, 0, -0.05))));
+  s.add(Obstacle::box("crate", Vec3(0.5, 0.3, 0.4), makeIso(Vec3(0.5, 0.2, 0.2), rng.quaternion())));
+  s.add(Obstacle::cylinder("pole", 0.05, 1.0, makeIso(Vec3(-0.6, 0.4, 0.5), rng.quaternion())));
+  s.add(Obstacle("ball", makeSphereMesh(0.3, 24), makeIso(Vec3(0, -0.8, 0.6))));
+  SceneQueryData data;
+  NearestPointResult r;
+  for (int k = 0; k < 500; ++k) {
+    const Vec3 p(rng.uniform(-2.5, 2.5), rng.uniform(-2.5, 2.5), rng.uniform(-0.5, 1.5));
+    int oi = -1, ti = -1;
+    const double ref = bruteForceNearest(s, p, oi, ti);
+    ASSERT_TRUE(nearestSurfacePoint(s, p, NearestPointRequest{}, r, data));
+    ASSERT_NEAR(r.distance, ref, 1e-12) << "point " << p.transpose();
+    EXPECT_NEAR((r.point - p).norm(), r.distance, 1e-12);
+    // The reported point lies on the reported triangle (its plane, within its bounds).
+    const Obstacle& o = s.obstacle(r.obstacle);
+    const auto& tri = o.worldMesh().triangles[r.triangle];
+    const Vec3& a = o.worldMesh().vertices[tri[0]];
+    EXPECT_NEAR(o.worldNormals()[r.triangle].dot(r.point - a), 0.0, 1e-9);
+    EXPECT_EQ(r.normal, o.worldNormals()[r.triangle]);
+  }
+  // "Within epsilon": nothing found beyond the search radius.
+  NearestPointRequest eps;
+  eps.maxDistance = 0.01;
+  EXPECT_FALSE(nearestSurfacePoint(s, Vec3(0, 0, 0.02), eps, r, data));
+  EXPECT_EQ(r.obstacle, -1);
+  EXPECT_TRUE(nearestSurfacePoint(s, Vec3(1.5, -1.5, 0.005), eps, r, data));
+  EXPECT_EQ(r.obstacle, 0);
+  EXPECT_TRUE(r.point.isApprox(Vec3(1.5, -1.5, 0), 1e-12));
+  EXPECT_TRUE(r.normal.isApprox(Vec3::UnitZ(), 1e-12));
+}
+
+TEST(SceneQuery, NearestPointOfAnEmptySceneIsNotFound) {
+  const Scene s;
+  SceneQueryData data;
+  NearestPointResult r;
+  EXPECT_FALSE(nearestSurfacePoint(s, Vec3::Zero(), NearestPointRequest{}, r, data));
+  EXPECT_TRUE(std::isinf(r.distance));
+  CollisionResult cr;
+  EXPECT_FALSE(collide(s, boxObject(Vec3::Ones(), Iso3::Identity()), CollisionRequest{}, cr, data));
+}
+
+TEST(ClosestPointOnTriangle, CoversEveryRegion) {
+  const Vec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
+  EXPECT_TRUE(closestPointOnTriangle(Vec3(0.2, 0.2, 3), a, b, c).isApprox(Vec3(0.2, 0.2, 0)));  // face
+  EXPECT_TRUE(closestPointOnTriangle(Vec3(-1, -1, 1), a, b, c).isApprox(a));                    // vertex a
+  EXPECT_TRUE(closestPointOnTriangle(Vec3(2, -0.5, 0), a, b, c).isApprox(b));                   // vertex b
+  EXPECT_TRUE(closestPointOnTriangle(Vec3(-0.5, 2, 0), a, b, c).isApprox(c));                   // vertex c
+  EXPECT_TRUE(closestPointOnTriangle(Vec3(0.5, -1, 0), a, b, c).isApprox(Vec3(0.5, 0, 0)));     // edge ab
+  EXPECT_TRUE(closestPointOnTriangle(Vec3(-1, 0.5, 0), a, b, c).isApprox(Vec3(0, 0.5, 0)));     // edge ac
+  EXPECT_TRUE(closestPointOnTriangle(Vec3(1, 1, 0), a, b, c).isApprox(Vec3(0.5, 0.5, 0)));      // edge bc
+  // Degenerate: all three on a line; the nearest point of the segment.
+  const Vec3 q = closestPointOnTriangle(Vec3(0.5, 1, 0), a, b, Vec3(2, 0, 0));
+  EXPECT_TRUE(q.isApprox(Vec3(0.5, 0, 0))) << q.transpose();
+  EXPECT_TRUE(closestPointOnTriangle(Vec3(3, 3, 3), a, a, a).isApprox(a));
+}
