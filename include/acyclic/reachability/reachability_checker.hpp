@@ -1,0 +1,123 @@
+#pragma once
+/// @file
+/// The reachability condition of the paper (Section IV, eq. 5): a root configuration q0 is
+/// valid iff the trunk volume W0 scaled by s is collision-free with the scene AND the limb
+/// volumes W^k(q0) touch the scene (by default at least one limb; optionally all of a list of
+/// required limbs), each limb only on the contact surfaces its filter accepts (e.g. legs on
+/// surfaces within 45 degrees of horizontal).
+///
+/// Implementation: FCL objects for the W0 boxes (fcl::Boxd) and each W^k (fcl::Convexd, a
+/// solid, so an obstacle triangle lying entirely inside a limb volume counts as touching) are
+/// built once per checker; a check only sets their transforms and queries the scene's broad
+/// phase (scene_query.hpp). With a reused checker and result a check allocates nothing of its
+/// own (FCL's narrow phase allocates its traversal objects, as for every scene query).
+///
+/// Threads: a checker is per-caller scratch (like RobotData); build one per thread over the
+/// same immutable ReachabilityVolumes and Scene. After editing the scene call refresh().
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/convex.h>
+#include <fcl/narrowphase/collision_object.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "acyclic/reachability/reachability_volumes.hpp"
+#include "acyclic/scene/scene.hpp"
+#include "acyclic/scene/scene_query.hpp"
+
+namespace acyclic {
+
+/// Which scene triangles a limb may touch: those whose world normal is within `maxAngle`
+/// (rad) of `up`, on obstacles usable as contact surfaces. The default accepts any contact
+/// surface (hands); legs typically use 45 degrees (0.785398).
+struct SurfaceFilter {
+  double maxAngle = 3.14159265358979323846;
+  Vec3 up = Vec3::UnitZ();
+  bool operator==(const SurfaceFilter& o) const { return maxAngle == o.maxAngle && up == o.up; }
+  bool operator!=(const SurfaceFilter& o) const { return !(*this == o); }
+};
+
+struct ReachabilityRequest {
+  double scale = 1.2;  ///< s of eq. 5 (W0 scaled about each box centre); the paper's 1.2 for HRP-2
+  /// Limbs (indices of ReachabilityVolumes::limbs) that must all touch; empty: at least one
+  /// limb must touch.
+  std::vector<int> requiredLimbs;
+  /// Per-limb surface filters, indexed like the limbs; empty (or shorter): any contact surface.
+  std::vector<SurfaceFilter> filters;
+  /// Evaluate the trunk and every limb even once the answer is known (for diagnostics);
+  /// false stops at the first decisive test.
+  bool exhaustive = false;
+};
+
+struct ReachabilityResult {
+  bool valid = false;
+  bool trunkCollision = false;  ///< W0_s hits an obstacle
+  int trunkBox = -1;            ///< first colliding box (index in TrunkVolume::boxes)
+  int trunkObstacle = -1;       ///< obstacle (Scene index) it hits
+  /// Per limb: 1 when tested and touching an accepted surface; see limbTested.
+  std::vector<char> limbTouches;
+  std::vector<char> limbTested;
+  /// Per limb: an obstacle and triangle touched on an accepted surface (-1 if none).
+  std::vector<int> limbObstacle, limbTriangle;
+  /// "valid", "trunk collision", "no limb touches a usable surface",
+  /// "required limb LIMB touches no usable surface".
+  std::string reason() const;
+  /// Names of the limbs tested and touching nothing (for diagnostics).
+  std::vector<int> limbsTouchingNothing() const;
+  int requiredLimbFailed = -1;  ///< the first required limb that touches nothing
+};
+
+class ReachabilityChecker {
+ public:
+  /// Builds the FCL objects. `volumes` and `scene` must outlive the checker.
+  ReachabilityChecker(const ReachabilityVolumes& volumes, const Scene& scene);
+  ~ReachabilityChecker();
+  ReachabilityChecker(const ReachabilityChecker&) = delete;
+  ReachabilityChecker& operator=(const ReachabilityChecker&) = delete;
+
+  /// Evaluates eq. 5 for q0. @return result.valid.
+  /// @throws InputError for a non-positive scale, an unknown required limb or a wrong number
+  /// of extra root joints (misuse, checked cheaply).
+  bool check(const RootConfiguration& q0, const ReachabilityRequest& request, ReachabilityResult& result);
+  /// Only the trunk part: is W0_s(q0) collision-free?
+  bool trunkFree(const RootConfiguration& q0, double scale);
+  /// Only the limb part: does W^k(q0) touch a surface accepted by `filter`?
+  bool limbTouches(int limb, const RootConfiguration& q0, const SurfaceFilter& filter = {});
+
+  /// Re-reads the scene (obstacles added, removed or moved) before the next check.
+  void refresh();
+
+  const ReachabilityVolumes& volumes() const { return volumes_; }
+  const Scene& scene() const { return scene_; }
+  long checks() const { return checks_; }
+
+ private:
+  void setScale(double s);
+  void updateFilter(int limb, const SurfaceFilter& filter);
+  bool limbTest(int limb, const Iso3& X_WR, const RootConfiguration& q0, const SurfaceFilter& filter, int& obstacle,
+                int& triangle);
+
+  const ReachabilityVolumes& volumes_;
+  const Scene& scene_;
+  double scale_ = -1;
+  std::vector<std::shared_ptr<fcl::Boxd>> boxes_;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> boxObjects_;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> limbObjects_;
+  // Per limb: the filter the masks were built for, which obstacles have an accepted triangle,
+  // whether all of an obstacle's triangles are accepted, and the accepted triangles.
+  struct LimbFilterCache {
+    bool built = false;
+    SurfaceFilter filter;
+    ObstacleFilter obstacles;
+    std::vector<char> allAccepted;
+    std::vector<std::vector<char>> accepted;
+  };
+  std::vector<LimbFilterCache> filters_;
+  CollisionRequest trunkRequest_, limbRequest_;
+  CollisionResult collisionResult_;
+  SceneQueryData data_;
+  long checks_ = 0;
+};
+
+}  // namespace acyclic

@@ -1,0 +1,234 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "acyclic/core/error.hpp"
+#include "acyclic/core/rng.hpp"
+#include "acyclic/core/se3.hpp"
+#include "acyclic/reachability/reachability_checker.hpp"
+#include "acyclic/reachability/rom_builder.hpp"
+#include "acyclic/robot/kinematics.hpp"
+#include "acyclic/scene/scene.hpp"
+
+using namespace acyclic;
+
+namespace {
+struct Robot {
+  RobotDescription d;
+  ReachabilityVolumes v;
+};
+const Robot& hrp2() {
+  static const Robot r = [] {
+    Robot x{loadRobotDescription(ACYCLIC_DATA_DIR "/robots/hrp2/hrp2.yaml"), {}};
+    RomParameters p;
+    p.samples = 20000;
+    p.seed = 1;
+    std::vector<ConvexPolytope> roms;
+    for (int k = 0; k < static_cast<int>(x.d.limbs.size()); ++k) roms.push_back(buildRom(x.d, k, p).rom);
+    x.v = ReachabilityVolumes(x.d, std::move(roms));
+    return x;
+  }();
+  return r;
+}
+
+Scene flatGround() {
+  Scene s;
+  s.add(Obstacle::box("floor", Vec3(6, 4, 0.1), makeIso(Vec3(0, 0, -0.05))));
+  return s;
+}
+
+RootConfiguration standing(const Robot& r, const Vec3& p, double yaw = 0) {
+  RootConfiguration q(p, Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ())));
+  q.extraJoints = ExtraRootJoints::Zero(r.v.extraJointCount());
+  return q;
+}
+constexpr double kHalfSittingHeight = 0.648702;
+}  // namespace
+
+TEST(ReachabilityVolumes, LimbRootPlacementMatchesForwardKinematics) {
+  const Robot& r = hrp2();
+  ASSERT_EQ(r.v.extraJointCount(), 2);
+  RobotData data(r.d.model);
+  Rng rng(5);
+  for (int trial = 0; trial < 20; ++trial) {
+    RootConfiguration q0(Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(0, 1)), rng.quaternion());
+    q0.extraJoints.resize(2);
+    q0.extraJoints << rng.uniform(-0.5, 0.5), rng.uniform(0, 0.8);
+    VecX q = r.d.defaultConfiguration();
+    setRootPlacement(r.d.model, q, q0.placement());
+    for (int i = 0; i < 2; ++i) q[r.d.model.joint(r.d.extraRootJoints[i]).idxQ] = q0.extraJoints[i];
+    forwardKinematics(r.d.model, data, q);
+    for (int k = 0; k < r.v.limbCount(); ++k) {
+      const Joint& J = r.d.model.joint(r.d.limbs[static_cast<std::size_t>(k)].rootJoint);
+      const Iso3 expected = data.X_WJ[static_cast<std::size_t>(J.parent)] * J.X_PJ;
+      EXPECT_TRUE(r.v.limbRootPlacement(k, q0).isApprox(expected, 1e-12)) << r.v.limb(k).limb;
+    }
+  }
+  EXPECT_EQ(r.v.trunk().boxes.size(), 5u);
+  EXPECT_EQ(r.v.limbIndex("rarm"), 2);
+  try {
+    r.v.limbIndex("tail");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.message(), "unknown limb 'tail' (known: rleg, lleg, rarm, larm)");
+  }
+}
+
+TEST(ReachabilityChecker, FloatingInTheAirIsInvalid) {
+  const Robot& r = hrp2();
+  const Scene scene = flatGround();
+  ReachabilityChecker checker(r.v, scene);
+  ReachabilityRequest req;
+  req.exhaustive = true;
+  ReachabilityResult res;
+  EXPECT_FALSE(checker.check(standing(r, Vec3(0, 0, 2.5)), req, res));
+  EXPECT_FALSE(res.trunkCollision);
+  EXPECT_EQ(res.limbsTouchingNothing().size(), 4u);
+  EXPECT_EQ(res.reason(), "no limb touches a usable surface");
+}
+
+TEST(ReachabilityChecker, StandingHeightAboveFlatGroundIsValid) {
+  const Robot& r = hrp2();
+  const Scene scene = flatGround();
+  ReachabilityChecker checker(r.v, scene);
+  ReachabilityRequest req;
+  req.exhaustive = true;
+  ReachabilityResult res;
+  EXPECT_TRUE(checker.check(standing(r, Vec3(0.3, -0.2, kHalfSittingHeight), 0.7), req, res)) << res.reason();
+  EXPECT_EQ(res.reason(), "valid");
+  EXPECT_TRUE(res.limbTouches[0] && res.limbTouches[1]);  // both legs reach the floor
+  EXPECT_EQ(res.limbObstacle[0], 0);
+  // Both legs required, legs only on near-horizontal surfaces: still valid.
+  req.requiredLimbs = {0, 1};
+  req.filters = {SurfaceFilter{0.785398}, SurfaceFilter{0.785398}};
+  EXPECT_TRUE(checker.check(standing(r, Vec3(0.3, -0.2, kHalfSittingHeight)), req, res)) << res.reason();
+  // The trunk scaled by 1.2 passes above the floor; so low that the thighs' boxes hit it: invalid.
+  EXPECT_FALSE(checker.check(standing(r, Vec3(0, 0, 0.25)), req, res));
+  EXPECT_TRUE(res.trunkCollision);
+  EXPECT_EQ(res.trunkObstacle, 0);
+  EXPECT_EQ(res.reason(), "trunk collision");
+}
+
+TEST(ReachabilityChecker, TrunkThroughAWallIsInvalid) {
+  const Robot& r = hrp2();
+  Scene scene = flatGround();
+  scene.add(Obstacle::box("wall", Vec3(0.1, 3, 2), makeIso(Vec3(1.0, 0, 1.0))));
+  ReachabilityChecker checker(r.v, scene);
+  ReachabilityRequest req;
+  ReachabilityResult res;
+  EXPECT_FALSE(checker.check(standing(r, Vec3(1.0, 0, kHalfSittingHeight)), req, res));
+  EXPECT_TRUE(res.trunkCollision);
+  EXPECT_EQ(res.trunkObstacle, 1);
+  EXPECT_TRUE(checker.check(standing(r, Vec3(0.3, 0, kHalfSittingHeight)), req, res)) << res.reason();
+  EXPECT_FALSE(checker.trunkFree(standing(r, Vec3(1.0, 0, kHalfSittingHeight)), 1.0));
+  EXPECT_TRUE(checker.trunkFree(standing(r, Vec3(0.3, 0, kHalfSittingHeight)), 1.0));
+}
+
+TEST(ReachabilityChecker, SurfaceFiltersAndRequiredLimbs) {
+  const Robot& r = hrp2();
+  // Only a vertical wall next to the robot, nothing below: hands may lean on it, legs may not.
+  Scene scene;
+  scene.add(Obstacle::box("wall", Vec3(0.1, 3, 3), makeIso(Vec3(0.45, 0, 1.0))));
+  ReachabilityChecker checker(r.v, scene);
+  const RootConfiguration q = standing(r, Vec3(0, 0, 1.0));
+  const SurfaceFilter legs{0.785398};
+  ReachabilityRequest req;
+  req.filters = {legs, legs, {}, {}};
+  req.exhaustive = true;
+  ReachabilityResult res;
+  EXPECT_TRUE(checker.check(q, req, res)) << res.reason();
+  EXPECT_FALSE(res.limbTouches[0]);
+  EXPECT_FALSE(res.limbTouches[1]);
+  EXPECT_TRUE(res.limbTouches[2] || res.limbTouches[3]);
+  // Without the filter the legs' volumes reach the wall too.
+  EXPECT_TRUE(checker.limbTouches(0, q));
+  EXPECT_FALSE(checker.limbTouches(0, q, legs));
+  req.requiredLimbs = {0, 1};
+  EXPECT_FALSE(checker.check(q, req, res));
+  EXPECT_EQ(res.requiredLimbFailed, 0);
+  EXPECT_EQ(res.reason(), "required limb 0 touches no usable surface");
+  // A non-contact obstacle is never a support.
+  Scene posts;
+  Obstacle floor = Obstacle::box("floor", Vec3(6, 4, 0.1), makeIso(Vec3(0, 0, -0.05)));
+  floor.setContact(false);
+  posts.add(std::move(floor));
+  ReachabilityChecker c2(r.v, posts);
+  EXPECT_FALSE(c2.check(standing(r, Vec3(0, 0, kHalfSittingHeight)), ReachabilityRequest{}, res));
+}
+
+TEST(ReachabilityChecker, ScaleOneAcceptsASupersetOfScaleOnePointTwo) {
+  const Robot& r = hrp2();
+  Scene scene = flatGround();
+  // Stairs and a wall so that the trunk often collides.
+  for (int i = 0; i < 3; ++i) {
+    const double h = 0.15 * (i + 1);
+    scene.add(Obstacle::box("step" + std::to_string(i), Vec3(0.3, 1.0, h), makeIso(Vec3(1.15 + 0.3 * i, 0, h / 2))));
+  }
+  scene.add(Obstacle::box("wall", Vec3(0.1, 3, 2), makeIso(Vec3(-0.8, 0, 1.0))));
+  ReachabilityChecker checker(r.v, scene);
+  Rng rng(2024);
+  ReachabilityRequest s1, s12;
+  s1.scale = 1.0;
+  s12.scale = 1.2;
+  ReachabilityResult res;
+  int valid1 = 0, valid12 = 0, strict = 0;
+  for (int i = 0; i < 3000; ++i) {
+    RootConfiguration q = standing(r, Vec3(rng.uniform(-1, 2.5), rng.uniform(-0.8, 0.8), rng.uniform(0.2, 1.4)),
+                                   rng.uniform(-3.14, 3.14));
+    q.orientation = Quat(Eigen::AngleAxisd(rng.uniform(-0.3, 0.3), Vec3::UnitX())) * q.orientation;
+    const bool a = checker.check(q, s12, res);
+    const bool b = checker.check(q, s1, res);
+    valid12 += a, valid1 += b, strict += (b && !a);
+    ASSERT_TRUE(!a || b) << "valid at s = 1.2 but not at s = 1: " << q.position.transpose();
+  }
+  EXPECT_GT(valid12, 100);
+  EXPECT_GT(strict, 0);  // s = 1 really accepts more
+  EXPECT_GT(valid1, valid12);
+}
+
+TEST(ReachabilityChecker, MisuseIsAnInputError) {
+  const Robot& r = hrp2();
+  const Scene scene = flatGround();
+  ReachabilityChecker checker(r.v, scene);
+  ReachabilityResult res;
+  ReachabilityRequest req;
+  RootConfiguration q(Vec3(0, 0, 0.6), Quat::Identity());  // no extra joints
+  try {
+    checker.check(q, req, res);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.message(), "expected 2 extra root joint values, got 0");
+  }
+  req.scale = 0;
+  try {
+    checker.check(standing(r, Vec3(0, 0, 0.6)), req, res);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "scale");
+  }
+  req.scale = 1.2;
+  req.requiredLimbs = {7};
+  try {
+    checker.check(standing(r, Vec3(0, 0, 0.6)), req, res);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.message(), "limb index 7 out of range");
+  }
+}
+
+TEST(ReachabilityChecker, RefreshAfterMovingAnObstacle) {
+  const Robot& r = hrp2();
+  Scene scene = flatGround();
+  ReachabilityChecker checker(r.v, scene);
+  const RootConfiguration q = standing(r, Vec3(0, 0, kHalfSittingHeight));
+  const SurfaceFilter legs{0.785398};
+  EXPECT_TRUE(checker.limbTouches(0, q, legs));
+  // Tilt the floor to vertical (now a wall through the robot's feet).
+  scene.setPose("floor", makeIso(Vec3(0, 0, -0.05), Mat3(Eigen::AngleAxisd(1.5707963, Vec3::UnitX()))));
+  checker.refresh();
+  ReachabilityResult res;
+  ReachabilityRequest req;
+  req.filters = {legs, legs, legs, legs};
+  EXPECT_FALSE(checker.check(q, req, res));
+}
