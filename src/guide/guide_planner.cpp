@@ -312,6 +312,23 @@ GuidePlanner::GuidePlanner(RootValidityFn validity, const GuideParameters& param
 
 GuidePlanner::~GuidePlanner() = default;
 
+RootValidityFn reachabilityValidity(ReachabilityChecker& checker, ReachabilityRequest request) {
+  auto result = std::make_shared<ReachabilityResult>();
+  auto req = std::make_shared<const ReachabilityRequest>(std::move(request));
+  return [&checker, req, result](const RootConfiguration& q) { return checker.check(q, *req, *result); };
+}
+
+void setExtraJointBounds(GuideParameters& p, const RobotDescription& d) {
+  const int n = static_cast<int>(d.extraRootJoints.size());
+  p.extraLower.resize(n);
+  p.extraUpper.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const Joint& j = d.model.joint(d.extraRootJoints[static_cast<std::size_t>(i)]);
+    p.extraLower[i] = std::isfinite(j.lower) ? j.lower : -kPi;
+    p.extraUpper[i] = std::isfinite(j.upper) ? j.upper : kPi;
+  }
+}
+
 bool GuidePlanner::withinBounds(const RootConfiguration& q) const {
   const auto& p = parameters_;
   if (!q.position.allFinite() || !p.positionBounds.contains(q.position)) return false;

@@ -20,7 +20,9 @@
 
 #include "acyclic/core/types.hpp"
 #include "acyclic/guide/root_path.hpp"
+#include "acyclic/reachability/reachability_checker.hpp"
 #include "acyclic/reachability/root_configuration.hpp"
+#include "acyclic/robot/robot_description.hpp"
 
 namespace acyclic {
 
@@ -84,6 +86,15 @@ struct GuideResult {
 /// The root-state validity function: the reachability condition (eq. 5) in the planner,
 /// anything in tests. Called from the planning thread only.
 using RootValidityFn = std::function<bool(const RootConfiguration&)>;
+
+/// The reachability condition (eq. 5) as the planner's validity function. `checker` must
+/// outlive the function; the function owns the request and one reused result, so a check
+/// allocates nothing. Not for concurrent use (one checker per planner).
+RootValidityFn reachabilityValidity(ReachabilityChecker& checker, ReachabilityRequest request);
+
+/// Sets parameters.extraLower / extraUpper from the URDF limits of the description's extra
+/// root joints (continuous joints: [-pi, pi]).
+void setExtraJointBounds(GuideParameters& parameters, const RobotDescription& description);
 
 class GuidePlanner {
  public:
