@@ -152,6 +152,8 @@ RobotCollisionData::RobotCollisionData(const RobotCollisionModel& collisionModel
   mask.assign(collisionModel.ngeometries(), 0);
   request.num_max_contacts = 1;
   request.enable_contact = false;
+  // FCL's own GJK/EPA: the libccd solver heap-allocates its shape wrappers on every call.
+  request.gjk_solver_type = fcl::GST_INDEP;
   result.clear();
 }
 

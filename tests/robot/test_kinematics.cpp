@@ -7,6 +7,7 @@
 #include "acyclic/core/rng.hpp"
 #include "acyclic/core/se3.hpp"
 #include "acyclic/robot/kinematics.hpp"
+#include "acyclic/robot/robot_description.hpp"
 #include "acyclic/robot/robot_model.hpp"
 #include "robot/robot_test_utils.hpp"
 
@@ -227,4 +228,31 @@ TEST(Kinematics, RepeatedCallsDoNotAllocate) {
   g_counting = false;
   EXPECT_GT(g_allocations.load(), 0);
   EXPECT_EQ(tmp.size(), m.nq());
+}
+
+TEST(Kinematics, CollisionUpdateAndSelfCollisionDoNotAllocate) {
+  if (!ACYCLIC_COUNT_MALLOC) GTEST_SKIP() << "malloc is owned by the sanitizer";
+  for (const char* robot : {"hrp2/hrp2.yaml", "hyq/hyq.yaml"}) {
+    const RobotDescription d = loadRobotDescription(dataDir(robot));
+    RobotData data(d.model);
+    RobotCollisionData cd(d.collision);
+    SelfCollisionResult r;
+    const std::vector<int> arm = d.collision.geometriesOfJoints(d.limbs[0].joints);
+    SelfCollisionRequest subset;
+    subset.geometries = &arm;
+    forwardKinematics(d.model, data, d.defaultConfiguration());
+    cd.update(d.model, d.collision, data);
+    selfCollision(d.model, d.collision, cd, {}, r);  // warm-up
+    g_allocations = 0;
+    g_counting = true;
+    for (int k = 0; k < 5; ++k) {
+      forwardKinematics(d.model, data, d.defaultConfiguration());
+      cd.update(d.model, d.collision, data);
+      selfCollision(d.model, d.collision, cd, {}, r);
+      selfCollision(d.model, d.collision, cd, subset, r);
+    }
+    g_counting = false;
+    EXPECT_EQ(g_allocations.load(), 0) << robot;
+    EXPECT_FALSE(r.collision);
+  }
 }

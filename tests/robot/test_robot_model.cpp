@@ -179,3 +179,13 @@ TEST(RobotModel, HrpAndHyqHaveTheDocumentedSizes) {
   EXPECT_EQ(hyq.joint(7).name, "rf_haa_joint");
   EXPECT_EQ(hyq.joint(10).name, "rh_haa_joint");
 }
+
+TEST(RobotModel, FileUriAndAbsolutePaths) {
+  const std::string mesh = robotData("vendor/vendor_description/meshes/part.obj");
+  const std::string xml = "<robot name=\"f\"><link name=\"a\"><collision><geometry><mesh filename=\"file://" + mesh +
+                          "\"/></geometry></collision></link></robot>";
+  const RobotModel m = RobotModel::fromUrdfString(xml, "/somewhere/f.urdf");
+  ASSERT_EQ(m.collisionElements().size(), 1u);
+  EXPECT_EQ(m.collisionElements()[0].meshPath, mesh);
+  EXPECT_EQ(m.collisionElements()[0].meshUri, "file://" + mesh);
+}
