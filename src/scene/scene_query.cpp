@@ -87,6 +87,9 @@ bool distanceCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* 
   auto& res = c.data->fclDistanceResult;
   req.enable_nearest_points = true;
   req.enable_signed_distance = false;
+  // FCL's own GJK: as fast as libccd here, and about 2 heap allocations per query instead of
+  // about 110 (libccd wrappers allocate per triangle); measured in bench_scene.
+  req.gjk_solver_type = fcl::GST_INDEP;
   req.rel_err = c.request->relativeError;
   req.abs_err = c.request->absoluteError;
   res.clear();

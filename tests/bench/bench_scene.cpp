@@ -277,8 +277,7 @@ BENCHMARK(BM_NearestSurfacePoint)->Arg(0)->Arg(5)->Unit(benchmark::kMicrosecond)
 // ---------------------------------------------------------------------------- scene edit
 
 void BM_SetPoseSmallObstacle(benchmark::State& state) {
-  Scene s;
-  s.add(Obstacle("terrain", heightField()));
+  Scene s = terrain().clone();  // shares the terrain's BVH
   s.add(Obstacle::box("stair", Vec3(0.3, 1.0, 0.15)));
   Rng rng(5);
   const AllocCounter allocs;
