@@ -14,9 +14,9 @@ obstacles:
   - name: step3                          # landing: x in [1.6, 2.6], top at 0.45
     box: {size: [1.0, 1.0, 0.45]}
     pose: {xyz: [2.1, 0, 0.225]}
-  # Handrail parallel to the stair slope (0.15 / 0.3), about 0.95 m above the nosings, from
-  # (0.85, -0.6, 0.95) to (1.75, -0.6, 1.40): a cylinder along its z axis pitched by
-  # atan2(0.9, 0.45) about y.
+  # Handrail 10 cm outside the steps, parallel to the stair slope (0.15 / 0.3) and 0.875 m
+  # above the step nosings, from (0.85, -0.6, 0.95) to (1.75, -0.6, 1.40): a cylinder along
+  # its z axis pitched by atan2(0.9, 0.45) about y.
   - name: handrail
     cylinder: {radius: 0.02, length: 1.00623}
     pose: {xyz: [1.3, -0.6, 1.175], rpy: [0, 1.1071487, 0]}
@@ -25,7 +25,7 @@ obstacles:
     cylinder: {radius: 0.025, length: 0.95}
     pose: {xyz: [0.85, -0.6, 0.475]}
     contact: false
-  - name: handrail_post2
-    cylinder: {radius: 0.025, length: 0.95}
-    pose: {xyz: [1.75, -0.6, 0.925]}
+  - name: handrail_post2                 # beside the landing, from the floor
+    cylinder: {radius: 0.025, length: 1.40}
+    pose: {xyz: [1.75, -0.6, 0.70]}
     contact: false

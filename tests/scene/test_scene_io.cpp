@@ -80,6 +80,16 @@ TEST(SceneIo, ExampleScenesLoad) {
   }
   const Obstacle& rail = stairs.obstacle("handrail");
   EXPECT_LT(rail.bounds().max().y(), 0.0);  // on the right of a robot walking along +x
+  // Along the slope from (0.85, z 0.95) to (1.75, z 1.40), give or take its 2 cm radius.
+  EXPECT_NEAR(rail.bounds().min().x(), 0.85, 0.02);
+  EXPECT_NEAR(rail.bounds().max().x(), 1.75, 0.02);
+  EXPECT_NEAR(rail.bounds().min().z(), 0.95, 0.02);
+  EXPECT_NEAR(rail.bounds().max().z(), 1.40, 0.02);
+  // Both posts stand on the floor and reach the rail.
+  for (const char* post : {"handrail_post1", "handrail_post2"}) {
+    EXPECT_NEAR(stairs.obstacle(post).bounds().min().z(), 0.0, 1e-9) << post;
+    EXPECT_GT(stairs.obstacle(post).bounds().max().z(), 0.94) << post;
+  }
   EXPECT_FALSE(stairs.obstacle("handrail_post1").contact());
 }
 
