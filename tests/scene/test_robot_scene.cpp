@@ -2,7 +2,9 @@
 
 #include "acyclic/core/se3.hpp"
 #include "acyclic/robot/kinematics.hpp"
+#include "acyclic/robot/robot_description.hpp"
 #include "acyclic/scene/robot_scene.hpp"
+#include "acyclic/scene/scene_io.hpp"
 
 using namespace acyclic;
 
@@ -124,4 +126,40 @@ TEST(RobotScene, SwingingTheLegIntoTheWall) {
   RobotSceneRequest floorOnly;
   floorOnly.collision.filter.mask = {true, false};
   EXPECT_FALSE(collideRobot(s, leg.collision, leg.data, floorOnly, r, data));
+}
+
+TEST(RobotScene, Hrp2HalfSittingOnTheFlatScene) {
+  const std::string path = std::string(ACYCLIC_DATA_DIR) + "/robots/hrp2/hrp2.yaml";
+  const RobotDescription hrp2 = loadRobotDescription(path);
+  const Scene flat = loadScene(std::string(ACYCLIC_DATA_DIR) + "/scenes/flat.yaml");
+  RobotData kin(hrp2.model);
+  RobotCollisionData placed(hrp2.collision);
+  SceneQueryData data;
+  RobotSceneResult r;
+  VecX q = hrp2.defaultConfiguration();  // half-sitting, soles at z = 0
+  const Iso3 X0 = rootPlacement(hrp2.model, q);
+  auto placeAt = [&](double dz) {
+    setRootPlacement(hrp2.model, q, makeIso(Vec3(0, 0, dz)) * X0);
+    forwardKinematics(hrp2.model, kin, q);
+    placed.update(hrp2.model, hrp2.collision, kin);
+  };
+  placeAt(0.01);
+  EXPECT_FALSE(collideRobot(flat, hrp2.collision, placed, RobotSceneRequest{}, r, data));
+  RobotSceneDistanceResult d;
+  EXPECT_NEAR(distanceRobot(flat, hrp2.collision, placed, RobotSceneDistanceRequest{}, d, data), 0.01, 2e-3);
+  placeAt(-0.01);
+  RobotSceneRequest all;
+  all.collision.maxContacts = 1000;
+  ASSERT_TRUE(collideRobot(flat, hrp2.collision, placed, all, r, data));
+  // Only the feet go into the floor.
+  const int rfoot = hrp2.model.frame(hrp2.model.frameId("RLEG_LINK5")).joint;
+  const int lfoot = hrp2.model.frame(hrp2.model.frameId("LLEG_LINK5")).joint;
+  bool right = false, left = false;
+  for (const SceneHit& h : r.hits) {
+    const int joint = hrp2.collision.geometry(h.object).joint;
+    EXPECT_TRUE(joint == rfoot || joint == lfoot) << hrp2.collision.geometry(h.object).name;
+    right |= joint == rfoot;
+    left |= joint == lfoot;
+  }
+  EXPECT_TRUE(right && left);
 }
