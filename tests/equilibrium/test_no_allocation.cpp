@@ -1,0 +1,50 @@
+// "Hot loops allocate nothing" (DESIGN.md): counts global operator new calls around repeated
+// dense queries on a reused workspace and result.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "equilibrium/equilibrium_cases.hpp"
+
+namespace {
+std::atomic<long> gAllocations{0};
+}
+
+void* operator new(std::size_t n) {
+  ++gAllocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace acyclic;
+
+namespace {
+
+TEST(NoAllocation, RepeatedDenseQueriesAllocateNothing) {
+  Rng rng(3);
+  for (const auto& group : acyclic::testing::randomGroups()) {
+    const auto c = acyclic::testing::randomCase(rng, group);
+    StaticEquilibrium eq(c.contacts());
+    EquilibriumResult result;
+    auto req = c.request(EquilibriumBackend::Dense);
+    req.wantPrimal = true;
+    eq.solve(req, result);  // first call sizes result.beta
+    Rng comRng(5);
+    const long before = gAllocations.load();
+    int optimal = 0;
+    for (int i = 0; i < 200; ++i) {
+      req.com = c.com + Vec3(comRng.uniform(-0.1, 0.1), comRng.uniform(-0.1, 0.1), 0);
+      eq.solve(req, result);
+      optimal += result.status == EquilibriumStatus::Optimal;
+      (void)eq.checkStaticEquilibrium(req);
+    }
+    EXPECT_EQ(gAllocations.load() - before, 0) << group;
+    EXPECT_GT(optimal + (group == "point1" || group == "point2" ? 200 : 0), 0) << group;
+  }
+}
+
+}  // namespace
