@@ -220,6 +220,9 @@ bool nearestSurfacePoint(const Scene& scene, const Vec3& p_W, const NearestPoint
   int bestObstacle = -1, bestTriangle = -1;
   Vec3 bestPoint_O = Vec3::Zero();
   auto& stack = data.stack;
+  const bool coneFilter = request.maxNormalAngle < M_PI;
+  const double minDot = std::cos(request.maxNormalAngle);
+  const Vec3 axis = request.normalDirection.normalized();
   for (const auto& [lb, oi] : candidates) {
     if (lb > best) break;
     const Obstacle& o = scene.obstacle(static_cast<std::size_t>(oi));
@@ -236,6 +239,7 @@ bool nearestSurfacePoint(const Scene& scene, const Vec3& p_W, const NearestPoint
       const auto& node = bvh.getBV(id);
       if (node.isLeaf()) {
         const int t = node.primitiveId();
+        if (coneFilter && o.worldNormals()[static_cast<std::size_t>(t)].dot(axis) < minDot) continue;
         const Vec3i& tri = tris[static_cast<std::size_t>(t)];
         const Vec3 q = closestPointOnTriangle(p_O, verts[tri[0]], verts[tri[1]], verts[tri[2]]);
         const double d = (q - p_O).norm();

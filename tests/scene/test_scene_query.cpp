@@ -211,6 +211,48 @@ TEST(SceneQuery, NearestSurfacePointMatchesBruteForce) {
   EXPECT_TRUE(r.normal.isApprox(Vec3::UnitZ(), 1e-12));
 }
 
+TEST(SceneQuery, NearestPointWithinANormalCone) {
+  // A crate on the floor: from beside the crate, the nearest surface is its side (normal
+  // -x); restricted to upward-facing triangles it is the floor, or the crate's top from above.
+  Scene s;
+  s.add(Obstacle::box("floor", Vec3(4, 4, 0.1), makeIso(Vec3(0, 0, -0.05))));
+  s.add(Obstacle::box("crate", Vec3(0.4, 0.4, 0.4), makeIso(Vec3(0.5, 0, 0.2))));
+  SceneQueryData data;
+  NearestPointResult r;
+  NearestPointRequest up;
+  up.maxNormalAngle = 0.5;
+  ASSERT_TRUE(nearestSurfacePoint(s, Vec3(0.25, 0, 0.1), NearestPointRequest{}, r, data));
+  EXPECT_EQ(r.obstacle, 1);
+  EXPECT_TRUE(r.normal.isApprox(-Vec3::UnitX(), 1e-12));
+  ASSERT_TRUE(nearestSurfacePoint(s, Vec3(0.25, 0, 0.1), up, r, data));
+  EXPECT_EQ(r.obstacle, 0);
+  EXPECT_NEAR(r.distance, 0.1, 1e-12);
+  ASSERT_TRUE(nearestSurfacePoint(s, Vec3(0.45, 0, 0.5), up, r, data));
+  EXPECT_EQ(r.obstacle, 1);
+  EXPECT_NEAR(r.distance, 0.1, 1e-12);
+  // Against brute force over the accepted triangles, tilted obstacles included.
+  Rng rng(3);
+  s.add(Obstacle::box("ramp", Vec3(1, 1, 0.1), makeIso(Vec3(-1, 0, 0.3), Quat(Eigen::AngleAxisd(0.3, Vec3::UnitY())))));
+  s.add(Obstacle("ball", makeSphereMesh(0.3, 24), makeIso(Vec3(0, -1, 0.6))));
+  const double minDot = std::cos(up.maxNormalAngle);
+  for (int k = 0; k < 300; ++k) {
+    const Vec3 p(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-0.2, 1.5));
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      const Obstacle& o = s.obstacle(i);
+      for (std::size_t t = 0; t < o.triangleCount(); ++t) {
+        if (o.worldNormals()[t].z() < minDot) continue;
+        const auto& tri = o.worldMesh().triangles[t];
+        const auto& v = o.worldMesh().vertices;
+        best = std::min(best, (closestPointOnTriangle(p, v[tri[0]], v[tri[1]], v[tri[2]]) - p).norm());
+      }
+    }
+    ASSERT_TRUE(nearestSurfacePoint(s, p, up, r, data));
+    ASSERT_NEAR(r.distance, best, 1e-12) << p.transpose();
+    EXPECT_GE(r.normal.z(), minDot);
+  }
+}
+
 TEST(SceneQuery, NearestPointOfAnEmptySceneIsNotFound) {
   const Scene s;
   SceneQueryData data;
