@@ -1,0 +1,74 @@
+#pragma once
+/// @file
+/// A contact planning problem (paper Section II): a robot, a scene, start and goal root
+/// configurations, the limbs used and every parameter of P1 and P2. Loaded from a problem
+/// file by io/problem_io.hpp (format: docs/problem-format.md) or built in code.
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "acyclic/guide/guide_planner.hpp"
+#include "acyclic/reachability/reachability_checker.hpp"
+#include "acyclic/reachability/root_configuration.hpp"
+#include "acyclic/robot/robot_description.hpp"
+#include "acyclic/scene/scene.hpp"
+
+namespace acyclic {
+
+/// Parameters of the planner, with the defaults documented in docs/problem-format.md.
+struct ProblemParameters {
+  double scale = 1.2;  ///< s of eq. 5: W0 scaled about each box centre (paper: 1.2, HRP-2)
+  /// Guide discretisation step, as metres of pure root translation: key configurations are
+  /// `0.7 * step` apart in the paper's weighted distance (paper: torso moves ~15 cm, 3 cm in the car).
+  double step = 0.15;
+  double friction = 0.5;               ///< default friction coefficient mu (obstacles may override)
+  double robustness = 0.0;             ///< threshold on r = k b0 [N], the peer-compatible robustness (paper: 2, 10, 20)
+  int samples = 10000;                 ///< limb samples per limb database (paper: N = 10^4)
+  double octreeResolution = 0.03;      ///< sample database octree leaf size [m]
+  double epsilon = 0.03;               ///< candidate effector within epsilon of a surface [m]
+  int maxTries = 5;                    ///< MAX_TRIES of Algorithm 1
+  double timeLimit = 60.0;             ///< whole planning time limit [s]
+  double guideTimeLimit = 10.0;        ///< time limit of one guide search (P1) [s]
+  int maxReplans = 10;                 ///< guides discarded and replanned when P2 fails
+  std::uint64_t seed = 0;              ///< seeds every random choice
+  int threads = 1;                     ///< independent seeded attempts run in parallel; first success kept
+  bool simplifyGuide = false;          ///< OMPL path shortening that keeps every state valid
+  double validationResolution = 0.01;  ///< guide motion validation: states every 0.01 of weighted distance
+};
+
+/// A start given as a full configuration (instead of a root placement only).
+struct StartConfiguration {
+  VecX q;  ///< size nq of the robot model
+};
+
+struct Problem {
+  std::string name;  ///< from the file (default: the file name without extension)
+  std::string file;  ///< the problem file, empty when built in code
+  std::shared_ptr<const RobotDescription> robot;
+  std::shared_ptr<Scene> scene;
+  std::string sceneFile;                ///< the scene file when the scene was given by file
+  std::vector<int> limbs;               ///< limbs used (indices into robot->limbs), default all
+  std::vector<std::string> heuristics;  ///< per robot limb (size robot->limbs): heuristic name in use
+
+  RootConfiguration start, goal;
+  std::optional<StartConfiguration> startConfiguration;  ///< when the file gives a full start configuration
+
+  Eigen::AlignedBox3d positionBounds;  ///< root position bounds of P1
+  Vec3 rpyLower, rpyUpper;             ///< root roll/pitch/yaw bounds of P1 [rad]
+
+  std::vector<std::string> requiredLimbs;               ///< limbs whose volume must all touch (eq. 5 option)
+  std::map<std::string, SurfaceFilter> surfaceFilters;  ///< per limb name: usable surfaces
+
+  ProblemParameters parameters;
+
+  /// The reachability request of this problem (scale, required limbs, per-limb filters),
+  /// indexed like the robot's limbs.
+  ReachabilityRequest reachabilityRequest() const;
+  /// The guide parameters of this problem (bounds, time limit, seed, step, ...).
+  GuideParameters guideParameters() const;
+};
+
+}  // namespace acyclic

@@ -1,0 +1,286 @@
+#include "acyclic/io/problem_io.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "acyclic/core/error.hpp"
+#include "acyclic/core/files.hpp"
+#include "acyclic/core/se3.hpp"
+#include "acyclic/robot/kinematics.hpp"
+#include "acyclic/scene/scene_io.hpp"
+#include "core/yaml_reader.hpp"
+#include "scene/scene_yaml.hpp"
+
+namespace acyclic {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+std::string fmt(const Vec3& v) {
+  char buf[96];
+  std::snprintf(buf, sizeof(buf), "(%g, %g, %g)", v.x(), v.y(), v.z());
+  return buf;
+}
+
+int findLimb(const RobotDescription& robot, const std::string& name) {
+  for (std::size_t k = 0; k < robot.limbs.size(); ++k)
+    if (robot.limbs[k].name == name) return static_cast<int>(k);
+  return -1;
+}
+
+int limbOrFail(const YamlReader& node, const RobotDescription& robot, const std::string& name) {
+  const int k = findLimb(robot, name);
+  if (k >= 0) return k;
+  std::string names;
+  for (const auto& l : robot.limbs) names += (names.empty() ? "" : ", ") + l.name;
+  node.fail("unknown limb '" + name + "' of robot " + robot.name + " (limbs: " + names + ")");
+}
+
+// Extra root joint values of a root given by a map `extra_joints: {NAME: value}`, starting
+// from the robot's default posture.
+ExtraRootJoints readExtraJoints(const YamlReader& node, const RobotDescription& robot) {
+  const VecX& q = robot.defaultConfiguration();
+  ExtraRootJoints extra(static_cast<Eigen::Index>(robot.extraRootJoints.size()));
+  for (std::size_t i = 0; i < robot.extraRootJoints.size(); ++i)
+    extra[static_cast<Eigen::Index>(i)] = q[robot.model.joint(robot.extraRootJoints[i]).idxQ];
+  if (auto m = node.child("extra_joints")) {
+    for (const std::string& name : m->keys()) {
+      int slot = -1;
+      for (std::size_t i = 0; i < robot.extraRootJoints.size(); ++i)
+        if (robot.model.joint(robot.extraRootJoints[i]).name == name) slot = static_cast<int>(i);
+      const YamlReader v = (*m)[name];
+      if (slot < 0) v.fail("'" + name + "' is not an extra root joint of robot " + robot.name);
+      extra[slot] = v.asDouble();
+    }
+  }
+  return extra;
+}
+
+// A root given as {root: POSE, extra_joints: {...}} or (start only) a full configuration
+// {configuration: {posture: NAME, root: POSE, joints: {NAME: value}}}.
+RootConfiguration readRoot(const YamlReader& node, const RobotDescription& robot, std::optional<VecX>* full) {
+  if (full) {
+    node.checkKeys({"root", "extra_joints", "configuration"});
+  } else {
+    node.checkKeys({"root", "extra_joints"});
+  }
+  if (full && node.has("configuration")) {
+    if (node.has("root") || node.has("extra_joints"))
+      node.fail("give either 'configuration' or 'root' (+ 'extra_joints'), not both");
+    const YamlReader c = node["configuration"];
+    c.checkKeys({"posture", "root", "joints"});
+    VecX q = robot.defaultConfiguration();
+    if (c.has("posture")) {
+      const std::string name = c.getString("posture");
+      bool found = false;
+      for (const auto& posture : robot.postures)
+        if (posture.name == name) {
+          q = posture.q;
+          found = true;
+        }
+      if (!found) c["posture"].fail("unknown reference posture '" + name + "' of robot " + robot.name);
+    }
+    if (c.has("root")) {
+      if (!robot.model.hasFloatingBase()) c["root"].fail("robot " + robot.name + " has a fixed base");
+      setRootPlacement(robot.model, q, c["root"].asPose());
+    }
+    if (auto j = c.child("joints")) {
+      for (const std::string& name : j->keys()) {
+        const YamlReader v = (*j)[name];
+        if (!robot.model.hasJoint(name)) v.fail("unknown joint '" + name + "' in robot " + robot.name);
+        const Joint& jt = robot.model.joint(robot.model.jointId(name));
+        const double value = v.asDouble();
+        if (value < jt.lower - 1e-9 || value > jt.upper + 1e-9)
+          v.fail("value " + std::to_string(value) + " outside the joint limits [" + std::to_string(jt.lower) + ", " +
+                 std::to_string(jt.upper) + "]");
+        q[jt.idxQ] = value;
+      }
+    }
+    RootConfiguration r;
+    const Iso3 X = rootPlacement(robot.model, q);
+    r.position = X.translation();
+    r.orientation = Quat(X.linear()).normalized();
+    r.extraJoints.resize(static_cast<Eigen::Index>(robot.extraRootJoints.size()));
+    for (std::size_t i = 0; i < robot.extraRootJoints.size(); ++i)
+      r.extraJoints[static_cast<Eigen::Index>(i)] = q[robot.model.joint(robot.extraRootJoints[i]).idxQ];
+    *full = q;
+    return r;
+  }
+  const Iso3 X = node["root"].asPose();
+  return RootConfiguration(X.translation(), Quat(X.linear()), readExtraJoints(node, robot));
+}
+
+void checkInBounds(const YamlReader& node, const RootConfiguration& r, const Problem& p) {
+  if (!p.positionBounds.contains(r.position))
+    node.fail("root position " + fmt(r.position) + " is outside the bounds " + fmt(p.positionBounds.min()) + " .. " +
+              fmt(p.positionBounds.max()));
+  const Vec3 rpy = rpyFromRotation(r.orientation.toRotationMatrix());
+  for (int i = 0; i < 3; ++i)
+    if (rpy[i] < p.rpyLower[i] - 1e-9 || rpy[i] > p.rpyUpper[i] + 1e-9)
+      node.fail("root orientation rpy " + fmt(rpy) + " is outside the rpy bounds " + fmt(p.rpyLower) + " .. " +
+                fmt(p.rpyUpper));
+}
+
+double positive(const YamlReader& params, const char* key, double def) {
+  if (!params.has(key)) return def;
+  const double v = params.getDouble(key);
+  if (v <= 0) params[key].fail("expected a positive number, got " + std::to_string(v));
+  return v;
+}
+
+int positiveInt(const YamlReader& params, const char* key, int def, int minimum = 1) {
+  if (!params.has(key)) return def;
+  const int v = params.getInt(key);
+  if (v < minimum) params[key].fail("expected an integer >= " + std::to_string(minimum) + ", got " + std::to_string(v));
+  return v;
+}
+
+void readParameters(const YamlReader& n, ProblemParameters& p) {
+  n.checkKeys({"scale", "step", "friction", "robustness", "samples", "octree_resolution", "epsilon", "max_tries",
+               "time_limit", "guide_time_limit", "max_replans", "seed", "threads", "simplify_guide",
+               "validation_resolution"});
+  p.scale = n.getDouble("scale", p.scale);
+  if (p.scale < 1.0)
+    n["scale"].fail("expected s >= 1 (s = 1 is the necessary condition), got " + std::to_string(p.scale));
+  p.step = positive(n, "step", p.step);
+  p.friction = positive(n, "friction", p.friction);
+  p.robustness = n.getDouble("robustness", p.robustness);
+  if (p.robustness < 0) n["robustness"].fail("expected a threshold >= 0 newtons, got " + std::to_string(p.robustness));
+  p.samples = positiveInt(n, "samples", p.samples);
+  p.octreeResolution = positive(n, "octree_resolution", p.octreeResolution);
+  p.epsilon = positive(n, "epsilon", p.epsilon);
+  p.maxTries = positiveInt(n, "max_tries", p.maxTries);
+  p.timeLimit = positive(n, "time_limit", p.timeLimit);
+  p.guideTimeLimit = positive(n, "guide_time_limit", p.guideTimeLimit);
+  p.maxReplans = positiveInt(n, "max_replans", p.maxReplans, 0);
+  if (n.has("seed")) {
+    const long long s = n["seed"].asInt64();
+    if (s < 0) n["seed"].fail("expected a seed >= 0, got " + std::to_string(s));
+    p.seed = static_cast<std::uint64_t>(s);
+  }
+  p.threads = positiveInt(n, "threads", p.threads);
+  p.simplifyGuide = n.getBool("simplify_guide", p.simplifyGuide);
+  p.validationResolution = positive(n, "validation_resolution", p.validationResolution);
+}
+
+Problem parse(const YamlReader& top, const std::string& file) {
+  top.checkKeys({"name", "robot", "scene", "obstacles", "limbs", "start", "goal", "bounds", "parameters", "heuristics",
+                 "required_limbs", "surface_filters"});
+  Problem p;
+  p.file = file;
+  p.name = top.getString("name", std::filesystem::path(file).stem().string());
+
+  const YamlReader robotNode = top["robot"];
+  const std::string robotPath = resolveRelativeTo(file, robotNode.asString());
+  if (!fileExists(robotPath)) robotNode.fail("robot description '" + robotPath + "' not found");
+  p.robot = std::make_shared<const RobotDescription>(loadRobotDescription(robotPath));
+  const RobotDescription& robot = *p.robot;
+
+  if (top.has("scene") == top.has("obstacles")) top.fail("give exactly one of 'scene' (a scene file) or 'obstacles'");
+  if (top.has("scene")) {
+    const YamlReader s = top["scene"];
+    p.sceneFile = resolveRelativeTo(file, s.asString());
+    if (!fileExists(p.sceneFile)) s.fail("scene file '" + p.sceneFile + "' not found");
+    p.scene = std::make_shared<Scene>(loadScene(p.sceneFile));
+  } else {
+    p.scene = std::make_shared<Scene>();
+    readObstacles(top["obstacles"], std::filesystem::path(file).parent_path().string(), *p.scene);
+  }
+  if (p.scene->empty()) top.fail("the scene has no obstacle: nothing to make contact with");
+
+  if (auto l = top.child("limbs")) {
+    for (const YamlReader& e : l->sequence()) {
+      const std::string name = e.asString();
+      const int k = limbOrFail(e, robot, name);
+      for (int seen : p.limbs)
+        if (seen == k) e.fail("limb '" + name + "' listed twice");
+      p.limbs.push_back(k);
+    }
+    if (p.limbs.empty()) l->fail("expected at least one limb");
+  } else {
+    for (std::size_t k = 0; k < robot.limbs.size(); ++k) p.limbs.push_back(static_cast<int>(k));
+  }
+
+  for (const Limb& limb : robot.limbs) p.heuristics.push_back(limb.heuristic);
+  if (auto h = top.child("heuristics")) {
+    for (const std::string& name : h->keys()) {
+      const YamlReader v = (*h)[name];
+      const int k = limbOrFail(v, robot, name);
+      const std::string value = v.asString();
+      if (value != "manipulability" && value != "efort" && value != "reference")
+        v.fail("unknown heuristic '" + value + "' (expected one of: manipulability, efort, reference)");
+      p.heuristics[static_cast<std::size_t>(k)] = value;
+    }
+  }
+  if (auto r = top.child("required_limbs")) {
+    for (const YamlReader& e : r->sequence()) {
+      const std::string name = e.asString();
+      limbOrFail(e, robot, name);
+      p.requiredLimbs.push_back(name);
+    }
+  }
+  if (auto f = top.child("surface_filters")) {
+    for (const std::string& name : f->keys()) {
+      const YamlReader v = (*f)[name];
+      limbOrFail(v, robot, name);
+      v.checkKeys({"max_angle_deg", "up"});
+      SurfaceFilter filter;
+      if (v.has("max_angle_deg")) {
+        const double a = v.getDouble("max_angle_deg");
+        if (a < 0 || a > 180) v["max_angle_deg"].fail("expected an angle in [0, 180] degrees");
+        filter.maxAngle = a * kDeg;
+      }
+      if (v.has("up")) {
+        const Vec3 up = v.getVec3("up");
+        if (up.norm() < 1e-9) v["up"].fail("expected a non-zero direction");
+        filter.up = up.normalized();
+      }
+      p.surfaceFilters[name] = filter;
+    }
+  }
+
+  // Bounds of P1: default the scene's bounds grown by 0.5 m (z up to 2 m above), any yaw,
+  // roll and pitch within +-pi/2 ... users restrict them (e.g. keep a humanoid upright).
+  const auto sb = p.scene->bounds();
+  p.positionBounds = Eigen::AlignedBox3d(sb.min() - Vec3(0.5, 0.5, 0.0), sb.max() + Vec3(0.5, 0.5, 2.0));
+  p.rpyLower = Vec3(-kDeg * 180, -kDeg * 90, -kDeg * 180);
+  p.rpyUpper = Vec3(kDeg * 180, kDeg * 90, kDeg * 180);
+  if (auto b = top.child("bounds")) {
+    b->checkKeys({"position", "rpy"});
+    if (auto pos = b->child("position")) {
+      pos->checkKeys({"min", "max"});
+      const Vec3 lo = pos->getVec3("min"), hi = pos->getVec3("max");
+      if ((lo.array() >= hi.array()).any()) pos->fail("expected min < max on every axis");
+      p.positionBounds = Eigen::AlignedBox3d(lo, hi);
+    }
+    if (auto rpy = b->child("rpy")) {
+      rpy->checkKeys({"min", "max"});
+      const Vec3 lo = rpy->getVec3("min"), hi = rpy->getVec3("max");
+      if ((lo.array() > hi.array()).any()) rpy->fail("expected min <= max on every axis");
+      p.rpyLower = lo;
+      p.rpyUpper = hi;
+    }
+  }
+
+  if (auto params = top.child("parameters")) readParameters(*params, p.parameters);
+
+  std::optional<VecX> full;
+  const YamlReader start = top["start"];
+  p.start = readRoot(start, robot, &full);
+  if (full) p.startConfiguration = StartConfiguration{*full};
+  const YamlReader goal = top["goal"];
+  p.goal = readRoot(goal, robot, nullptr);
+  checkInBounds(start, p.start, p);
+  checkInBounds(goal, p.goal, p);
+  return p;
+}
+
+}  // namespace
+
+Problem loadProblem(const std::string& path) { return parse(YamlReader::fromFile(path), path); }
+
+Problem loadProblemFromString(const std::string& text, const std::string& name) {
+  return parse(YamlReader::fromString(text, name), name);
+}
+
+}  // namespace acyclic
