@@ -209,3 +209,27 @@ TEST(RobotDescription, BadEnumsAndMissingFiles) {
   EXPECT_EQ(noLine(errorOf([&] { loadRobotDescription(p3); })), p3 + ": default_posture: unknown posture 'sitting'");
   EXPECT_THAT(errorOf([] { loadRobotDescription("/nonexistent/robot.yaml"); }), HasSubstr("/nonexistent/robot.yaml"));
 }
+
+TEST(RobotDescription, RomAndTrunkBoxesResolve) {
+  const std::string p1 =
+      variant("hyq", "heuristic: manipulability", "heuristic: manipulability\n    rom: roms/none.obj");
+  EXPECT_THAT(noLine(errorOf([&] { loadRobotDescription(p1); })), HasSubstr(p1 + ": limbs[0].rom: file not found: "));
+  const std::string p2 =
+      variant("hyq", "links: [trunk]",
+              "links: [trunk]\n  boxes: [{frame: lf_foot, center: [0, 0, 0.1], size: [0.1, 0.2, 0.3]}]");
+  const RobotDescription d = loadRobotDescription(p2);
+  ASSERT_EQ(d.trunkVolume.size(), 2u);
+  EXPECT_EQ(d.trunkVolume[1].source, "box lf_foot");
+  // In the root frame at the standing posture with the root at identity: the lf foot is at
+  // (0.3708, 0.3241, -0.5775) and its frame axes are not the trunk's, so compare through FK.
+  VecX q = d.defaultConfiguration();
+  setRootPlacement(d.model, q, Iso3::Identity());
+  RobotData data(d.model);
+  forwardKinematics(d.model, data, q);
+  const int foot = d.model.frameId("lf_foot");
+  EXPECT_TRUE(d.trunkVolume[1].X_RB.translation().isApprox(data.X_WF[foot] * Vec3(0, 0, 0.1), 1e-12));
+  EXPECT_TRUE(d.trunkVolume[1].size.isApprox(Vec3(0.1, 0.2, 0.3)));
+  const std::string p3 = variant("hyq", "links: [trunk]", "links: [lf_hipassembly]");
+  EXPECT_EQ(noLine(errorOf([&] { loadRobotDescription(p3); })),
+            p3 + ": trunk_volume.links[0]: link 'lf_hipassembly' has no collision geometry");
+}

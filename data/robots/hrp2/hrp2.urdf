@@ -13,7 +13,9 @@
     Total 56.87 kg.
   - HEAD_LINK0/1 COM and inertia: FACTS 2.7 (hpp-rbprm-corba ROM data, hrp2_trunk_flexible).
   - OTHER LINK COMs AND INERTIAS ARE NOT PUBLIC: each is a solid box of the link's mass, sized from the
-    link dimensions (I = m/12 (b^2 + c^2) ...), centred where the link's geometry is.
+    link dimensions (I = m/12 (b^2 + c^2) ...), centred where the link's geometry is; the waist and
+    torso COMs sit in the upper part of their boxes so that the whole-body COM at half-sitting is
+    close to the published 0.808 m (FACTS 2.8, jrl-walkgen).
   - collision geometry: primitives sized from the facts (FACTS 2.3, 2.5, 2.10): sole boxes 0.23 x 0.131
     under the ankle (bottom at -0.105, centre x +0.015, y 0.0095 outward), cylinders for thighs, shanks
     and arm segments, boxes for waist, torso (hrp2_trunk_torso.stl extent), head and hands.
@@ -24,7 +26,7 @@
   <!-- waist (root link); FACTS 2.7 mass -->
   <link name="BODY">
     <inertial>
-      <origin xyz="-0.01 0 0.08" rpy="0 0 0"/>
+      <origin xyz="-0.01 0 0.14" rpy="0 0 0"/>
       <mass value="15.0295"/>
       <inertia ixx="0.16282" ixy="0" ixz="0" iyy="0.128377" iyz="0" izz="0.191"/>
     </inertial>
@@ -285,7 +287,7 @@
   <!-- torso -->
   <link name="CHEST_LINK1">
     <inertial>
-      <origin xyz="-0.04 0 0.12" rpy="0 0 0"/>
+      <origin xyz="-0.04 0 0.2" rpy="0 0 0"/>
       <mass value="11.5246"/>
       <inertia ixx="0.235486" ixy="0" ixz="0" iyy="0.2109" iyz="0" izz="0.197455"/>
     </inertial>
