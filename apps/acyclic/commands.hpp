@@ -15,5 +15,6 @@ std::string dataDir();
 
 void registerInfo(CLI::App& app, Runner& run);
 void registerEquilibrium(CLI::App& app, Runner& run);
+void registerRom(CLI::App& app, Runner& run);
 
 }  // namespace acyclic::cli

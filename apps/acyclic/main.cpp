@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   cli::Runner run;
   cli::registerInfo(app, run);
   cli::registerEquilibrium(app, run);
+  cli::registerRom(app, run);
 
   try {
     app.parse(argc, argv);

@@ -8,9 +8,6 @@
 namespace acyclic {
 
 namespace {
-// More hits than any limb volume can overlap: the exhaustive second pass of limbTest().
-constexpr std::size_t kAllHits = std::numeric_limits<int>::max();
-
 fcl::Transform3d toFcl(const Iso3& X) {
   fcl::Transform3d T = fcl::Transform3d::Identity();
   T.linear() = X.linear();
@@ -54,8 +51,9 @@ ReachabilityChecker::ReachabilityChecker(const ReachabilityVolumes& volumes, con
     convex->computeLocalAABB();
     limbObjects_.push_back(std::make_unique<fcl::CollisionObjectd>(convex));
   }
-  filters_.resize(volumes_.limbs().size());
+  lastSurfaces_.assign(volumes_.limbs().size(), nullptr);
   trunkRequest_.maxContacts = 1;
+  limbRequest_.maxContacts = 1;
   collisionResult_.hits.reserve(1024);
   setScale(1.0);
 }
@@ -63,7 +61,8 @@ ReachabilityChecker::ReachabilityChecker(const ReachabilityVolumes& volumes, con
 ReachabilityChecker::~ReachabilityChecker() = default;
 
 void ReachabilityChecker::refresh() {
-  for (auto& f : filters_) f.built = false;
+  surfaces_.clear();
+  std::fill(lastSurfaces_.begin(), lastSurfaces_.end(), nullptr);
 }
 
 void ReachabilityChecker::setScale(double s) {
@@ -79,67 +78,70 @@ void ReachabilityChecker::setScale(double s) {
   scale_ = s;
 }
 
-void ReachabilityChecker::updateFilter(int limb, const SurfaceFilter& filter) {
-  auto& c = filters_[static_cast<std::size_t>(limb)];
-  const std::size_t n = scene_.size();
-  c.filter = filter;
-  c.obstacles.contactOnly = true;
-  c.obstacles.mask.assign(n, false);
-  c.allAccepted.assign(n, 0);
-  c.accepted.resize(n);
+std::unique_ptr<ReachabilityChecker::FilteredSurfaces> ReachabilityChecker::merge(const SurfaceFilter& filter,
+                                                                                  bool contactOnly) const {
+  // The accepted triangles of every obstacle merged into one world-frame obstacle: FCL fits a
+  // bounding volume (covariance + eigen decomposition) to the query shape once per (shape,
+  // obstacle) pair, which dominated the check when a limb volume, large and always near the
+  // ground, was tested against the obstacles one by one (HyQ on rubble: 2x faster merged).
+  auto f = std::make_unique<FilteredSurfaces>();
+  f->filter = filter;
   const Vec3 up = filter.up.normalized();
   const double cosMax = std::cos(filter.maxAngle);
   const bool any = filter.maxAngle >= 3.14159265358979323846;
-  for (std::size_t o = 0; o < n; ++o) {
+  TriangleMesh merged;
+  for (std::size_t o = 0; o < scene_.size(); ++o) {
     const Obstacle& ob = scene_.obstacle(o);
+    if (contactOnly && !ob.contact()) continue;
     const auto& normals = ob.worldNormals();
-    auto& acc = c.accepted[o];
-    acc.assign(normals.size(), 0);
-    std::size_t count = 0;
+    const auto& world = ob.worldMesh();
     for (std::size_t t = 0; t < normals.size(); ++t) {
-      acc[t] = any || normals[t].dot(up) >= cosMax;
-      count += acc[t];
+      if (!(any || normals[t].dot(up) >= cosMax)) continue;
+      const int base = static_cast<int>(merged.vertices.size());
+      for (int i = 0; i < 3; ++i) {
+        merged.vertices.push_back(world.vertices[static_cast<std::size_t>(world.triangles[t][i])]);
+      }
+      merged.triangles.emplace_back(base, base + 1, base + 2);
+      f->source.emplace_back(static_cast<int>(o), static_cast<int>(t));
     }
-    c.obstacles.mask[o] = ob.contact() && count > 0;
-    c.allAccepted[o] = count == normals.size();
   }
-  c.built = true;
+  if (!merged.triangles.empty()) f->scene.add(Obstacle("merged obstacles", std::move(merged)));
+  return f;
+}
+
+const ReachabilityChecker::FilteredSurfaces& ReachabilityChecker::surfaces(const SurfaceFilter& filter) {
+  for (const auto& f : surfaces_) {
+    if (f->filter == filter) return *f;
+  }
+  surfaces_.push_back(merge(filter, true));
+  return *surfaces_.back();
 }
 
 bool ReachabilityChecker::limbTest(int limb, const Iso3& X_WR, const RootConfiguration& q0, const SurfaceFilter& filter,
                                    int& obstacle, int& triangle) {
-  auto& cache = filters_[static_cast<std::size_t>(limb)];
-  if (!cache.built || cache.filter != filter) updateFilter(limb, filter);
-  const LimbVolume& v = volumes_.limbs()[static_cast<std::size_t>(limb)];
-  auto& object = *limbObjects_[static_cast<std::size_t>(limb)];
+  const auto k = static_cast<std::size_t>(limb);
+  if (!lastSurfaces_[k] || lastSurfaces_[k]->filter != filter) lastSurfaces_[k] = &surfaces(filter);
+  const FilteredSurfaces& fs = *lastSurfaces_[k];
+  const LimbVolume& v = volumes_.limbs()[k];
+  auto& object = *limbObjects_[k];
   object.setTransform(toFcl(X_WR * v.limbRootInRoot(q0.extraJoints)));
   object.computeAABB();
-  limbRequest_.filter.contactOnly = true;
-  // The obstacle mask lives in the cache; swap it in instead of copying (no allocation).
-  limbRequest_.filter.mask.swap(cache.obstacles.mask);
   auto& r = collisionResult_;
-  limbRequest_.maxContacts = 1;
   r.clear();
-  bool found = false;
-  if (collide(scene_, object, limbRequest_, r, data_)) {
-    const auto o = static_cast<std::size_t>(r.obstacle);
-    if (cache.allAccepted[o] || cache.accepted[o][static_cast<std::size_t>(r.triangle)]) {
-      obstacle = r.obstacle, triangle = r.triangle, found = true;
-    } else {
-      // The first triangle hit is not usable by this limb: look at every triangle touched.
-      limbRequest_.maxContacts = kAllHits;
-      r.clear();
-      collide(scene_, object, limbRequest_, r, data_);
-      for (const auto& h : r.hits) {
-        if (cache.accepted[static_cast<std::size_t>(h.obstacle)][static_cast<std::size_t>(h.triangle)]) {
-          obstacle = h.obstacle, triangle = h.triangle, found = true;
-          break;
-        }
-      }
-    }
-  }
-  limbRequest_.filter.mask.swap(cache.obstacles.mask);
-  return found;
+  if (fs.scene.empty() || !collide(fs.scene, object, limbRequest_, r, data_)) return false;
+  const auto& src = fs.source[static_cast<std::size_t>(r.triangle)];
+  obstacle = src.first;
+  triangle = src.second;
+  return true;
+}
+
+int ReachabilityChecker::trunkHit(const fcl::CollisionObjectd& box) {
+  // The scene itself, obstacle by obstacle: W0 is small and mostly away from obstacles, so
+  // the broad phase usually prunes everything (merging obstacles as for the limbs made the
+  // HRP-2 stairs check three times slower).
+  collisionResult_.clear();
+  if (!collide(scene_, box, trunkRequest_, collisionResult_, data_)) return -1;
+  return collisionResult_.obstacle;
 }
 
 bool ReachabilityChecker::trunkFree(const RootConfiguration& q0, double scale) {
@@ -151,7 +153,7 @@ bool ReachabilityChecker::trunkFree(const RootConfiguration& q0, double scale) {
     object.setTransform(toFcl(X_WR * boxes[i].X_RB));
     object.computeAABB();
     collisionResult_.clear();
-    if (collide(scene_, object, trunkRequest_, collisionResult_, data_)) return false;
+    if (trunkHit(object) >= 0) return false;
   }
   return true;
 }
@@ -189,10 +191,11 @@ bool ReachabilityChecker::check(const RootConfiguration& q0, const ReachabilityR
     object.setTransform(toFcl(X_WR * boxes[i].X_RB));
     object.computeAABB();
     collisionResult_.clear();
-    if (collide(scene_, object, trunkRequest_, collisionResult_, data_)) {
+    const int hit = trunkHit(object);
+    if (hit >= 0) {
       result.trunkCollision = true;
       result.trunkBox = static_cast<int>(i);
-      result.trunkObstacle = collisionResult_.obstacle;
+      result.trunkObstacle = hit;
       break;
     }
   }

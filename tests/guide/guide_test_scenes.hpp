@@ -61,7 +61,14 @@ inline GuideParameters hrp2StairsParameters(const RobotDescription& d, std::uint
   p.rpyUpper = Vec3(0.1, 0.1, kPi);
   p.seed = seed;
   p.timeLimit = 10;
-  setExtraJointBounds(p, d);
+  // As setExtraJointBounds (inlined: the reachability benchmark does not link the guide).
+  const int n = static_cast<int>(d.extraRootJoints.size());
+  p.extraLower.resize(n);
+  p.extraUpper.resize(n);
+  for (int i = 0; i < n; ++i) {
+    p.extraLower[i] = d.model.joint(d.extraRootJoints[static_cast<std::size_t>(i)]).lower;
+    p.extraUpper[i] = d.model.joint(d.extraRootJoints[static_cast<std::size_t>(i)]).upper;
+  }
   return p;
 }
 inline ReachabilityRequest hrp2Request() {

@@ -9,8 +9,10 @@
 /// Implementation: FCL objects for the W0 boxes (fcl::Boxd) and each W^k (fcl::Convexd, a
 /// solid, so an obstacle triangle lying entirely inside a limb volume counts as touching) are
 /// built once per checker; a check only sets their transforms and queries the scene's broad
-/// phase (scene_query.hpp). With a reused checker and result a check allocates nothing of its
-/// own (FCL's narrow phase allocates its traversal objects, as for every scene query).
+/// phase (scene_query.hpp). Limb volumes are tested against a copy of the scene reduced to the
+/// triangles their surface filter accepts (built once per filter), so the first hit decides. With a reused checker and
+/// result a check allocates nothing of its own (FCL's narrow phase allocates its traversal objects, as for every scene
+/// query).
 ///
 /// Threads: a checker is per-caller scratch (like RobotData); build one per thread over the
 /// same immutable ReachabilityVolumes and Scene. After editing the scene call refresh().
@@ -94,7 +96,6 @@ class ReachabilityChecker {
 
  private:
   void setScale(double s);
-  void updateFilter(int limb, const SurfaceFilter& filter);
   bool limbTest(int limb, const Iso3& X_WR, const RootConfiguration& q0, const SurfaceFilter& filter, int& obstacle,
                 int& triangle);
 
@@ -104,16 +105,21 @@ class ReachabilityChecker {
   std::vector<std::shared_ptr<fcl::Boxd>> boxes_;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> boxObjects_;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> limbObjects_;
-  // Per limb: the filter the masks were built for, which obstacles have an accepted triangle,
-  // whether all of an obstacle's triangles are accepted, and the accepted triangles.
-  struct LimbFilterCache {
-    bool built = false;
+  // The contact surfaces a filter accepts, as a scene of their own: one obstacle holding the
+  // accepted triangles of every contact obstacle (world frame). One collision query against
+  // it, stopping at the first hit, is exact (no hit on a rejected triangle can hide an
+  // accepted one). Built on first use of a filter and after refresh().
+  struct FilteredSurfaces {
     SurfaceFilter filter;
-    ObstacleFilter obstacles;
-    std::vector<char> allAccepted;
-    std::vector<std::vector<char>> accepted;
+    Scene scene;
+    std::vector<std::pair<int, int>> source;  ///< merged triangle -> (scene obstacle, triangle)
   };
-  std::vector<LimbFilterCache> filters_;
+  std::unique_ptr<FilteredSurfaces> merge(const SurfaceFilter& filter, bool contactOnly) const;
+  const FilteredSurfaces& surfaces(const SurfaceFilter& filter);
+  const FilteredSurfaces& obstacles();             // every obstacle merged, for W0
+  int trunkHit(const fcl::CollisionObjectd& box);  // obstacle hit by a W0 box, -1 if none
+  std::vector<std::unique_ptr<FilteredSurfaces>> surfaces_;
+  std::vector<const FilteredSurfaces*> lastSurfaces_;  // per limb, to skip the lookup
   CollisionRequest trunkRequest_, limbRequest_;
   CollisionResult collisionResult_;
   SceneQueryData data_;
