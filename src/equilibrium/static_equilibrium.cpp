@@ -51,6 +51,19 @@ struct StaticEquilibrium::Impl {
   Mat6X Gloc;  // about `origin`
   Vec6 g1loc = Vec6::Zero();
   Mat6X leftNull;  // orthonormal basis of null(Gloc') (6 x (6 - rank)), for the ClpDual backend
+  bool leftNullReady = false;
+
+  void computeLeftNull() {
+    // Rank of G from the eigenvalues of G G' (force rows are unit-scale, moments about the centroid).
+    Eigen::SelfAdjointEigenSolver<Mat6> eig(Gloc * Gloc.transpose());
+    const double top = std::max(eig.eigenvalues().maxCoeff(), 1e-300);
+    int nullDim = 0;
+    while (nullDim < 6 && eig.eigenvalues()[nullDim] <= 1e-12 * top) ++nullDim;
+    leftNull = eig.eigenvectors().leftCols(nullDim);
+    // Round-off entries (1e-17) would wreck CLP's matrix scaling.
+    leftNull = leftNull.unaryExpr([](double x) { return std::abs(x) < 1e-12 ? 0.0 : x; });
+    leftNullReady = true;
+  }
   Vec3 origin = Vec3::Zero();
   double k = 0.0;
   detail::DenseSimplex dense;
@@ -72,14 +85,7 @@ void StaticEquilibrium::setContacts(const ContactSet& contacts) {
   d.Gloc = contacts.generatorMatrix(d.origin);
   d.g1loc = d.Gloc.rowwise().sum();
   d.k = contacts.robustnessFactor();
-  // Rank of G from the eigenvalues of G G' (force rows are unit-scale, moments about the centroid).
-  Eigen::SelfAdjointEigenSolver<Mat6> eig(d.Gloc * d.Gloc.transpose());
-  const double top = std::max(eig.eigenvalues().maxCoeff(), 1e-300);
-  int nullDim = 0;
-  while (nullDim < 6 && eig.eigenvalues()[nullDim] <= 1e-12 * top) ++nullDim;
-  d.leftNull = eig.eigenvectors().leftCols(nullDim);
-  // Round-off entries (1e-17) would wreck CLP's matrix scaling.
-  d.leftNull = d.leftNull.unaryExpr([](double x) { return std::abs(x) < 1e-12 ? 0.0 : x; });
+  d.leftNullReady = false;  // computed on the first ClpDual query
   d.dense.reserve(contacts.numGenerators());
 }
 
@@ -125,6 +131,7 @@ void StaticEquilibrium::solve(const EquilibriumRequest& request, EquilibriumResu
     double b0 = 0.0;
     if (request.backend != EquilibriumBackend::Dense) {
       if (!d.clp) d.clp = std::make_unique<detail::ClpDual>();
+      if (request.backend == EquilibriumBackend::ClpDual && !d.leftNullReady) d.computeLeftNull();
       result.status =
           d.clp->solve(d.Gloc, d.g1loc, w, true, request.backend == EquilibriumBackend::ClpDual, &d.leftNull);
       result.iterations = d.clp->iterations();
