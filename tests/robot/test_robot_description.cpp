@@ -105,10 +105,16 @@ TEST(RobotDescription, HyqStandingHasFeetOnTheGround) {
   forwardKinematics(d.model, data, q);
   for (const auto& l : d.limbs) {
     const Vec3 p = framePoint(data, l.effectorFrame, l.effectorOffset);
-    // FACTS 1.6: standing (haa -0.2) puts the foot centres at (+-0.3708, +-0.3241, -0.5775) from the trunk.
+    // FACTS 1.6: standing (haa -0.2) puts the foot centres at (+-0.3708, +-0.3241, -0.5775) from the
+    // trunk; the contact points 0.021 further along the shank axis (FACTS 1.7) are at
+    // (+-0.3851, +-0.3271, -0.59257), hence the root height of the posture.
+    const Vec3 centre = data.X_WF[l.effectorFrame].translation();
+    EXPECT_NEAR(centre.z(), 0.01507, 2e-4) << l.name;
+    EXPECT_NEAR(std::abs(centre.x()), 0.3708, 2e-4) << l.name;
+    EXPECT_NEAR(std::abs(centre.y()), 0.3241, 2e-4) << l.name;
     EXPECT_NEAR(p.z(), 0.0, 2e-4) << l.name;
-    EXPECT_NEAR(std::abs(p.x()), 0.3708, 2e-4) << l.name;
-    EXPECT_NEAR(std::abs(p.y()), 0.3241, 2e-4) << l.name;
+    EXPECT_NEAR(std::abs(p.x()), 0.3851, 2e-4) << l.name;
+    EXPECT_NEAR(std::abs(p.y()), 0.3271, 2e-4) << l.name;
   }
   ASSERT_EQ(d.trunkVolume.size(), 1u);
   EXPECT_TRUE(d.trunkVolume[0].size.isApprox(Vec3(0.9, 0.3, 0.2), 1e-9));

@@ -3,33 +3,35 @@ name: hyq
 urdf: hyq.urdf
 floating_base: true
 limbs:
-  # Point contacts at the foot-sphere centre (FACTS 1.5, 1.7); the foot frame is parallel to the
-  # trunk at q = 0, so +z of the foot is "up" for a foot on flat ground.
+  # Point contacts 0.021 below the foot-sphere centre along the foot's -z (the contact offset
+  # of hpp-rbprm's HyQ, FACTS 1.7; the sphere radius is 0.02175, FACTS 1.5). The foot's -z is
+  # the shank axis, so the point sits on the sphere's underside for a near-vertical shank.
+  # For a point contact only the position is constrained; the normal is not used.
   - name: lf
     root_joint: lf_haa_joint
     effector_frame: lf_foot
-    effector_offset: [0, 0, 0]
+    effector_offset: [0, 0, -0.021]
     contact_normal: [0, 0, 1]
     contact_type: point
     heuristic: manipulability
   - name: rf
     root_joint: rf_haa_joint
     effector_frame: rf_foot
-    effector_offset: [0, 0, 0]
+    effector_offset: [0, 0, -0.021]
     contact_normal: [0, 0, 1]
     contact_type: point
     heuristic: manipulability
   - name: lh
     root_joint: lh_haa_joint
     effector_frame: lh_foot
-    effector_offset: [0, 0, 0]
+    effector_offset: [0, 0, -0.021]
     contact_normal: [0, 0, 1]
     contact_type: point
     heuristic: manipulability
   - name: rh
     root_joint: rh_haa_joint
     effector_frame: rh_foot
-    effector_offset: [0, 0, 0]
+    effector_offset: [0, 0, -0.021]
     contact_normal: [0, 0, 1]
     contact_type: point
     heuristic: manipulability
@@ -37,9 +39,10 @@ limbs:
 trunk_volume:
   links: [trunk]
 reference_postures:
-  # SRDF "standing" of example-robot-data (FACTS 1.6): feet centres at the ground under z = 0.5775.
+  # SRDF "standing" of example-robot-data (FACTS 1.6), whose root height 0.5775 puts the foot
+  # centres at z = 0; raised by 0.01507 so that the contact points above are on z = 0.
   standing:
-    root: {xyz: [0, 0, 0.5775], quaternion: [0, 0, 0, 1]}
+    root: {xyz: [0, 0, 0.59257], quaternion: [0, 0, 0, 1]}
     joints:
       lf_haa_joint: -0.2
       rf_haa_joint: -0.2

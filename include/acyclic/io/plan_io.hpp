@@ -1,0 +1,25 @@
+#pragma once
+/// @file
+/// Plan files (JSON; format in docs/plan-format.md). Writing is atomic (temporary file +
+/// rename): a failed or interrupted write leaves the previous file intact.
+#include <string>
+
+#include "acyclic/planner/plan.hpp"
+#include "acyclic/robot/robot_model.hpp"
+
+namespace acyclic {
+
+/// The plan as JSON text (configurations written as joint name → value maps of `model`).
+/// Numbers are written with round-trip precision, keys in a fixed order: the same plan gives
+/// the same text byte for byte.
+std::string planToJson(const Plan& plan, const RobotModel& model);
+/// Writes planToJson atomically. @throws Error naming the file when it cannot be written.
+void writePlan(const Plan& plan, const RobotModel& model, const std::string& path);
+
+/// Reads a plan file against a robot model (configurations by joint name).
+/// @throws InputError naming the file and field: malformed JSON, missing fields, unknown
+/// joints, non-finite numbers, a configuration missing a joint.
+Plan readPlan(const std::string& path, const RobotModel& model);
+Plan readPlanFromString(const std::string& text, const std::string& name, const RobotModel& model);
+
+}  // namespace acyclic

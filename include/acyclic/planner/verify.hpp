@@ -1,0 +1,49 @@
+#pragma once
+/// @file
+/// Independent re-check of a contact plan (`acyclic verify`). It shares no acceptance logic
+/// with the planner: it recomputes FK, collisions, contact placement on the scene and the
+/// equilibrium LP from scratch (with the CLP backend, the planner's default being the dense
+/// simplex) and checks the invariants of paper Section II:
+///  - every state within joint limits, collision-free with the scene and with itself; the
+///    effector of a contact (its link's geometry) is tested against every obstacle but the
+///    one supporting the contact, the rest of the robot against all;
+///  - every contact on a usable scene surface within tolerance, aligned with its normal, the
+///    effector's FK matching the contact placement, every sole corner supported;
+///  - every state in static equilibrium with r >= the problem's robustness threshold;
+///  - between consecutive states at most one contact broken and one created (the same limb may
+///    do both), maintained contacts unmoved, and the broke/made fields telling the truth;
+///  - the root continuous along the guide, from the start to the goal.
+#include <string>
+#include <vector>
+
+#include "acyclic/planner/plan.hpp"
+#include "acyclic/planner/problem.hpp"
+
+namespace acyclic {
+
+struct VerifyOptions {
+  double contactTolerance = 1e-3;      ///< m: contact point to surface, FK to placement, sole corners
+  double normalTolerance = 1.0;        ///< degrees: contact normal vs surface normal vs effector normal
+  double limitTolerance = 1e-6;        ///< rad or m beyond a joint limit
+  double rootTolerance = 1e-3;         ///< weighted distance: root to the guide, first to start, last to goal
+  double equilibriumTolerance = 1e-6;  ///< N below the robustness threshold still accepted
+};
+
+struct Violation {
+  int state = -1;  ///< state index (-1: the plan as a whole)
+  std::string
+      check;  ///< "limits", "collision", "self-collision", "contact", "equilibrium", "transition", "root", "plan"
+  std::string message;
+};
+
+struct VerifyReport {
+  std::vector<Violation> violations;
+  int statesChecked = 0;
+  bool ok() const { return violations.empty(); }
+};
+
+/// Checks `plan` against `problem`. Never throws on a bad plan (every problem is a violation);
+/// throws InputError only when the plan cannot be related to the problem at all (another robot).
+VerifyReport verifyPlan(const Problem& problem, const Plan& plan, const VerifyOptions& options = {});
+
+}  // namespace acyclic

@@ -1,0 +1,256 @@
+#include "acyclic/io/plan_io.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "acyclic/core/error.hpp"
+#include "acyclic/core/files.hpp"
+#include "acyclic/core/se3.hpp"
+#include "acyclic/robot/kinematics.hpp"
+
+namespace acyclic {
+namespace {
+
+using Json = nlohmann::ordered_json;  // keys in insertion order: stable, readable output
+
+Json vec(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
+
+Json pose(const Vec3& p, const Quat& q) {
+  Json j;
+  j["xyz"] = vec(p);
+  j["quaternion"] = Json::array({q.x(), q.y(), q.z(), q.w()});
+  return j;
+}
+
+Json root(const RootConfiguration& r) {
+  Json j = pose(r.position, r.orientation);
+  Json e = Json::array();
+  for (Eigen::Index i = 0; i < r.extraJoints.size(); ++i) e.push_back(r.extraJoints[i]);
+  j["extra_joints"] = e;
+  return j;
+}
+
+Json configuration(const VecX& q, const RobotModel& model) {
+  Json j;
+  if (model.hasFloatingBase()) {
+    const Iso3 X = rootPlacement(model, q);
+    j["root"] = pose(X.translation(), Quat(q[6], q[3], q[4], q[5]));
+  }
+  Json joints;
+  for (int i = 1; i < model.njoints(); ++i) {
+    const Joint& jt = model.joint(i);
+    if (jt.nq == 1) joints[jt.name] = q[jt.idxQ];
+  }
+  j["joints"] = joints;
+  return j;
+}
+
+// Reads JSON with errors that name the file and the field path.
+class Reader {
+ public:
+  Reader(const Json& j, const std::string& file, std::string path) : j_(j), file_(file), path_(std::move(path)) {}
+  [[noreturn]] void fail(const std::string& msg) const { throw InputError(file_, path_, msg); }
+  Reader operator[](const std::string& key) const {
+    if (!j_.is_object()) fail("expected an object");
+    auto it = j_.find(key);
+    const std::string p = path_.empty() ? key : path_ + "." + key;
+    if (it == j_.end()) throw InputError(file_, p, "missing required field");
+    return Reader(*it, file_, p);
+  }
+  bool has(const std::string& key) const { return j_.is_object() && j_.contains(key) && !j_.at(key).is_null(); }
+  Reader at(std::size_t i) const { return Reader(j_.at(i), file_, path_ + "[" + std::to_string(i) + "]"); }
+  std::size_t size() const { return j_.size(); }
+  bool isArray() const { return j_.is_array(); }
+  const Json& json() const { return j_; }
+  double number() const {
+    if (!j_.is_number()) fail("expected a number");
+    const double v = j_.get<double>();
+    if (!std::isfinite(v)) fail("expected a finite number");
+    return v;
+  }
+  std::string string() const {
+    if (!j_.is_string()) fail("expected a string");
+    return j_.get<std::string>();
+  }
+  std::vector<double> numbers(int n) const {
+    if (!j_.is_array() || (n >= 0 && static_cast<int>(j_.size()) != n))
+      fail(n >= 0 ? "expected an array of " + std::to_string(n) + " numbers" : "expected an array of numbers");
+    std::vector<double> out;
+    for (std::size_t i = 0; i < j_.size(); ++i) out.push_back(at(i).number());
+    return out;
+  }
+  Vec3 vec3() const {
+    const auto v = numbers(3);
+    return Vec3(v[0], v[1], v[2]);
+  }
+  Quat quat() const {
+    const auto v = numbers(4);
+    const Vec4 c(v[0], v[1], v[2], v[3]);
+    if (std::abs(c.norm() - 1.0) > 1e-6) fail("expected a unit quaternion [x, y, z, w]");
+    return quatFromXyzw(c / c.norm());
+  }
+  void eachKey(const std::function<void(const std::string&, const Reader&)>& f) const {
+    if (!j_.is_object()) fail("expected an object");
+    for (auto it = j_.begin(); it != j_.end(); ++it) f(it.key(), (*this)[it.key()]);
+  }
+
+ private:
+  const Json& j_;
+  const std::string& file_;
+  std::string path_;
+};
+
+RootConfiguration readRoot(const Reader& r) {
+  RootConfiguration c;
+  c.position = r["xyz"].vec3();
+  c.orientation = r["quaternion"].quat();
+  const auto e = r["extra_joints"].numbers(-1);
+  if (e.size() > static_cast<std::size_t>(kMaxExtraRootJoints)) r["extra_joints"].fail("too many extra root joints");
+  c.extraJoints.resize(static_cast<Eigen::Index>(e.size()));
+  for (std::size_t i = 0; i < e.size(); ++i) c.extraJoints[static_cast<Eigen::Index>(i)] = e[i];
+  return c;
+}
+
+VecX readConfiguration(const Reader& r, const RobotModel& model) {
+  VecX q = neutralConfiguration(model);
+  if (model.hasFloatingBase()) {
+    const Reader root = r["root"];
+    setRootPlacement(model, q, makeIso(root["xyz"].vec3(), root["quaternion"].quat()));
+  }
+  std::vector<char> seen(static_cast<std::size_t>(model.njoints()), 0);
+  r["joints"].eachKey([&](const std::string& name, const Reader& v) {
+    if (!model.hasJoint(name)) v.fail("unknown joint '" + name + "' of robot " + model.name());
+    const int id = model.jointId(name);
+    q[model.joint(id).idxQ] = v.number();
+    seen[static_cast<std::size_t>(id)] = 1;
+  });
+  for (int i = 1; i < model.njoints(); ++i)
+    if (model.joint(i).nq == 1 && !seen[static_cast<std::size_t>(i)])
+      r["joints"].fail("missing joint '" + model.joint(i).name + "'");
+  return q;
+}
+
+}  // namespace
+
+std::string planToJson(const Plan& plan, const RobotModel& model) {
+  Json j;
+  j["format"] = "acyclic-plan";
+  j["version"] = 1;
+  j["problem"] = plan.problem;
+  j["problem_file"] = plan.problemFile;
+  j["robot"] = plan.robot;
+  j["seed"] = plan.seed;
+  j["status"] = plan.status;
+  Json states = Json::array();
+  for (std::size_t i = 0; i < plan.states.size(); ++i) {
+    const PlanState& s = plan.states[i];
+    Json js;
+    js["index"] = i;
+    js["root"] = root(s.root);
+    js["q"] = configuration(s.q, model);
+    js["com"] = vec(s.com);
+    js["b0"] = s.b0;
+    js["robustness"] = s.robustness;
+    Json inContact = Json::array();
+    Json patches = Json::object();
+    for (const PlanContact& c : s.contacts) {
+      inContact.push_back(c.limb);
+      Json p;
+      p["placement"] = pose(c.placement.translation(), Quat(c.placement.linear()).normalized());
+      p["normal"] = vec(c.normal);
+      p["friction"] = c.friction;
+      p["obstacle"] = c.obstacle;
+      patches[c.limb] = p;
+    }
+    js["effectors_in_contact"] = inContact;
+    js["contact_patches"] = patches;
+    js["broke"] = s.broke.empty() ? Json(nullptr) : Json(s.broke);
+    js["made"] = s.made.empty() ? Json(nullptr) : Json(s.made);
+    states.push_back(js);
+  }
+  j["states"] = states;
+  Json guide;
+  Json wps = Json::array();
+  for (const auto& w : plan.guide.waypoints) wps.push_back(root(w));
+  guide["waypoints"] = wps;
+  Json keys = Json::array();
+  for (const auto& k : plan.keyConfigurations) keys.push_back(root(k));
+  guide["key_configurations"] = keys;
+  j["guide"] = guide;
+  Json counters = Json::object();
+  for (const auto& [k, v] : plan.counters) counters[k] = v;
+  j["counters"] = counters;
+  // Last, and the only part that differs between two runs of the same problem and seed.
+  Json timings = Json::object();
+  for (const auto& [k, v] : plan.timings) timings[k] = v;
+  j["timings"] = timings;
+  return j.dump(1) + "\n";
+}
+
+void writePlan(const Plan& plan, const RobotModel& model, const std::string& path) {
+  writeFileAtomic(path, planToJson(plan, model));
+}
+
+Plan readPlanFromString(const std::string& text, const std::string& name, const RobotModel& model) {
+  Json j;
+  try {
+    j = Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    throw InputError(name, "", std::string("malformed JSON: ") + e.what());
+  }
+  const Reader r(j, name, "");
+  if (!j.is_object()) r.fail("expected a plan object");
+  if (!r.has("format") || r["format"].string() != "acyclic-plan") r.fail("not an acyclic plan (format field)");
+  Plan p;
+  p.problem = r["problem"].string();
+  p.problemFile = r.has("problem_file") ? r["problem_file"].string() : "";
+  p.robot = r["robot"].string();
+  if (p.robot != model.name() && p.robot != "")
+    r["robot"].fail("plan is for robot '" + p.robot + "', the problem's robot is '" + model.name() + "'");
+  const double seed = r["seed"].number();
+  if (seed < 0) r["seed"].fail("expected a seed >= 0");
+  p.seed = static_cast<std::uint64_t>(seed);
+  p.status = r["status"].string();
+  const Reader states = r["states"];
+  if (!states.isArray()) states.fail("expected an array of states");
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const Reader s = states.at(i);
+    PlanState st;
+    st.root = readRoot(s["root"]);
+    st.q = readConfiguration(s["q"], model);
+    st.com = s["com"].vec3();
+    st.b0 = s["b0"].number();
+    st.robustness = s["robustness"].number();
+    s["contact_patches"].eachKey([&](const std::string& limb, const Reader& c) {
+      PlanContact pc;
+      pc.limb = limb;
+      pc.placement = makeIso(c["placement"]["xyz"].vec3(), c["placement"]["quaternion"].quat());
+      pc.normal = c["normal"].vec3();
+      if (pc.normal.norm() < 1e-9) c["normal"].fail("expected a non-zero normal");
+      pc.normal.normalize();
+      pc.friction = c["friction"].number();
+      pc.obstacle = c.has("obstacle") ? c["obstacle"].string() : "";
+      st.contacts.push_back(pc);
+    });
+    st.broke = s.has("broke") ? s["broke"].string() : "";
+    st.made = s.has("made") ? s["made"].string() : "";
+    p.states.push_back(std::move(st));
+  }
+  if (r.has("guide")) {
+    const Reader g = r["guide"];
+    const Reader w = g["waypoints"];
+    for (std::size_t i = 0; i < w.size(); ++i) p.guide.waypoints.push_back(readRoot(w.at(i)));
+    const Reader k = g["key_configurations"];
+    for (std::size_t i = 0; i < k.size(); ++i) p.keyConfigurations.push_back(readRoot(k.at(i)));
+  }
+  if (r.has("counters"))
+    r["counters"].eachKey([&](const std::string& k, const Reader& v) { p.counters[k] = v.number(); });
+  if (r.has("timings")) r["timings"].eachKey([&](const std::string& k, const Reader& v) { p.timings[k] = v.number(); });
+  return p;
+}
+
+Plan readPlan(const std::string& path, const RobotModel& model) {
+  return readPlanFromString(readFile(path), path, model);
+}
+
+}  // namespace acyclic

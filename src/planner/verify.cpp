@@ -1,0 +1,272 @@
+#include "acyclic/planner/verify.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include "acyclic/core/error.hpp"
+#include "acyclic/equilibrium/contact_set.hpp"
+#include "acyclic/equilibrium/static_equilibrium.hpp"
+#include "acyclic/robot/kinematics.hpp"
+#include "acyclic/robot/robot_collision.hpp"
+#include "acyclic/scene/robot_scene.hpp"
+#include "acyclic/scene/scene_query.hpp"
+
+namespace acyclic {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+std::string num(double v, const char* f = "%.4g") {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), f, v);
+  return buf;
+}
+
+const Limb* findLimb(const RobotDescription& robot, const std::string& name, int* index = nullptr) {
+  for (std::size_t k = 0; k < robot.limbs.size(); ++k)
+    if (robot.limbs[k].name == name) {
+      if (index) *index = static_cast<int>(k);
+      return &robot.limbs[k];
+    }
+  return nullptr;
+}
+
+double angleDeg(const Vec3& a, const Vec3& b) {
+  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) / kDeg;
+}
+
+// Smallest weighted distance from r to the guide polyline, and the arc length where it is
+// reached (the polyline sampled finely; the guide is piecewise interpolated).
+std::pair<double, double> distanceToGuide(const RootPath& guide, const RootConfiguration& r) {
+  const double length = guide.length();
+  const double h = 2e-4;
+  double best = std::numeric_limits<double>::infinity(), where = 0;
+  const int n = std::max(1, static_cast<int>(std::ceil(length / h)));
+  for (int i = 0; i <= n; ++i) {
+    const double s = length * i / n;
+    const double d = rootDistance(guide.at(s), r);
+    if (d < best) {
+      best = d;
+      where = s;
+    }
+  }
+  return {best, where};
+}
+
+}  // namespace
+
+VerifyReport verifyPlan(const Problem& problem, const Plan& plan, const VerifyOptions& o) {
+  const RobotDescription& robot = *problem.robot;
+  const RobotModel& model = robot.model;
+  const Scene& scene = *problem.scene;
+  VerifyReport report;
+  auto fail = [&report](int state, const char* check, std::string message) {
+    report.violations.push_back({state, check, std::move(message)});
+  };
+  if (!plan.robot.empty() && plan.robot != model.name())
+    throw InputError(plan.problemFile, "robot", "plan is for robot '" + plan.robot + "', not " + model.name());
+  if (plan.states.empty()) {
+    fail(-1, "plan", "the plan has no state");
+    return report;
+  }
+
+  RobotData data(model);
+  RobotCollisionData collision(robot.collision);
+  SceneQueryData query;
+  StaticEquilibrium lp;
+
+  std::vector<char> effector(static_cast<std::size_t>(robot.collision.ngeometries()), 0);
+  std::vector<int> support(effector.size(), -1), body;
+  double previousArc = 0;
+  for (std::size_t i = 0; i < plan.states.size(); ++i) {
+    const PlanState& s = plan.states[i];
+    const int si = static_cast<int>(i);
+    ++report.statesChecked;
+    if (s.q.size() != model.nq() || !s.q.allFinite()) {
+      fail(
+          si, "plan",
+          "configuration has " + std::to_string(s.q.size()) + " finite values, expected " + std::to_string(model.nq()));
+      continue;
+    }
+    // Joint limits.
+    for (int j = 1; j < model.njoints(); ++j) {
+      const Joint& jt = model.joint(j);
+      if (jt.nq != 1) continue;
+      const double v = s.q[jt.idxQ];
+      if (v < jt.lower - o.limitTolerance || v > jt.upper + o.limitTolerance)
+        fail(si, "limits",
+             "joint " + jt.name + " = " + num(v) + " outside [" + num(jt.lower) + ", " + num(jt.upper) + "]");
+    }
+    forwardKinematics(model, data, s.q);
+    collision.update(model, robot.collision, data);
+
+    // Root: the state's root agrees with its configuration and lies on the guide.
+    RootConfiguration fromQ;
+    const Iso3 X_WR = rootPlacement(model, s.q);
+    fromQ.position = X_WR.translation();
+    fromQ.orientation = Quat(X_WR.linear()).normalized();
+    fromQ.extraJoints.resize(static_cast<Eigen::Index>(robot.extraRootJoints.size()));
+    for (std::size_t e = 0; e < robot.extraRootJoints.size(); ++e)
+      fromQ.extraJoints[static_cast<Eigen::Index>(e)] = s.q[model.joint(robot.extraRootJoints[e]).idxQ];
+    if (s.root.extraJoints.size() != fromQ.extraJoints.size() || rootDistance(fromQ, s.root) > o.rootTolerance)
+      fail(si, "root", "the state's root does not match the root of its configuration");
+    if (!plan.guide.empty()) {
+      const auto [d, arc] = distanceToGuide(plan.guide, fromQ);
+      if (d > o.rootTolerance) fail(si, "root", "root is " + num(d) + " (weighted) away from the guide path");
+      if (arc + o.rootTolerance < previousArc) fail(si, "root", "root moves backwards along the guide");
+      previousArc = std::max(previousArc, arc);
+    }
+    if (i == 0 && rootDistance(fromQ, problem.start) > o.rootTolerance)
+      fail(si, "root", "the first state is not at the problem's start");
+    if (i + 1 == plan.states.size() && plan.status == "solved" && rootDistance(fromQ, problem.goal) > o.rootTolerance)
+      fail(si, "root", "the last state is not at the problem's goal");
+
+    // Contacts: on a usable surface, aligned, matching FK; build the equilibrium contact set.
+    ContactSet contacts;
+    std::fill(effector.begin(), effector.end(), 0);
+    for (const PlanContact& c : s.contacts) {
+      int k = -1;
+      const Limb* limb = findLimb(robot, c.limb, &k);
+      if (!limb) {
+        fail(si, "contact", "unknown limb '" + c.limb + "'");
+        continue;
+      }
+      bool used = false;
+      for (int u : problem.limbs) used |= (u == k);
+      if (!used) fail(si, "contact", "limb " + c.limb + " is not one of the problem's limbs");
+      const Iso3& X_WF = data.X_WF[static_cast<std::size_t>(limb->effectorFrame)];
+      const Vec3 p = X_WF * limb->effectorOffset;
+      const Vec3 nEff = X_WF.linear() * limb->contactNormal;
+      const Vec3 pc = c.placement.translation();
+      if ((p - pc).norm() > o.contactTolerance)
+        fail(si, "contact", c.limb + ": effector is " + num((p - pc).norm() * 1e3) + " mm from its contact placement");
+      // A point contact constrains the position only; a surface contact the orientation too.
+      if (limb->contactType == ContactType::Surface && angleDeg(nEff, c.normal) > o.normalTolerance)
+        fail(si, "contact",
+             c.limb + ": effector normal is " + num(angleDeg(nEff, c.normal)) + " deg from the contact normal");
+      if (angleDeg(c.placement.linear().col(2), c.normal) > o.normalTolerance)
+        fail(si, "contact", c.limb + ": contact frame z is not the contact normal");
+      if (!(c.friction > 0) || !std::isfinite(c.friction)) fail(si, "contact", c.limb + ": friction must be > 0");
+      // Supporting surface: the contact point (and each sole corner) within tolerance of a
+      // contact-usable triangle whose normal agrees.
+      std::vector<Vec3> points{pc};
+      const double hx = 0.5 * limb->soleSize.x(), hy = 0.5 * limb->soleSize.y();
+      if (limb->contactType == ContactType::Surface)
+        for (int cx : {-1, 1})
+          for (int cy : {-1, 1}) points.push_back(c.placement * Vec3(cx * hx, cy * hy, 0));
+      NearestPointRequest nreq;
+      nreq.maxDistance = o.contactTolerance;
+      nreq.normalDirection = c.normal;
+      nreq.maxNormalAngle = o.normalTolerance * kDeg;
+      nreq.filter.contactOnly = true;
+      int supportObstacle = -1;
+      for (std::size_t pi = 0; pi < points.size(); ++pi) {
+        NearestPointResult nres;
+        nearestSurfacePoint(scene, points[pi], nreq, nres, query);
+        if (pi == 0) supportObstacle = nres.obstacle;
+        if (!nres.found)
+          fail(si, "contact",
+               c.limb + (pi == 0 ? ": contact point" : ": sole corner " + std::to_string(pi)) +
+                   " is not on a usable scene surface aligned with the normal (within " +
+                   num(o.contactTolerance * 1e3) + " mm, " + num(o.normalTolerance) + " deg)");
+      }
+      if (limb->contactType == ContactType::Surface)
+        contacts.addSurface(c.placement, hx, hy, c.friction);
+      else
+        contacts.addPoint(pc, c.normal, c.friction);
+      // The effector touches its supporting obstacle: it is tested against every other
+      // obstacle only (below); the rest of the limb against all of them.
+      for (int g : robot.collision.geometriesOfFrame(limb->effectorFrame)) {
+        effector[static_cast<std::size_t>(g)] = 1;
+        support[static_cast<std::size_t>(g)] = supportObstacle;
+      }
+    }
+
+    // Collisions with the scene and with itself.
+    body.clear();
+    for (int g = 0; g < robot.collision.ngeometries(); ++g)
+      if (!effector[static_cast<std::size_t>(g)]) body.push_back(g);
+    auto reportCollision = [&](const RobotSceneResult& r) {
+      fail(si, "collision",
+           "link " + model.frame(r.frame).name + " collides with obstacle '" +
+               (r.obstacle >= 0 ? scene.obstacle(static_cast<std::size_t>(r.obstacle)).name() : std::string("?")) +
+               "'");
+    };
+    RobotSceneRequest rreq;
+    rreq.geometries = &body;
+    RobotSceneResult rres;
+    if (collideRobot(scene, robot.collision, collision, rreq, rres, query)) reportCollision(rres);
+    for (int g = 0; g < robot.collision.ngeometries(); ++g) {
+      if (!effector[static_cast<std::size_t>(g)]) continue;
+      const std::vector<int> one{g};
+      RobotSceneRequest ereq;
+      ereq.geometries = &one;
+      ereq.collision.filter.mask.assign(scene.size(), true);
+      const int sup = support[static_cast<std::size_t>(g)];
+      if (sup >= 0) ereq.collision.filter.mask[static_cast<std::size_t>(sup)] = false;
+      RobotSceneResult eres;
+      if (collideRobot(scene, robot.collision, collision, ereq, eres, query)) reportCollision(eres);
+    }
+    SelfCollisionResult sres;
+    selfCollision(model, robot.collision, collision, SelfCollisionRequest{}, sres);
+    if (sres.collision)
+      fail(si, "self-collision",
+           robot.collision.geometry(sres.first).name + " collides with " + robot.collision.geometry(sres.second).name);
+
+    // Equilibrium, from scratch with CLP.
+    const Vec3 com = centerOfMass(model, data);
+    if ((com - s.com).norm() > 1e-6) fail(si, "equilibrium", "the state's COM is not the COM of its configuration");
+    if (contacts.empty()) {
+      fail(si, "equilibrium", "no contact: the robot cannot be in static equilibrium");
+    } else {
+      lp.setContacts(contacts);
+      EquilibriumRequest ereq;
+      ereq.com = com;
+      ereq.mass = model.totalMass();
+      ereq.backend = EquilibriumBackend::Clp;
+      const EquilibriumResult eres = lp.solve(ereq);
+      if (!eres.equilibrium)
+        fail(si, "equilibrium",
+             std::string("not in static equilibrium (LP ") + toString(eres.status) + ", r = " + num(eres.robustness) +
+                 " N)");
+      else if (eres.robustness < problem.parameters.robustness - o.equilibriumTolerance)
+        fail(si, "equilibrium",
+             "robustness r = " + num(eres.robustness) + " N below the threshold " + num(problem.parameters.robustness) +
+                 " N");
+    }
+
+    // Transition from the previous state.
+    if (i > 0) {
+      const PlanState& prev = plan.states[i - 1];
+      std::set<std::string> broke, made;
+      for (const PlanContact& a : prev.contacts) {
+        const PlanContact* b = nullptr;
+        for (const PlanContact& c : s.contacts)
+          if (c.limb == a.limb) b = &c;
+        const bool moved = b && ((b->placement.translation() - a.placement.translation()).norm() > o.contactTolerance ||
+                                 angleDeg(b->normal, a.normal) > o.normalTolerance);
+        if (!b || moved) broke.insert(a.limb);
+        if (moved) made.insert(a.limb);
+      }
+      for (const PlanContact& c : s.contacts) {
+        bool before = false;
+        for (const PlanContact& a : prev.contacts) before |= (a.limb == c.limb);
+        if (!before) made.insert(c.limb);
+      }
+      if (broke.size() > 1 || made.size() > 1)
+        fail(si, "transition",
+             std::to_string(broke.size()) + " contacts broken and " + std::to_string(made.size()) +
+                 " created since the previous state (at most one of each)");
+      const std::string b = broke.size() == 1 ? *broke.begin() : "";
+      const std::string m = made.size() == 1 ? *made.begin() : "";
+      if (broke.size() <= 1 && made.size() <= 1 && (b != s.broke || m != s.made))
+        fail(si, "transition",
+             "broke/made fields (" + (s.broke.empty() ? "-" : s.broke) + "/" + (s.made.empty() ? "-" : s.made) +
+                 ") disagree with the contacts (" + (b.empty() ? "-" : b) + "/" + (m.empty() ? "-" : m) + ")");
+    }
+  }
+  return report;
+}
+
+}  // namespace acyclic

@@ -1,0 +1,56 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "acyclic/core/error.hpp"
+#include "acyclic/io/plan_io.hpp"
+#include "planner/plan_fixture.hpp"
+
+using namespace acyclic;
+
+TEST(PlanIo, RoundTripIsByteIdentical) {
+  const test::HyqPlanFixture f;
+  const RobotModel& m = f.problem.robot->model;
+  const std::string a = planToJson(f.plan, m);
+  const Plan back = readPlanFromString(a, "mem.json", m);
+  EXPECT_EQ(planToJson(back, m), a);
+  ASSERT_EQ(back.states.size(), 2u);
+  EXPECT_EQ(back.states[1].broke, "rh");
+  EXPECT_EQ(back.states[0].contacts.size(), 4u);
+  EXPECT_TRUE(back.states[0].q.isApprox(f.plan.states[0].q, 1e-15));
+}
+
+TEST(PlanIo, WriteIsAtomicAndReadable) {
+  const test::HyqPlanFixture f;
+  const RobotModel& m = f.problem.robot->model;
+  const auto dir = std::filesystem::temp_directory_path() / "acyclic_test_plan_io";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "plan.json").string();
+  writePlan(f.plan, m, path);
+  EXPECT_EQ(readPlan(path, m).states.size(), 2u);
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << "temporary file left behind";
+}
+
+TEST(PlanIo, BadPlansNameTheField) {
+  const test::HyqPlanFixture f;
+  const RobotModel& m = f.problem.robot->model;
+  auto err = [&](const std::string& text) {
+    try {
+      readPlanFromString(text, "p.json", m);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("<no error>");
+  };
+  EXPECT_EQ(err("{").rfind("p.json: malformed JSON", 0), 0u);
+  EXPECT_EQ(err("{\"format\": \"x\"}"), "p.json: not an acyclic plan (format field)");
+  std::string text = planToJson(f.plan, m);
+  std::string bad = text;
+  bad.replace(bad.find("\"lf_haa_joint\""), 14, "\"no_such_joint\"");
+  EXPECT_NE(err(bad).find("states[0].q.joints.no_such_joint: unknown joint 'no_such_joint'"), std::string::npos)
+      << err(bad);
+  bad = text;
+  bad.replace(bad.find("\"robot\": \"hyq\""), 14, "\"robot\": \"hrp2\"");
+  EXPECT_NE(err(bad).find("plan is for robot 'hrp2'"), std::string::npos) << err(bad);
+}

@@ -1,0 +1,90 @@
+#include <gtest/gtest.h>
+
+#include "acyclic/planner/verify.hpp"
+#include "acyclic/robot/kinematics.hpp"
+#include "planner/plan_fixture.hpp"
+
+using namespace acyclic;
+
+namespace {
+// True when the report holds a violation of `check` at `state` whose message contains `text`.
+bool has(const VerifyReport& r, int state, const std::string& check, const std::string& text) {
+  for (const auto& v : r.violations)
+    if (v.state == state && v.check == check && v.message.find(text) != std::string::npos) return true;
+  return false;
+}
+std::string dump(const VerifyReport& r) {
+  std::string out;
+  for (const auto& v : r.violations) out += "[" + std::to_string(v.state) + " " + v.check + "] " + v.message + "\n";
+  return out;
+}
+}  // namespace
+
+TEST(Verify, HandBuiltPlanPasses) {
+  const test::HyqPlanFixture f;
+  const VerifyReport r = verifyPlan(f.problem, f.plan);
+  EXPECT_TRUE(r.ok()) << dump(r);
+  EXPECT_EQ(r.statesChecked, 2);
+}
+
+TEST(Verify, ContactMovedOffItsSurface) {
+  test::HyqPlanFixture f;
+  f.plan.states[0].contacts[0].placement.translation().z() += 0.05;
+  const VerifyReport r = verifyPlan(f.problem, f.plan);
+  EXPECT_TRUE(has(r, 0, "contact", "lf: effector is 50 mm from its contact placement")) << dump(r);
+  EXPECT_TRUE(has(r, 0, "contact", "lf: contact point is not on a usable scene surface")) << dump(r);
+}
+
+TEST(Verify, JointBeyondItsLimit) {
+  test::HyqPlanFixture f;
+  const RobotModel& m = f.problem.robot->model;
+  const Joint& knee = m.joint(m.jointId("rh_kfe_joint"));
+  f.plan.states[1].q[knee.idxQ] = knee.upper + 0.1;
+  const VerifyReport r = verifyPlan(f.problem, f.plan);
+  EXPECT_TRUE(has(r, 1, "limits", "joint rh_kfe_joint")) << dump(r);
+}
+
+TEST(Verify, TwoContactsBrokenAtOnce) {
+  test::HyqPlanFixture f;
+  f.plan.states[1].contacts.erase(f.plan.states[1].contacts.begin());  // lf as well as rh
+  const VerifyReport r = verifyPlan(f.problem, f.plan);
+  EXPECT_TRUE(has(r, 1, "transition", "2 contacts broken and 0 created")) << dump(r);
+}
+
+TEST(Verify, ComOutsideTheSupport) {
+  test::HyqPlanFixture f;
+  // Only the two left feet: the COM is not above the line between them.
+  auto& c = f.plan.states[1].contacts;
+  c = {c[0], c[2]};
+  ASSERT_EQ(c[0].limb, "lf");
+  ASSERT_EQ(c[1].limb, "lh");
+  const VerifyReport r = verifyPlan(f.problem, f.plan);
+  EXPECT_TRUE(has(r, 1, "equilibrium", "not in static equilibrium")) << dump(r);
+}
+
+TEST(Verify, RobustnessThresholdIsApplied) {
+  test::HyqPlanFixture f;
+  f.problem.parameters.robustness = 1e6;  // no stance holds a million newtons of margin
+  const VerifyReport r = verifyPlan(f.problem, f.plan);
+  EXPECT_TRUE(has(r, 0, "equilibrium", "below the threshold")) << dump(r);
+}
+
+TEST(Verify, WrongBrokeMadeFieldsAndRootOffTheGuide) {
+  test::HyqPlanFixture f;
+  f.plan.states[1].broke = "lf";
+  const VerifyReport r = verifyPlan(f.problem, f.plan);
+  EXPECT_TRUE(has(r, 1, "transition", "disagree with the contacts")) << dump(r);
+
+  test::HyqPlanFixture g;
+  g.plan.guide.waypoints[1].position.x() += 1.0;  // the guide goes elsewhere; roots stay at start
+  g.plan.states[1].q[0] += 0.3;                   // and state 1's root moves off the path
+  const VerifyReport r2 = verifyPlan(g.problem, g.plan);
+  EXPECT_TRUE(has(r2, 1, "root", "does not match the root of its configuration")) << dump(r2);
+}
+
+TEST(Verify, EmptyPlanIsAViolation) {
+  test::HyqPlanFixture f;
+  f.plan.states.clear();
+  const VerifyReport r = verifyPlan(f.problem, f.plan);
+  EXPECT_TRUE(has(r, -1, "plan", "no state"));
+}
