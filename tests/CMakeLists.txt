@@ -30,7 +30,8 @@ if(ACYCLIC_BUILD_TESTS)
     endif()
     target_link_libraries(test_${module} PRIVATE ${lib} GTest::gtest_main GTest::gmock
                           nlohmann_json::nlohmann_json yaml-cpp fcl)
-    gtest_discover_tests(test_${module} PROPERTIES LABELS "unit;${module}" DISCOVERY_TIMEOUT 60)
+    # Test names are prefixed by the module (ctest -R "^robot\\." runs one module).
+    gtest_discover_tests(test_${module} TEST_PREFIX "${module}." PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
   endforeach()
   add_subdirectory(packaging)
 endif()
