@@ -4,17 +4,11 @@
 #include <limits>
 
 #include "acyclic/core/error.hpp"
+#include "bvh_query.hpp"
 
 namespace acyclic {
 
-namespace {
-fcl::Transform3d toFcl(const Iso3& X) {
-  fcl::Transform3d T = fcl::Transform3d::Identity();
-  T.linear() = X.linear();
-  T.translation() = X.translation();
-  return T;
-}
-}  // namespace
+namespace {}  // namespace
 
 std::string ReachabilityResult::reason() const {
   if (valid) return "valid";
@@ -37,7 +31,6 @@ ReachabilityChecker::ReachabilityChecker(const ReachabilityVolumes& volumes, con
   for (const auto& b : volumes_.trunk().boxes) {
     auto box = std::make_shared<fcl::Boxd>(b.size);
     boxes_.push_back(box);
-    boxObjects_.push_back(std::make_unique<fcl::CollisionObjectd>(box));
   }
   for (const auto& l : volumes_.limbs()) {
     auto vertices = std::make_shared<std::vector<fcl::Vector3d>>();
@@ -49,12 +42,15 @@ ReachabilityChecker::ReachabilityChecker(const ReachabilityVolumes& volumes, con
     }
     auto convex = std::make_shared<fcl::Convexd>(vertices, l.rom.faceCount(), faces);
     convex->computeLocalAABB();
-    limbObjects_.push_back(std::make_unique<fcl::CollisionObjectd>(convex));
+    limbShapes_.push_back(convex);
+    const Eigen::AlignedBox3d b = l.rom.mesh.bounds();
+    detail::ShapeBox sb;
+    sb.center = b.center();
+    sb.halfExtent = 0.5 * b.sizes();
+    limbBounds_.push_back(sb);
   }
   lastSurfaces_.assign(volumes_.limbs().size(), nullptr);
-  trunkRequest_.maxContacts = 1;
-  limbRequest_.maxContacts = 1;
-  collisionResult_.hits.reserve(1024);
+  stack_.reserve(256);
   setScale(1.0);
 }
 
@@ -122,26 +118,40 @@ bool ReachabilityChecker::limbTest(int limb, const Iso3& X_WR, const RootConfigu
   const auto k = static_cast<std::size_t>(limb);
   if (!lastSurfaces_[k] || lastSurfaces_[k]->filter != filter) lastSurfaces_[k] = &surfaces(filter);
   const FilteredSurfaces& fs = *lastSurfaces_[k];
+  if (fs.scene.empty()) return false;
   const LimbVolume& v = volumes_.limbs()[k];
-  auto& object = *limbObjects_[k];
-  object.setTransform(toFcl(X_WR * v.limbRootInRoot(q0.extraJoints)));
-  object.computeAABB();
-  auto& r = collisionResult_;
-  r.clear();
-  if (fs.scene.empty() || !collide(fs.scene, object, limbRequest_, r, data_)) return false;
-  const auto& src = fs.source[static_cast<std::size_t>(r.triangle)];
+  const Iso3 X_WL = X_WR * v.limbRootInRoot(q0.extraJoints);
+  const detail::ShapeBox& sb = limbBounds_[k];
+  const Vec3 reach = X_WL.linear().cwiseAbs() * sb.halfExtent;
+  const Vec3 centre = X_WL * sb.center;
+  const Obstacle& surfaces = fs.scene.obstacle(0);
+  if (!surfaces.bounds().intersects(Eigen::AlignedBox3d(centre - reach, centre + reach))) return false;
+  const int t =
+      detail::firstIntersectingTriangle(*surfaces.bvh(), surfaces.pose(), *limbShapes_[k], X_WL, sb, solver_, stack_);
+  if (t < 0) return false;
+  const auto& src = fs.source[static_cast<std::size_t>(t)];
   obstacle = src.first;
   triangle = src.second;
   return true;
 }
 
-int ReachabilityChecker::trunkHit(const fcl::CollisionObjectd& box) {
-  // The scene itself, obstacle by obstacle: W0 is small and mostly away from obstacles, so
-  // the broad phase usually prunes everything (merging obstacles as for the limbs made the
-  // HRP-2 stairs check three times slower).
-  collisionResult_.clear();
-  if (!collide(scene_, box, trunkRequest_, collisionResult_, data_)) return -1;
-  return collisionResult_.obstacle;
+int ReachabilityChecker::trunkHit(int box, const Iso3& X_WB) {
+  // Obstacle by obstacle (W0 is small and mostly away from obstacles: the AABB test prunes
+  // nearly everything; merging obstacles as for the limbs made the HRP-2 check slower).
+  const auto& shape = *boxes_[static_cast<std::size_t>(box)];
+  const Vec3 half = 0.5 * shape.side;
+  const Vec3 reach = X_WB.linear().cwiseAbs() * half;
+  const Eigen::AlignedBox3d aabb(X_WB.translation() - reach, X_WB.translation() + reach);
+  detail::ShapeBox sb;
+  sb.halfExtent = half;
+  for (std::size_t o = 0; o < scene_.size(); ++o) {
+    const Obstacle& ob = scene_.obstacle(o);
+    if (!ob.bounds().intersects(aabb)) continue;
+    if (detail::firstIntersectingTriangle(*ob.bvh(), ob.pose(), shape, X_WB, sb, solver_, stack_) >= 0) {
+      return static_cast<int>(o);
+    }
+  }
+  return -1;
 }
 
 bool ReachabilityChecker::trunkFree(const RootConfiguration& q0, double scale) {
@@ -149,11 +159,7 @@ bool ReachabilityChecker::trunkFree(const RootConfiguration& q0, double scale) {
   const Iso3 X_WR = q0.placement();
   const auto& boxes = volumes_.trunk().boxes;
   for (std::size_t i = 0; i < boxes.size(); ++i) {
-    auto& object = *boxObjects_[i];
-    object.setTransform(toFcl(X_WR * boxes[i].X_RB));
-    object.computeAABB();
-    collisionResult_.clear();
-    if (trunkHit(object) >= 0) return false;
+    if (trunkHit(static_cast<int>(i), X_WR * boxes[i].X_RB) >= 0) return false;
   }
   return true;
 }
@@ -187,11 +193,7 @@ bool ReachabilityChecker::check(const RootConfiguration& q0, const ReachabilityR
   const Iso3 X_WR = q0.placement();
   const auto& boxes = volumes_.trunk().boxes;
   for (std::size_t i = 0; i < boxes.size(); ++i) {
-    auto& object = *boxObjects_[i];
-    object.setTransform(toFcl(X_WR * boxes[i].X_RB));
-    object.computeAABB();
-    collisionResult_.clear();
-    const int hit = trunkHit(object);
+    const int hit = trunkHit(static_cast<int>(i), X_WR * boxes[i].X_RB);
     if (hit >= 0) {
       result.trunkCollision = true;
       result.trunkBox = static_cast<int>(i);

@@ -24,6 +24,7 @@ GuideParameters stairsParameters(std::uint64_t seed) {
   p.rpyUpper = Vec3(0.1, 0.1, kPi);
   p.seed = seed;
   p.timeLimit = 5.0;
+  p.validationResolution = 0.01;  // the abstract condition has 15 cm jumps at the step edges
   return p;
 }
 
@@ -53,7 +54,8 @@ TEST(GuidePlanner, SolvesStairsAndEveryKeyIsValid) {
     for (std::size_t i = 1; i + 1 < r.keyConfigurations.size(); ++i) {
       EXPECT_LE(rootDistance(r.keyConfigurations[i - 1], r.keyConfigurations[i]), planner.parameters().step + 1e-9);
     }
-    // Every state at the validation resolution along the path is valid.
+    // Every state at the validation resolution along the path is valid (what the motion
+    // validator guarantees).
     for (std::size_t i = 1; i < r.path.size(); ++i) {
       const auto& a = r.path.waypoints[i - 1];
       const auto& b = r.path.waypoints[i];

@@ -10,6 +10,7 @@
 #include "acyclic/reachability/rom_builder.hpp"
 #include "acyclic/robot/kinematics.hpp"
 #include "acyclic/scene/scene.hpp"
+#include "acyclic/scene/scene_query.hpp"
 
 using namespace acyclic;
 
@@ -231,4 +232,62 @@ TEST(ReachabilityChecker, RefreshAfterMovingAnObstacle) {
   ReachabilityRequest req;
   req.filters = {legs, legs, legs, legs};
   EXPECT_FALSE(checker.check(q, req, res));
+}
+
+// The checker's own BVH traversal must answer exactly as FCL's scene collision queries
+// (scene_query.hpp) on the same shapes.
+TEST(ReachabilityChecker, AgreesWithFclSceneQueries) {
+  const Robot& r = hrp2();
+  Scene scene = flatGround();
+  for (int i = 0; i < 3; ++i) {
+    const double h = 0.15 * (i + 1);
+    scene.add(Obstacle::box("step" + std::to_string(i), Vec3(0.3, 1.0, h), makeIso(Vec3(1.15 + 0.3 * i, 0, h / 2))));
+  }
+  scene.add(Obstacle::cylinder("rail", 0.02, 1.0,
+                               makeIso(Vec3(1.3, -0.6, 1.1), Mat3(Eigen::AngleAxisd(1.1, Vec3::UnitY())))));
+  ReachabilityChecker checker(r.v, scene);
+  // The same volumes as FCL objects.
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> roms;
+  for (const auto& l : r.v.limbs()) {
+    auto vertices =
+        std::make_shared<std::vector<fcl::Vector3d>>(l.rom.mesh.vertices.begin(), l.rom.mesh.vertices.end());
+    auto faces = std::make_shared<std::vector<int>>();
+    for (const auto& t : l.rom.mesh.triangles) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+    roms.push_back(
+        std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Convexd>(vertices, l.rom.faceCount(), faces)));
+  }
+  SceneQueryData data;
+  CollisionRequest contactOnly;
+  contactOnly.filter.contactOnly = true;
+  CollisionResult res;
+  Rng rng(77);
+  int touching = 0, colliding = 0;
+  for (int i = 0; i < 1500; ++i) {
+    RootConfiguration q =
+        standing(r, Vec3(rng.uniform(-0.5, 2.5), rng.uniform(-1, 1), rng.uniform(0.1, 1.6)), rng.uniform(-3.14, 3.14));
+    q.orientation = Quat(Eigen::AngleAxisd(rng.uniform(-0.5, 0.5), Vec3::UnitX())) * q.orientation;
+    q.extraJoints << rng.uniform(-0.7, 0.7), rng.uniform(0, 1);
+    for (int k = 0; k < r.v.limbCount(); ++k) {
+      auto& o = *roms[static_cast<std::size_t>(k)];
+      const Iso3 X = r.v.limbRootPlacement(k, q);
+      o.setTransform(fcl::Transform3d(X.matrix()));
+      o.computeAABB();
+      res.clear();
+      const bool fclTouch = collide(scene, o, contactOnly, res, data);
+      ASSERT_EQ(checker.limbTouches(k, q), fclTouch) << "limb " << k << " at " << q.position.transpose();
+      touching += fclTouch;
+    }
+    bool fclHit = false;
+    for (const auto& b : r.v.trunk().scaled(1.2)) {
+      fcl::CollisionObjectd o(std::make_shared<fcl::Boxd>(b.size));
+      o.setTransform(fcl::Transform3d((q.placement() * b.X_RB).matrix()));
+      o.computeAABB();
+      res.clear();
+      fclHit |= collide(scene, o, CollisionRequest{}, res, data);
+    }
+    ASSERT_EQ(!checker.trunkFree(q, 1.2), fclHit) << q.position.transpose();
+    colliding += fclHit;
+  }
+  EXPECT_GT(touching, 500);
+  EXPECT_GT(colliding, 100);
 }

@@ -45,9 +45,12 @@ struct GuideParameters {
   /// the space's extent.
   double range = 0.0;
   /// Motion validation: a segment is valid when the states every `validationResolution` of
-  /// weighted distance along it (and its end) are; 0.01 is 1.4 cm of pure translation or
-  /// 1.9 degrees of pure rotation with the default weights.
-  double validationResolution = 0.01;
+  /// weighted distance along it (and its end) are. The default 0.03 is 4.3 cm of pure
+  /// translation or 5.7 degrees of pure rotation with the default weights (about OMPL's own
+  /// default, 1% of the space's extent, on a 3 m scene), well below the size of the volumes
+  /// checked (trunk boxes >= 0.2 m, limb volumes ~1 m), so no obstacle fits between two checked
+  /// states; each key configuration is checked again after discretisation.
+  double validationResolution = 0.03;
   RootDistanceWeights weights;
   /// Key configurations every `step` of weighted distance (0.7 * 0.15 m: the paper's torso
   /// moving about 15 cm between postures).

@@ -6,11 +6,14 @@
 /// required limbs), each limb only on the contact surfaces its filter accepts (e.g. legs on
 /// surfaces within 45 degrees of horizontal).
 ///
-/// Implementation: FCL objects for the W0 boxes (fcl::Boxd) and each W^k (fcl::Convexd, a
+/// Implementation: FCL shapes for the W0 boxes (fcl::Boxd) and each W^k (fcl::Convexd, a
 /// solid, so an obstacle triangle lying entirely inside a limb volume counts as touching) are
-/// built once per checker; a check only sets their transforms and queries the scene's broad
-/// phase (scene_query.hpp). Limb volumes are tested against a copy of the scene reduced to the
-/// triangles their surface filter accepts (built once per filter), so the first hit decides. With a reused checker and
+/// built once per checker. A check places them and walks the obstacles' OBBRSS BVHs with
+/// FCL's OBB overlap test and FCL's (libccd) shape-triangle intersection at the leaves, the
+/// same answer as the scene's collide() (tested) without FCL's per-call fitting of a bounding
+/// volume to the query shape. W0 boxes are tested obstacle by obstacle after an AABB test;
+/// limb volumes against one obstacle merging the triangles their surface filter accepts
+/// (built once per filter), so the first intersecting triangle decides. With a reused checker and
 /// result a check allocates nothing of its own (FCL's narrow phase allocates its traversal objects, as for every scene
 /// query).
 ///
@@ -18,7 +21,7 @@
 /// same immutable ReachabilityVolumes and Scene. After editing the scene call refresh().
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/convex.h>
-#include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/detail/gjk_solver_libccd.h>
 
 #include <memory>
 #include <string>
@@ -26,9 +29,12 @@
 
 #include "acyclic/reachability/reachability_volumes.hpp"
 #include "acyclic/scene/scene.hpp"
-#include "acyclic/scene/scene_query.hpp"
 
 namespace acyclic {
+
+namespace detail {
+struct ShapeBox;
+}
 
 /// Which scene triangles a limb may touch: those whose world normal is within `maxAngle`
 /// (rad) of `up`, on obstacles usable as contact surfaces. The default accepts any contact
@@ -103,8 +109,8 @@ class ReachabilityChecker {
   const Scene& scene_;
   double scale_ = -1;
   std::vector<std::shared_ptr<fcl::Boxd>> boxes_;
-  std::vector<std::unique_ptr<fcl::CollisionObjectd>> boxObjects_;
-  std::vector<std::unique_ptr<fcl::CollisionObjectd>> limbObjects_;
+  std::vector<std::shared_ptr<fcl::Convexd>> limbShapes_;  // W^k in the limb-root frame
+  std::vector<detail::ShapeBox> limbBounds_;               // their boxes in that frame
   // The contact surfaces a filter accepts, as a scene of their own: one obstacle holding the
   // accepted triangles of every contact obstacle (world frame). One collision query against
   // it, stopping at the first hit, is exact (no hit on a rejected triangle can hide an
@@ -116,13 +122,12 @@ class ReachabilityChecker {
   };
   std::unique_ptr<FilteredSurfaces> merge(const SurfaceFilter& filter, bool contactOnly) const;
   const FilteredSurfaces& surfaces(const SurfaceFilter& filter);
-  const FilteredSurfaces& obstacles();             // every obstacle merged, for W0
-  int trunkHit(const fcl::CollisionObjectd& box);  // obstacle hit by a W0 box, -1 if none
+  const FilteredSurfaces& obstacles();      // every obstacle merged, for W0
+  int trunkHit(int box, const Iso3& X_WB);  // obstacle hit by a W0 box, -1 if none
   std::vector<std::unique_ptr<FilteredSurfaces>> surfaces_;
   std::vector<const FilteredSurfaces*> lastSurfaces_;  // per limb, to skip the lookup
-  CollisionRequest trunkRequest_, limbRequest_;
-  CollisionResult collisionResult_;
-  SceneQueryData data_;
+  fcl::detail::GJKSolver_libccd<double> solver_;
+  std::vector<int> stack_;
   long checks_ = 0;
 };
 
