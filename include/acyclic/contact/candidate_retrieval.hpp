@@ -1,0 +1,65 @@
+#pragma once
+/// @file
+/// Candidate retrieval of the paper's Section V-C: for a root placement and a limb, the samples
+/// of the limb's database whose contact point (in world) lies within epsilon of an obstacle
+/// surface usable by the limb, each with the nearest surface point, its triangle and normal.
+///
+/// Method: the scene's usable triangles near the database's bounds are moved into the
+/// limb-root frame L; the octree is traversed from its root, keeping at each node only the
+/// triangles whose AABB and plane slab meet the node's box inflated by epsilon (a conservative
+/// test); at each occupied leaf the exact point-triangle distance of its samples to the
+/// remaining triangles decides. The result is therefore the same set as a scan of all samples
+/// (tested), without visiting the samples of voxels far from the scene.
+#include <vector>
+
+#include "acyclic/contact/limb_sample_database.hpp"
+#include "acyclic/scene/scene.hpp"
+#include "acyclic/scene/scene_query.hpp"
+
+namespace acyclic {
+
+struct CandidateRequest {
+  double epsilon = 0.03;  ///< m: a sample qualifies when its contact point is within epsilon of a surface
+  /// Usable obstacles (by default contact surfaces only: Obstacle::contact()).
+  ObstacleFilter filter{true, {}};
+};
+
+/// One candidate sample (world frame).
+struct Candidate {
+  int sample = -1;
+  double distance = 0;         ///< |contact point - nearest surface point| (m)
+  Vec3 point = Vec3::Zero();   ///< nearest surface point (W)
+  Vec3 normal = Vec3::Zero();  ///< outward unit normal of its triangle (W)
+  int obstacle = -1;           ///< Scene index
+  int triangle = -1;           ///< triangle of that obstacle
+};
+
+struct CandidateResult {
+  std::vector<Candidate> candidates;  ///< sorted by sample index
+  int trianglesConsidered = 0;        ///< usable triangles near the database's bounds
+  int nodesVisited = 0;               ///< octree nodes traversed
+  int samplesTested = 0;              ///< samples whose exact distance was computed
+  void clear() {
+    candidates.clear();
+    trianglesConsidered = nodesVisited = samplesTested = 0;
+  }
+};
+
+/// Reusable scratch of findCandidates (no allocation once warm).
+struct CandidateQueryData {
+  struct Triangle {
+    Vec3 a, b, c;     // in L
+    Vec3 n;           // unit normal in L
+    Vec3 lo, hi;      // AABB in L
+    Vec3 ea, eb, ec;  // inward edge normals n x (b - a), n x (c - b), n x (a - c): inside test
+    int obstacle, triangle;
+  };
+  std::vector<Triangle> triangles;
+  std::vector<int> active;  // per-depth lists of triangle indices, concatenated
+};
+
+/// @param X_WL placement of the limb-root frame in the world (LimbChain::X_WL()).
+void findCandidates(const LimbSampleDatabase& database, const Scene& scene, const Iso3& X_WL,
+                    const CandidateRequest& request, CandidateResult& result, CandidateQueryData& data);
+
+}  // namespace acyclic

@@ -1,0 +1,150 @@
+#pragma once
+/// @file
+/// Contact generation for one limb (paper Sec. V-C, Algorithm 1 GenerateContact and
+/// MaintainContact): retrieve the limb's samples within epsilon of the scene
+/// (candidate_retrieval.hpp), sort them by the limb's heuristic (heuristic.hpp, ties broken by
+/// sample index), project each onto its surface point with the IK (limb_kinematics.hpp) and
+/// return the first projected contact that is accepted:
+///  1. kinematic: the IK converged (1e-4 m / 1e-3 rad) and the joint limits hold;
+///  2. support (surface contacts): the sole's four corners lie on a usable surface within
+///     supportTolerance, on triangles whose normal is within supportAngle of the contact normal;
+///  3. collision: the limb is free of the rest of the robot (self-collision pairs with the limb's
+///     geometries) and of the scene. Contact exception, precisely: the geometries of the
+///     effector's body and of the bodies below it are tested against the scene lifted along
+///     the contact normal n by lift = max(0, max over their vertices v of (p_c - v).n) +
+///     contactTolerance (p_c the contact point), i.e. moved just above the contact plane; the
+///     other limb geometries are tested in place;
+///  4. equilibrium: the whole robot (COM from forward kinematics of the full configuration,
+///     total mass) with the other limbs' contacts and the new one is in robust static
+///     equilibrium, r = k b0 >= robustnessThreshold (equilibrium module, robustEnough).
+/// Failures are counted by reason: the paper's Table III (success / kinematic / equilibrium),
+/// plus the candidates-less, support and collision reasons.
+///
+/// A ContactGenerator holds references to the (immutable, shared) robot description, scene
+/// and sample databases, and its own scratch: use one per thread.
+#include <memory>
+#include <vector>
+
+#include "acyclic/contact/candidate_retrieval.hpp"
+#include "acyclic/contact/heuristic.hpp"
+#include "acyclic/contact/limb_kinematics.hpp"
+#include "acyclic/contact/limb_sample_database.hpp"
+#include "acyclic/equilibrium/contact_set.hpp"
+#include "acyclic/equilibrium/static_equilibrium.hpp"
+#include "acyclic/robot/robot_description.hpp"
+#include "acyclic/scene/robot_scene.hpp"
+#include "acyclic/scene/scene.hpp"
+
+namespace acyclic {
+
+/// An active contact of a limb (world frame).
+struct LimbContact {
+  int limb = -1;                          ///< index in RobotDescription::limbs
+  ContactType type = ContactType::Point;  ///< as the limb's
+  Iso3 X_WC = Iso3::Identity();           ///< contact frame: origin on the surface, z = outward surface normal
+  Eigen::Vector2d halfSize = Eigen::Vector2d::Zero();  ///< sole half sizes along C's x, y (surface)
+  double mu = 0.5;                                     ///< friction of the touched surface
+  int obstacle = -1, triangle = -1;                    ///< touched obstacle (Scene index) and triangle
+  Vec3 position() const { return X_WC.translation(); }
+  Vec3 normal() const { return X_WC.linear().col(2); }
+};
+
+/// Adds a limb contact to an equilibrium contact set (a point, or the sole's 4 corners).
+void addToContactSet(const LimbContact& contact, ContactSet& set);
+
+struct ContactGeneratorParameters {
+  double epsilon = 0.03;    ///< candidate distance to a surface (m)
+  IkParameters ik;          ///< tolerances 1e-4 m / 1e-3 rad, bounded iterations
+  int maxCandidates = 100;  ///< candidates projected at most per call (best first)
+  /// Surface contacts: a candidate whose sample contact normal deviates more than this from the
+  /// surface normal is a kinematic failure without running the IK (rad; such projections mostly
+  /// end at the joint limits, see docs/contact-generation.md).
+  double maxNormalDeviation = 0.8;
+  double supportTolerance = 1e-3;   ///< sole corner to surface distance (m)
+  double supportAngle = 0.0872665;  ///< rad (5 deg): corner triangle normal vs contact normal
+  double contactTolerance = 2e-3;   ///< lift of the effector geometries above the contact plane (m)
+  double defaultFriction = 0.5;     ///< mu of surfaces without their own
+  double robustnessThreshold = 0;   ///< r = k b0 (N) the new state must reach (the problem's threshold)
+  int generatorsPerContact = 4;     ///< friction pyramid edges
+  EquilibriumBackend backend = EquilibriumBackend::Dense;
+};
+
+enum class ContactStatus { Success, NoCandidates, Kinematic, Unsupported, Collision, Equilibrium };
+/// "success", "no_candidates", "kinematic", "unsupported", "collision", "equilibrium".
+const char* toString(ContactStatus status);
+
+/// Outcome counts (the paper's Table III and its finer reasons).
+struct ContactOutcomeCounts {
+  long success = 0, noCandidates = 0, kinematic = 0, unsupported = 0, collision = 0, equilibrium = 0;
+  void record(ContactStatus status, long n = 1);
+  long total() const { return success + noCandidates + kinematic + unsupported + collision + equilibrium; }
+  ContactOutcomeCounts& operator+=(const ContactOutcomeCounts& o);
+};
+
+struct ContactRequest {
+  const VecX* configuration = nullptr;                 ///< whole-body q (root + other limbs), size nq
+  int limb = -1;                                       ///< the limb to place
+  const std::vector<LimbContact>* contacts = nullptr;  ///< the other limbs' active contacts (may be null)
+  /// Root position of the previous state: EFORT's motion direction is root(q) - previous.
+  bool hasPreviousRoot = false;
+  Vec3 previousRoot = Vec3::Zero();
+};
+
+struct MaintainRequest {
+  const VecX* configuration = nullptr;                 ///< whole-body q with the NEW root, size nq
+  const LimbContact* contact = nullptr;                ///< the limb's existing contact to keep
+  const std::vector<LimbContact>* contacts = nullptr;  ///< the other limbs' active contacts (may be null)
+};
+
+struct ContactResult {
+  ContactStatus status = ContactStatus::NoCandidates;
+  VecX configuration;             ///< success: the request's q with the limb's joints set
+  LimbContact contact;            ///< success: the new contact
+  int sample = -1;                ///< success: the sample it was projected from
+  double b0 = 0;                  ///< success: LP (10) b0 (N)
+  double robustness = 0;          ///< success: r = k b0 (N)
+  int candidates = 0;             ///< retrieved candidates
+  int tried = 0;                  ///< candidates projected
+  IkResult ik;                    ///< of the last projection
+  ContactOutcomeCounts rejected;  ///< per-candidate rejection reasons of this call
+};
+
+class ContactGenerator {
+ public:
+  /// @param databases one per limb of the description (nullptr for limbs without one); they,
+  /// the description and the scene must outlive the generator.
+  /// @throws InputError naming `limbs[i].heuristic` for an unknown heuristic name.
+  ContactGenerator(const RobotDescription& description, const Scene& scene,
+                   std::vector<const LimbSampleDatabase*> databases, const ContactGeneratorParameters& parameters = {});
+  ~ContactGenerator();
+
+  /// GenerateContact: the first accepted contact of request.limb, or a failure whose status is
+  /// the furthest stage a candidate reached. Adds the outcome to counts().
+  /// @throws InputError for a missing configuration, a bad limb index or a limb without database.
+  void generate(const ContactRequest& request, ContactResult& result);
+  /// MaintainContact: re-solves the limb's IK (warm start: its joints in the request) so that its
+  /// contact frame keeps the existing placement (position, and orientation for surface
+  /// contacts), with the same acceptance tests (support excepted: the placement is unchanged).
+  void maintain(const MaintainRequest& request, ContactResult& result);
+
+  /// Replaces the heuristic of a limb (default: the limb's `heuristic` name).
+  void setHeuristic(int limb, std::unique_ptr<Heuristic> heuristic);
+  const Heuristic& heuristic(int limb) const { return *heuristics_.at(static_cast<std::size_t>(limb)); }
+  const ContactGeneratorParameters& parameters() const { return parameters_; }
+  /// Outcomes of every generate/maintain call so far.
+  const ContactOutcomeCounts& counts() const { return counts_; }
+
+ private:
+  struct Scratch;
+  bool accept(int limb, const LimbContact& contact, bool checkSupport, const std::vector<LimbContact>* others,
+              ContactStatus& failure, ContactResult& result);
+  const RobotDescription& description_;
+  const Scene& scene_;
+  std::vector<const LimbSampleDatabase*> databases_;
+  ContactGeneratorParameters parameters_;
+  std::vector<std::unique_ptr<Heuristic>> heuristics_;
+  std::unique_ptr<Scratch> s_;
+  ContactOutcomeCounts counts_;
+};
+
+}  // namespace acyclic

@@ -1,0 +1,170 @@
+#include "acyclic/contact/candidate_retrieval.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace acyclic {
+
+namespace {
+
+constexpr unsigned kTreeDepth = 16;
+constexpr int kKeyOffset = 32768;  // octomap's tree_max_val for depth 16
+
+struct Traversal {
+  const octomap::OcTree& tree;
+  const LimbSampleDatabase& db;
+  const Scene& scene;
+  const Iso3& X_WL;
+  double eps, res;
+  CandidateQueryData& data;
+  CandidateResult& result;
+  int cursor = 0;  // voxel table position: leaves are met in increasing Morton order
+
+  // Keeps the triangles of data.active[begin, end) that may be within eps of the node box.
+  void visit(const octomap::OcTreeNode* node, unsigned depth, const unsigned k[3], std::size_t begin, std::size_t end) {
+    ++result.nodesVisited;
+    const double size = res * static_cast<double>(1u << (kTreeDepth - depth));
+    const double h = 0.5 * size;
+    Vec3 c;
+    for (int a = 0; a < 3; ++a) c[a] = (static_cast<double>(static_cast<int>(k[a]) - kKeyOffset)) * res + h;
+    const std::size_t mine = data.active.size();
+    const double reach = h + eps;
+    for (std::size_t t = begin; t < end; ++t) {
+      const int ti = data.active[t];
+      const CandidateQueryData::Triangle& T = data.triangles[static_cast<std::size_t>(ti)];
+      if ((T.lo.array() > c.array() + reach).any() || (T.hi.array() < c.array() - reach).any()) continue;
+      if (std::abs(T.n.dot(c - T.a)) > h * T.n.cwiseAbs().sum() + eps) continue;
+      data.active.push_back(ti);
+    }
+    const std::size_t mineEnd = data.active.size();
+    if (mineEnd > mine) {
+      if (depth == kTreeDepth) {
+        leaf(k, mine, mineEnd);
+      } else if (tree.nodeHasChildren(node)) {
+        const unsigned half = 1u << (kTreeDepth - depth - 1);
+        for (unsigned i = 0; i < 8; ++i) {
+          if (!tree.nodeChildExists(node, i)) continue;
+          const unsigned kc[3] = {k[0] + ((i & 1) ? half : 0), k[1] + ((i & 2) ? half : 0),
+                                  k[2] + ((i & 4) ? half : 0)};
+          visit(tree.getNodeChild(node, i), depth + 1, kc, mine, mineEnd);
+        }
+      }
+    }
+    data.active.resize(mine);
+  }
+
+  void leaf(const unsigned k[3], std::size_t begin, std::size_t end) {
+    const octomap::OcTreeKey key(static_cast<octomap::key_type>(k[0]), static_cast<octomap::key_type>(k[1]),
+                                 static_cast<octomap::key_type>(k[2]));
+    const std::uint64_t code = mortonCode(key);
+    cursor = db.voxelFrom(code, cursor);
+    if (cursor >= db.voxelCount() || db.voxelCode(cursor) != code) return;
+    const int first = db.voxelStart(cursor), last = db.voxelStart(cursor + 1);
+    for (int i = first; i < last; ++i) {
+      const Vec3 p = db.position(i);
+      ++result.samplesTested;
+      double best = eps * eps;
+      int bestT = -1;
+      Vec3 bestPoint = Vec3::Zero();
+      for (std::size_t t = begin; t < end; ++t) {
+        const int ti = data.active[t];
+        const CandidateQueryData::Triangle& T = data.triangles[static_cast<std::size_t>(ti)];
+        // The plane distance bounds the triangle distance from below; a point projecting inside
+        // the triangle is at exactly that distance (the common case, no closest-point search).
+        const double dp = T.n.dot(p - T.a);
+        if (dp * dp > best) continue;
+        Vec3 x;
+        if (T.ea.dot(p - T.a) >= 0 && T.eb.dot(p - T.b) >= 0 && T.ec.dot(p - T.c) >= 0) {
+          x = p - dp * T.n;
+        } else {
+          x = closestPointOnTriangle(p, T.a, T.b, T.c);
+        }
+        const double d2 = (x - p).squaredNorm();
+        // Triangles are in scene order: on a tie the first (lowest obstacle, triangle) wins.
+        if (d2 < best || (d2 == best && bestT < 0) || (d2 == best && ti < bestT)) {
+          best = d2;
+          bestT = ti;
+          bestPoint = x;
+        }
+      }
+      if (bestT < 0) continue;
+      const CandidateQueryData::Triangle& T = data.triangles[static_cast<std::size_t>(bestT)];
+      Candidate cand;
+      cand.sample = i;
+      cand.distance = std::sqrt(best);
+      cand.point = X_WL * bestPoint;
+      cand.obstacle = T.obstacle;
+      cand.triangle = T.triangle;
+      cand.normal =
+          scene.obstacle(static_cast<std::size_t>(T.obstacle)).worldNormals()[static_cast<std::size_t>(T.triangle)];
+      result.candidates.push_back(cand);
+    }
+  }
+};
+
+}  // namespace
+
+void findCandidates(const LimbSampleDatabase& db, const Scene& scene, const Iso3& X_WL, const CandidateRequest& request,
+                    CandidateResult& result, CandidateQueryData& data) {
+  result.clear();
+  data.triangles.clear();
+  data.active.clear();
+  if (db.size() == 0 || scene.empty()) return;
+  const double eps = std::max(0.0, request.epsilon);
+  // The database's bounds inflated by eps, in L and as a world AABB.
+  Eigen::AlignedBox3d boxL = db.bounds();
+  boxL.min().array() -= eps;
+  boxL.max().array() += eps;
+  Eigen::AlignedBox3d boxW;
+  boxW.setEmpty();
+  for (int i = 0; i < 8; ++i) boxW.extend(X_WL * boxL.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)));
+  const Iso3 X_LW = X_WL.inverse();
+  for (std::size_t o = 0; o < scene.size(); ++o) {
+    const Obstacle& ob = scene.obstacle(o);
+    if (!request.filter.accepts(ob) || !ob.bounds().intersects(boxW)) continue;
+    const TriangleMesh& mesh = ob.worldMesh();
+    const std::vector<Vec3>& normals = ob.worldNormals();
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+      const Vec3i& tri = mesh.triangles[t];
+      const Vec3& a = mesh.vertices[static_cast<std::size_t>(tri[0])];
+      const Vec3& b = mesh.vertices[static_cast<std::size_t>(tri[1])];
+      const Vec3& c = mesh.vertices[static_cast<std::size_t>(tri[2])];
+      const Vec3 lo = a.cwiseMin(b).cwiseMin(c), hi = a.cwiseMax(b).cwiseMax(c);
+      if ((lo.array() > boxW.max().array()).any() || (hi.array() < boxW.min().array()).any()) continue;
+      CandidateQueryData::Triangle T;
+      T.a = X_LW * a;
+      T.b = X_LW * b;
+      T.c = X_LW * c;
+      T.n = X_LW.linear() * normals[t];
+      T.lo = T.a.cwiseMin(T.b).cwiseMin(T.c);
+      T.hi = T.a.cwiseMax(T.b).cwiseMax(T.c);
+      if ((T.lo.array() > boxL.max().array()).any() || (T.hi.array() < boxL.min().array()).any()) continue;
+      if (T.n.squaredNorm() < 0.5) continue;  // degenerate triangle: no surface, no normal
+      T.n.normalize();
+      T.ea = T.n.cross(T.b - T.a);
+      T.eb = T.n.cross(T.c - T.b);
+      T.ec = T.n.cross(T.a - T.c);
+      if (T.ea.dot(T.c - T.a) < 0) {  // normal and winding disagree: flip the inside test
+        T.ea = -T.ea;
+        T.eb = -T.eb;
+        T.ec = -T.ec;
+      }
+      T.obstacle = static_cast<int>(o);
+      T.triangle = static_cast<int>(t);
+      data.triangles.push_back(T);
+    }
+  }
+  result.trianglesConsidered = static_cast<int>(data.triangles.size());
+  if (data.triangles.empty()) return;
+  const octomap::OcTree& tree = db.octree();
+  const octomap::OcTreeNode* root = tree.getRoot();
+  if (!root) return;
+  for (std::size_t t = 0; t < data.triangles.size(); ++t) data.active.push_back(static_cast<int>(t));
+  Traversal tr{tree, db, scene, X_WL, eps, db.resolution(), data, result, 0};
+  const unsigned k0[3] = {0, 0, 0};
+  tr.visit(root, 0, k0, 0, data.active.size());
+  // Children are visited 0..7 and samples are stored in that (Morton) order: the candidates
+  // come out sorted by sample index.
+}
+
+}  // namespace acyclic

@@ -1,0 +1,375 @@
+#include "acyclic/contact/contact_generator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "acyclic/core/error.hpp"
+#include "acyclic/robot/kinematics.hpp"
+#include "acyclic/robot/robot_collision.hpp"
+
+namespace acyclic {
+
+void addToContactSet(const LimbContact& c, ContactSet& set) {
+  if (c.type == ContactType::Surface) {
+    set.addSurface(c.X_WC, c.halfSize.x(), c.halfSize.y(), c.mu);
+  } else {
+    set.addPoint(c.X_WC.translation(), c.X_WC.linear().col(2), c.mu);
+  }
+}
+
+const char* toString(ContactStatus s) {
+  switch (s) {
+    case ContactStatus::Success:
+      return "success";
+    case ContactStatus::NoCandidates:
+      return "no_candidates";
+    case ContactStatus::Kinematic:
+      return "kinematic";
+    case ContactStatus::Unsupported:
+      return "unsupported";
+    case ContactStatus::Collision:
+      return "collision";
+    case ContactStatus::Equilibrium:
+      return "equilibrium";
+  }
+  return "?";
+}
+
+void ContactOutcomeCounts::record(ContactStatus s, long n) {
+  switch (s) {
+    case ContactStatus::Success:
+      success += n;
+      break;
+    case ContactStatus::NoCandidates:
+      noCandidates += n;
+      break;
+    case ContactStatus::Kinematic:
+      kinematic += n;
+      break;
+    case ContactStatus::Unsupported:
+      unsupported += n;
+      break;
+    case ContactStatus::Collision:
+      collision += n;
+      break;
+    case ContactStatus::Equilibrium:
+      equilibrium += n;
+      break;
+  }
+}
+
+ContactOutcomeCounts& ContactOutcomeCounts::operator+=(const ContactOutcomeCounts& o) {
+  success += o.success;
+  noCandidates += o.noCandidates;
+  kinematic += o.kinematic;
+  unsupported += o.unsupported;
+  collision += o.collision;
+  equilibrium += o.equilibrium;
+  return *this;
+}
+
+struct ContactGenerator::Scratch {
+  explicit Scratch(const RobotDescription& d, int generators)
+      : data(d.model), cdata(d.collision), cs(generators), q(d.model.nq()) {}
+  RobotData data;
+  RobotCollisionData cdata;
+  SceneQueryData sq;
+  std::vector<LimbChain> chains;
+  std::vector<std::vector<int>> limbGeoms, liftGeoms, fixedGeoms;
+  CandidateResult cand;
+  CandidateQueryData cq;
+  std::vector<std::pair<double, int>> order;
+  ContactSet cs;
+  StaticEquilibrium eq;
+  EquilibriumResult eqr;
+  VecX q;
+  LimbVector ql;
+  RobotSceneRequest rreq;
+  RobotSceneResult rres;
+  SelfCollisionRequest sreq;
+  SelfCollisionResult sres;
+  NearestPointRequest npreq;
+  NearestPointResult npres;
+};
+
+ContactGenerator::ContactGenerator(const RobotDescription& d, const Scene& scene,
+                                   std::vector<const LimbSampleDatabase*> databases,
+                                   const ContactGeneratorParameters& p)
+    : description_(d), scene_(scene), databases_(std::move(databases)), parameters_(p) {
+  if (databases_.size() != d.limbs.size())
+    throw InputError("", "databases",
+                     "expected one sample database per limb (" + std::to_string(d.limbs.size()) + "), got " +
+                         std::to_string(databases_.size()));
+  s_ = std::make_unique<Scratch>(d, p.generatorsPerContact);
+  const RobotModel& model = d.model;
+  for (std::size_t k = 0; k < d.limbs.size(); ++k) {
+    const Limb& limb = d.limbs[k];
+    s_->chains.emplace_back(model, limb);
+    LimbVector ref;
+    s_->chains.back().get(d.defaultConfiguration(), ref);
+    heuristics_.push_back(makeHeuristic(limb.heuristic, ref, d.file, "limbs[" + std::to_string(k) + "].heuristic"));
+    std::vector<int> bodies, lifted;
+    for (int j = 1; j < model.njoints(); ++j) {
+      if (model.isAncestor(limb.rootJoint, j)) bodies.push_back(j);
+      if (model.isAncestor(limb.joints.back(), j)) lifted.push_back(j);
+    }
+    s_->limbGeoms.push_back(d.collision.geometriesOfJoints(bodies));
+    s_->liftGeoms.push_back(d.collision.geometriesOfJoints(lifted));
+    std::vector<int> fixed;
+    for (int g : s_->limbGeoms.back()) {
+      if (!std::binary_search(s_->liftGeoms.back().begin(), s_->liftGeoms.back().end(), g)) fixed.push_back(g);
+    }
+    s_->fixedGeoms.push_back(std::move(fixed));
+  }
+  s_->npreq.filter.contactOnly = true;
+  s_->npreq.maxDistance = p.supportTolerance;
+}
+
+ContactGenerator::~ContactGenerator() = default;
+
+void ContactGenerator::setHeuristic(int limb, std::unique_ptr<Heuristic> h) {
+  heuristics_.at(static_cast<std::size_t>(limb)) = std::move(h);
+}
+
+bool ContactGenerator::accept(int limbIndex, const LimbContact& contact, bool checkSupport,
+                              const std::vector<LimbContact>* others, ContactStatus& failure, ContactResult& result) {
+  Scratch& s = *s_;
+  const RobotModel& model = description_.model;
+  const RobotCollisionModel& cm = description_.collision;
+  const Vec3 n = contact.normal();
+  const Vec3 pc = contact.position();
+  if (checkSupport && contact.type == ContactType::Surface) {
+    const double cosMax = std::cos(parameters_.supportAngle);
+    for (int c = 0; c < 4; ++c) {
+      const Vec3 corner =
+          contact.X_WC * Vec3((c & 1 ? 1 : -1) * contact.halfSize.x(), (c & 2 ? 1 : -1) * contact.halfSize.y(), 0.0);
+      if (!nearestSurfacePoint(scene_, corner, s.npreq, s.npres, s.sq) || s.npres.normal.dot(n) < cosMax) {
+        failure = ContactStatus::Unsupported;
+        return false;
+      }
+    }
+  }
+  forwardKinematics(model, s.data, s.q);
+  s.cdata.update(model, cm, s.data);
+  const auto L = static_cast<std::size_t>(limbIndex);
+  s.sreq.geometries = &s.limbGeoms[L];
+  selfCollision(model, cm, s.cdata, s.sreq, s.sres);
+  if (s.sres.collision) {
+    failure = ContactStatus::Collision;
+    return false;
+  }
+  if (!s.fixedGeoms[L].empty()) {
+    s.rreq.geometries = &s.fixedGeoms[L];
+    if (collideRobot(scene_, cm, s.cdata, s.rreq, s.rres, s.sq)) {
+      failure = ContactStatus::Collision;
+      return false;
+    }
+  }
+  if (!s.liftGeoms[L].empty()) {
+    double lift = 0;
+    for (int g : s.liftGeoms[L]) {
+      const Iso3 X_WG(s.cdata.objects[static_cast<std::size_t>(g)].getTransform().matrix());
+      for (const Vec3& v : cm.geometry(g).mesh.vertices) lift = std::max(lift, (pc - X_WG * v).dot(n));
+    }
+    lift += parameters_.contactTolerance;
+    for (int g : s.liftGeoms[L]) {
+      fcl::CollisionObjectd& o = s.cdata.objects[static_cast<std::size_t>(g)];
+      fcl::Transform3d X = o.getTransform();
+      X.translation() += lift * n;
+      o.setTransform(X);
+      o.computeAABB();
+    }
+    s.rreq.geometries = &s.liftGeoms[L];
+    if (collideRobot(scene_, cm, s.cdata, s.rreq, s.rres, s.sq)) {
+      failure = ContactStatus::Collision;
+      return false;
+    }
+  }
+  s.cs.clear();
+  if (others) {
+    for (const LimbContact& c : *others) {
+      if (c.limb != limbIndex) addToContactSet(c, s.cs);
+    }
+  }
+  addToContactSet(contact, s.cs);
+  s.eq.setContacts(s.cs);
+  EquilibriumRequest er;
+  er.com = centerOfMass(model, s.data);
+  er.mass = model.totalMass();
+  er.backend = parameters_.backend;
+  s.eq.solve(er, s.eqr);
+  if (!robustEnough(s.eqr, parameters_.robustnessThreshold)) {
+    failure = ContactStatus::Equilibrium;
+    return false;
+  }
+  result.b0 = s.eqr.b0;
+  result.robustness = s.eqr.robustness;
+  return true;
+}
+
+namespace {
+int stageRank(ContactStatus s) {
+  switch (s) {
+    case ContactStatus::NoCandidates:
+      return 0;
+    case ContactStatus::Kinematic:
+      return 1;
+    case ContactStatus::Unsupported:
+      return 2;
+    case ContactStatus::Collision:
+      return 3;
+    case ContactStatus::Equilibrium:
+      return 4;
+    case ContactStatus::Success:
+      return 5;
+  }
+  return 0;
+}
+}  // namespace
+
+void ContactGenerator::generate(const ContactRequest& req, ContactResult& result) {
+  const RobotModel& model = description_.model;
+  if (!req.configuration || req.configuration->size() != model.nq())
+    throw InputError("", "configuration", "expected a configuration of size " + std::to_string(model.nq()));
+  if (req.limb < 0 || req.limb >= static_cast<int>(description_.limbs.size()))
+    throw InputError("", "limb", "no limb " + std::to_string(req.limb));
+  const auto L = static_cast<std::size_t>(req.limb);
+  const LimbSampleDatabase* db = databases_[L];
+  if (!db) throw InputError("", "limb", "limb '" + description_.limbs[L].name + "' has no sample database");
+  Scratch& s = *s_;
+  const Limb& limb = description_.limbs[L];
+  LimbChain& chain = s.chains[L];
+  result.status = ContactStatus::NoCandidates;
+  result.sample = -1;
+  result.candidates = result.tried = 0;
+  result.rejected = ContactOutcomeCounts();
+  result.ik = IkResult();
+
+  s.q = *req.configuration;
+  forwardKinematics(model, s.data, s.q);
+  chain.setBase(s.data.X_WJ[static_cast<std::size_t>(chain.parentJoint())]);
+  const Iso3 X_WL = chain.X_WL();
+  CandidateRequest creq;
+  creq.epsilon = parameters_.epsilon;
+  findCandidates(*db, scene_, X_WL, creq, s.cand, s.cq);
+  result.candidates = static_cast<int>(s.cand.candidates.size());
+  if (s.cand.candidates.empty()) {
+    counts_.record(result.status);
+    return;
+  }
+  const Mat3 R_LW = X_WL.linear().transpose();
+  HeuristicContext ctx;
+  if (req.hasPreviousRoot) {
+    const Vec3 d = rootPlacement(model, s.q).translation() - req.previousRoot;
+    if (d.norm() > 1e-12) ctx.motion = R_LW * d.normalized();
+  }
+  const Heuristic& h = *heuristics_[L];
+  s.order.clear();
+  for (std::size_t c = 0; c < s.cand.candidates.size(); ++c) {
+    const Candidate& cand = s.cand.candidates[c];
+    ctx.normal = R_LW * cand.normal;
+    const auto& f = scene_.obstacle(static_cast<std::size_t>(cand.obstacle)).friction();
+    ctx.mu = f ? *f : parameters_.defaultFriction;
+    double score = h.score(*db, cand.sample, ctx);
+    if (std::isnan(score)) score = -std::numeric_limits<double>::infinity();
+    s.order.emplace_back(score, static_cast<int>(c));
+  }
+  // Best score first; candidates are sorted by sample index, so ties keep the lower sample.
+  std::sort(s.order.begin(), s.order.end(), [](const std::pair<double, int>& a, const std::pair<double, int>& b) {
+    return a.first > b.first || (a.first == b.first && a.second < b.second);
+  });
+
+  ContactStatus furthest = ContactStatus::NoCandidates;
+  const int tries = std::min<int>(parameters_.maxCandidates, static_cast<int>(s.order.size()));
+  LimbContact contact;
+  contact.limb = req.limb;
+  contact.type = limb.contactType;
+  contact.halfSize = 0.5 * limb.soleSize;
+  for (int t = 0; t < tries; ++t) {
+    const Candidate& cand = s.cand.candidates[static_cast<std::size_t>(s.order[static_cast<std::size_t>(t)].second)];
+    ++result.tried;
+    db->joints(cand.sample, s.ql);
+    chain.update(s.ql);
+    IkTarget target;
+    target.position = cand.point;
+    if (limb.contactType == ContactType::Surface) {
+      target.kind = IkTarget::Kind::Pose;
+      target.rotation = alignContactRotation(chain.X_WC().linear(), cand.normal);
+    }
+    ContactStatus failure = ContactStatus::Kinematic;
+    const bool aligned = limb.contactType != ContactType::Surface ||
+                         chain.X_WC().linear().col(2).dot(cand.normal) >= std::cos(parameters_.maxNormalDeviation);
+    const bool ok = aligned && solveIk(chain, target, parameters_.ik, s.ql, result.ik) && chain.withinLimits(s.ql);
+    if (ok) {
+      chain.set(s.ql, s.q);
+      chain.update(s.ql);
+      // The contact frame: on the surface point, z = the surface normal (the IK reached both
+      // within tolerance; the exact values are what the equilibrium and the plan use).
+      const Mat3 R = alignContactRotation(chain.X_WC().linear(), cand.normal);
+      contact.X_WC = Iso3::Identity();
+      contact.X_WC.linear() = R;
+      contact.X_WC.translation() = cand.point;
+      const auto& f = scene_.obstacle(static_cast<std::size_t>(cand.obstacle)).friction();
+      contact.mu = f ? *f : parameters_.defaultFriction;
+      contact.obstacle = cand.obstacle;
+      contact.triangle = cand.triangle;
+      if (accept(req.limb, contact, true, req.contacts, failure, result)) {
+        result.status = ContactStatus::Success;
+        result.configuration = s.q;
+        result.contact = contact;
+        result.sample = cand.sample;
+        counts_.record(result.status);
+        return;
+      }
+    }
+    result.rejected.record(failure);
+    if (stageRank(failure) > stageRank(furthest)) furthest = failure;
+  }
+  result.status = furthest;
+  counts_.record(result.status);
+}
+
+void ContactGenerator::maintain(const MaintainRequest& req, ContactResult& result) {
+  const RobotModel& model = description_.model;
+  if (!req.configuration || req.configuration->size() != model.nq())
+    throw InputError("", "configuration", "expected a configuration of size " + std::to_string(model.nq()));
+  if (!req.contact || req.contact->limb < 0 || req.contact->limb >= static_cast<int>(description_.limbs.size()))
+    throw InputError("", "contact", "expected the limb's existing contact");
+  Scratch& s = *s_;
+  const LimbContact& contact = *req.contact;
+  const auto L = static_cast<std::size_t>(contact.limb);
+  const Limb& limb = description_.limbs[L];
+  LimbChain& chain = s.chains[L];
+  result.status = ContactStatus::Kinematic;
+  result.sample = -1;
+  result.candidates = 1;
+  result.tried = 1;
+  result.rejected = ContactOutcomeCounts();
+  s.q = *req.configuration;
+  forwardKinematics(model, s.data, s.q);
+  chain.setBase(s.data.X_WJ[static_cast<std::size_t>(chain.parentJoint())]);
+  chain.get(s.q, s.ql);
+  IkTarget target;
+  target.position = contact.position();
+  if (limb.contactType == ContactType::Surface) {
+    target.kind = IkTarget::Kind::Pose;
+    target.rotation = contact.X_WC.linear();
+  }
+  ContactStatus failure = ContactStatus::Kinematic;
+  if (solveIk(chain, target, parameters_.ik, s.ql, result.ik) && chain.withinLimits(s.ql)) {
+    chain.set(s.ql, s.q);
+    if (accept(contact.limb, contact, false, req.contacts, failure, result)) {
+      result.status = ContactStatus::Success;
+      result.configuration = s.q;
+      result.contact = contact;
+      counts_.record(result.status);
+      return;
+    }
+  }
+  result.rejected.record(failure);
+  result.status = failure;
+  counts_.record(result.status);
+}
+
+}  // namespace acyclic

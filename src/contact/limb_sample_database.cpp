@@ -1,0 +1,443 @@
+#include "acyclic/contact/limb_sample_database.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <numeric>
+#include <sstream>
+
+#include "acyclic/core/error.hpp"
+#include "acyclic/core/files.hpp"
+#include "acyclic/core/log.hpp"
+#include "acyclic/core/rng.hpp"
+#include "acyclic/robot/kinematics.hpp"
+#include "acyclic/robot/robot_collision.hpp"
+
+namespace acyclic {
+
+namespace {
+constexpr char kMagic[8] = {'A', 'C', 'Y', 'S', 'M', 'P', 'D', 'B'};
+constexpr std::uint32_t kVersion = 1;
+constexpr double kPi = 3.14159265358979323846;
+
+std::uint64_t fnv1a(const char* data, std::size_t n, std::uint64_t h = 1469598103934665603ULL) {
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= static_cast<unsigned char>(data[i]);
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+}  // namespace
+
+std::uint64_t mortonCode(const octomap::OcTreeKey& k) {
+  // Octomap's child index at each level is x | y << 1 | z << 2 (bits of the key at that
+  // level): the code lists those 3-bit indices from the root down, so sorting by it is the
+  // order of a depth-first traversal visiting children 0..7.
+  std::uint64_t m = 0;
+  for (int b = 15; b >= 0; --b) {
+    m = (m << 3) | (static_cast<std::uint64_t>((k[0] >> b) & 1u)) |
+        (static_cast<std::uint64_t>((k[1] >> b) & 1u) << 1) | (static_cast<std::uint64_t>((k[2] >> b) & 1u) << 2);
+  }
+  return m;
+}
+
+namespace {
+
+// Little writer/reader of the binary cache payload (native byte order, documented as
+// little-endian: every supported platform is).
+struct Writer {
+  std::string out;
+  template <class T>
+  void pod(const T& v) {
+    out.append(reinterpret_cast<const char*>(&v), sizeof(T));
+  }
+  void doubles(const std::vector<double>& v) { out.append(reinterpret_cast<const char*>(v.data()), v.size() * 8); }
+};
+
+struct Reader {
+  const std::string& in;
+  std::size_t pos;
+  std::size_t end;
+  const std::string& source;
+  void need(std::size_t n, const char* what) {
+    if (n > end - pos) throw Error(source + ": truncated sample database (reading " + what + ")");
+  }
+  template <class T>
+  T pod(const char* what) {
+    need(sizeof(T), what);
+    T v;
+    std::memcpy(&v, in.data() + pos, sizeof(T));
+    pos += sizeof(T);
+    return v;
+  }
+  void doubles(std::vector<double>& v, std::size_t n, const char* what) {
+    if (n > (end - pos) / 8) throw Error(source + ": truncated sample database (reading " + what + ")");
+    v.resize(n);
+    std::memcpy(v.data(), in.data() + pos, n * 8);
+    pos += n * 8;
+  }
+};
+
+std::string hex16(std::uint64_t h) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+}  // namespace
+
+LimbSampleDatabase::LimbSampleDatabase() = default;
+LimbSampleDatabase::~LimbSampleDatabase() = default;
+LimbSampleDatabase::LimbSampleDatabase(LimbSampleDatabase&&) noexcept = default;
+LimbSampleDatabase& LimbSampleDatabase::operator=(LimbSampleDatabase&&) noexcept = default;
+
+LimbSampleDatabase LimbSampleDatabase::build(const RobotDescription& d, int limbIndex,
+                                             const SampleDatabaseParameters& p) {
+  if (p.samples <= 0)
+    throw InputError("", "samples", "expected a number of samples > 0, got " + std::to_string(p.samples));
+  if (!(p.resolution > 0) || !std::isfinite(p.resolution))
+    throw InputError("", "resolution", "expected an octree resolution > 0 (m), got " + std::to_string(p.resolution));
+  const Limb& limb = d.limbs.at(static_cast<std::size_t>(limbIndex));
+  const RobotModel& model = d.model;
+  LimbSampleDatabase db;
+  db.limbName_ = limb.name;
+  db.limbIndex_ = limbIndex;
+  db.key_ = sampleDatabaseKey(d, limbIndex, p);
+  db.seed_ = p.seed;
+  db.resolution_ = p.resolution;
+
+  LimbChain chain(model, limb);
+  db.nj_ = chain.size();
+  chain.setBase(chain.X_PL().inverse());  // world = limb-root frame L
+  RobotData data(model);
+  RobotCollisionData cdata(d.collision);
+  VecX q = d.defaultConfiguration();
+  std::vector<int> bodies;
+  for (int j = 1; j < model.njoints(); ++j) {
+    if (model.isAncestor(limb.rootJoint, j)) bodies.push_back(j);
+  }
+  const std::vector<int> geometries = d.collision.geometriesOfJoints(bodies);
+  SelfCollisionRequest sreq;
+  sreq.geometries = &geometries;
+  SelfCollisionResult sres;
+  LimbVector lo(chain.size()), hi(chain.size()), ql(chain.size());
+  for (int i = 0; i < chain.size(); ++i) {
+    lo[i] = std::isfinite(chain.lower()[i]) ? chain.lower()[i] : -kPi;
+    hi[i] = std::isfinite(chain.upper()[i]) ? chain.upper()[i] : kPi;
+  }
+  const auto N = static_cast<std::size_t>(p.samples);
+  db.q_.reserve(N * db.nj_);
+  db.pos_.reserve(3 * N);
+  db.rot_.reserve(4 * N);
+  db.manip_.reserve(N);
+  db.jjt_.reserve(6 * N);
+  Rng rng(p.seed);
+  Progress progress("samples " + d.name + "/" + limb.name, p.samples);
+  const long maxAttempts = std::max<long>(p.samples, p.samples * std::max<long>(1, p.maxAttemptsFactor));
+  LimbJacobian J;
+  while (db.manip_.size() < N) {
+    if (db.attempts_ >= maxAttempts)
+      throw Error(d.file + ": limb '" + limb.name + "': only " + std::to_string(db.manip_.size()) + " of " +
+                  std::to_string(db.attempts_) + " sampled configurations are free of self-collision (" +
+                  std::to_string(p.samples) + " wanted)");
+    ++db.attempts_;
+    for (int i = 0; i < chain.size(); ++i) ql[i] = rng.uniform(lo[i], hi[i]);
+    if (p.selfCollision && !geometries.empty()) {
+      chain.set(ql, q);
+      forwardKinematics(model, data, q);
+      cdata.update(model, d.collision, data);
+      selfCollision(model, d.collision, cdata, sreq, sres);
+      if (sres.collision) continue;
+    }
+    chain.update(ql);
+    chain.jacobian(J);
+    const Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, kMaxLimbJoints> Jp = J.topRows<3>();
+    const Mat3 A = Jp * Jp.transpose();
+    for (int i = 0; i < chain.size(); ++i) db.q_.push_back(ql[i]);
+    const Vec3 x = chain.X_WC().translation();
+    db.pos_.insert(db.pos_.end(), {x.x(), x.y(), x.z()});
+    const Quat r(chain.X_WC().linear());
+    db.rot_.insert(db.rot_.end(), {r.x(), r.y(), r.z(), r.w()});
+    db.manip_.push_back(std::sqrt(std::max(0.0, A.determinant())));
+    db.jjt_.insert(db.jjt_.end(), {A(0, 0), A(0, 1), A(0, 2), A(1, 1), A(1, 2), A(2, 2)});
+    if (p.progress && db.manip_.size() % 256 == 0) progress.update(static_cast<long>(db.manip_.size()));
+  }
+  if (p.progress) progress.finish();
+  db.sortByVoxel();
+  db.index();
+  return db;
+}
+
+void LimbSampleDatabase::sortByVoxel() {
+  const int n = size();
+  const octomap::OcTree tree(resolution_);
+  std::vector<std::pair<std::uint64_t, int>> keyed(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const Vec3 x = position(i);
+    octomap::OcTreeKey k;
+    if (!tree.coordToKeyChecked(x.x(), x.y(), x.z(), k))
+      throw Error("limb '" + limbName_ + "': sample outside the octree's range");
+    keyed[static_cast<std::size_t>(i)] = {mortonCode(k), i};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  auto permute = [&](std::vector<double>& v, std::size_t stride) {
+    std::vector<double> out(v.size());
+    for (int i = 0; i < n; ++i) {
+      const auto from = static_cast<std::size_t>(keyed[static_cast<std::size_t>(i)].second) * stride;
+      std::copy(v.begin() + static_cast<std::ptrdiff_t>(from), v.begin() + static_cast<std::ptrdiff_t>(from + stride),
+                out.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(i) * stride));
+    }
+    v.swap(out);
+  };
+  permute(q_, static_cast<std::size_t>(nj_));
+  permute(pos_, 3);
+  permute(rot_, 4);
+  permute(manip_, 1);
+  permute(jjt_, 6);
+}
+
+void LimbSampleDatabase::index() {
+  const int n = size();
+  octree_ = std::make_unique<octomap::OcTree>(resolution_);
+  bounds_.setEmpty();
+  voxelKeys_.clear();
+  voxelStart_.clear();
+  for (int i = 0; i < n; ++i) {
+    const Vec3 x = position(i);
+    bounds_.extend(x);
+    octomap::OcTreeKey k;
+    if (!octree_->coordToKeyChecked(x.x(), x.y(), x.z(), k))
+      throw Error("limb '" + limbName_ + "': sample outside the octree's range");
+    // Lazy evaluation: no pruning, so every occupied voxel stays a depth-16 leaf.
+    octree_->updateNode(k, true, true);
+    const std::uint64_t m = mortonCode(k);
+    if (!voxelKeys_.empty() && m < voxelKeys_.back())
+      throw Error("limb '" + limbName_ + "': samples are not stored in voxel order");
+    if (voxelKeys_.empty() || voxelKeys_.back() != m) {
+      voxelKeys_.push_back(m);
+      voxelStart_.push_back(i);
+    }
+  }
+  voxelStart_.push_back(n);
+  octree_->updateInnerOccupancy();
+  voxelKeys_.shrink_to_fit();
+  voxelStart_.shrink_to_fit();
+}
+
+int LimbSampleDatabase::voxelSamples(const octomap::OcTreeKey& k, int* begin) const {
+  const std::uint64_t key = mortonCode(k);
+  const auto it = std::lower_bound(voxelKeys_.begin(), voxelKeys_.end(), key);
+  if (it == voxelKeys_.end() || *it != key) {
+    *begin = 0;
+    return 0;
+  }
+  const auto v = static_cast<std::size_t>(it - voxelKeys_.begin());
+  *begin = voxelStart_[v];
+  return voxelStart_[v + 1] - voxelStart_[v];
+}
+
+int LimbSampleDatabase::voxelFrom(std::uint64_t morton, int from) const {
+  // Galloping search: traversals ask for increasing codes, usually a few voxels ahead.
+  const int nv = voxelCount();
+  int lo = std::max(0, from), step = 1, hi = lo;
+  while (hi < nv && voxelKeys_[static_cast<std::size_t>(hi)] < morton) {
+    lo = hi + 1;
+    hi += step;
+    step *= 2;
+  }
+  hi = std::min(hi, nv);
+  return static_cast<int>(std::lower_bound(voxelKeys_.begin() + lo, voxelKeys_.begin() + hi, morton) -
+                          voxelKeys_.begin());
+}
+
+void LimbSampleDatabase::joints(int i, LimbVector& out) const {
+  out.resize(nj_);
+  const double* q = joints(i);
+  for (int j = 0; j < nj_; ++j) out[j] = q[j];
+}
+
+Vec3 LimbSampleDatabase::position(int i) const {
+  const double* x = &pos_[3 * static_cast<std::size_t>(i)];
+  return Vec3(x[0], x[1], x[2]);
+}
+
+Quat LimbSampleDatabase::orientation(int i) const {
+  const double* r = &rot_[4 * static_cast<std::size_t>(i)];
+  return Quat(r[3], r[0], r[1], r[2]);
+}
+
+Mat3 LimbSampleDatabase::jjt(int i) const {
+  const double* a = &jjt_[6 * static_cast<std::size_t>(i)];
+  Mat3 A;
+  A << a[0], a[1], a[2], a[1], a[3], a[4], a[2], a[4], a[5];
+  return A;
+}
+
+std::size_t LimbSampleDatabase::memoryBytes() const {
+  std::size_t b = sizeof(*this);
+  for (const auto* v : {&q_, &pos_, &rot_, &manip_, &jjt_}) b += v->capacity() * sizeof(double);
+  b += voxelKeys_.capacity() * sizeof(std::uint64_t) + voxelStart_.capacity() * sizeof(int) + limbName_.capacity();
+  if (octree_) b += octree_->memoryUsage();
+  return b;
+}
+
+bool LimbSampleDatabase::operator==(const LimbSampleDatabase& o) const {
+  auto same = [](const std::vector<double>& a, const std::vector<double>& b) {
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * 8) == 0);
+  };
+  return limbName_ == o.limbName_ && limbIndex_ == o.limbIndex_ && key_ == o.key_ && seed_ == o.seed_ && nj_ == o.nj_ &&
+         std::memcmp(&resolution_, &o.resolution_, 8) == 0 && attempts_ == o.attempts_ && same(q_, o.q_) &&
+         same(pos_, o.pos_) && same(rot_, o.rot_) && same(manip_, o.manip_) && same(jjt_, o.jjt_) &&
+         voxelKeys_ == o.voxelKeys_ && voxelStart_ == o.voxelStart_;
+}
+
+std::string LimbSampleDatabase::serialize() const {
+  Writer payload;
+  payload.pod(static_cast<std::uint32_t>(limbName_.size()));
+  payload.out += limbName_;
+  payload.pod(static_cast<std::int32_t>(limbIndex_));
+  payload.pod(seed_);
+  payload.pod(static_cast<std::int32_t>(nj_));
+  payload.pod(resolution_);
+  payload.pod(static_cast<std::int64_t>(attempts_));
+  payload.pod(static_cast<std::int64_t>(size()));
+  payload.doubles(q_);
+  payload.doubles(pos_);
+  payload.doubles(rot_);
+  payload.doubles(manip_);
+  payload.doubles(jjt_);
+  Writer file;
+  file.out.append(kMagic, sizeof kMagic);
+  file.pod(kVersion);
+  file.pod(static_cast<std::uint32_t>(0));
+  file.pod(key_);
+  file.pod(static_cast<std::uint64_t>(payload.out.size()));
+  file.out += payload.out;
+  file.pod(fnv1a(payload.out.data(), payload.out.size()));
+  return file.out;
+}
+
+LimbSampleDatabase LimbSampleDatabase::deserialize(const std::string& bytes, std::uint64_t expectedKey,
+                                                   const std::string& source) {
+  Reader r{bytes, 0, bytes.size(), source};
+  r.need(sizeof kMagic, "magic");
+  if (std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
+    throw Error(source + ": not a sample database (bad magic)");
+  r.pos = sizeof kMagic;
+  const auto version = r.pod<std::uint32_t>("version");
+  if (version != kVersion)
+    throw Error(source + ": sample database format version " + std::to_string(version) + ", expected " +
+                std::to_string(kVersion));
+  r.pod<std::uint32_t>("reserved");
+  const auto key = r.pod<std::uint64_t>("key");
+  if (expectedKey != 0 && key != expectedKey)
+    throw Error(source + ": stale sample database (key " + hex16(key) + ", expected " + hex16(expectedKey) + ")");
+  const auto payloadSize = r.pod<std::uint64_t>("payload size");
+  if (payloadSize > bytes.size() - r.pos || bytes.size() - r.pos - payloadSize != 8)
+    throw Error(source + ": truncated sample database (payload of " + std::to_string(payloadSize) +
+                " bytes, file has " + std::to_string(bytes.size()) + ")");
+  const std::size_t start = r.pos;
+  std::uint64_t checksum;
+  std::memcpy(&checksum, bytes.data() + start + payloadSize, 8);
+  if (checksum != fnv1a(bytes.data() + start, payloadSize))
+    throw Error(source + ": corrupt sample database (checksum mismatch)");
+  r.end = start + payloadSize;
+  LimbSampleDatabase db;
+  db.key_ = key;
+  const auto nameLen = r.pod<std::uint32_t>("limb name");
+  r.need(nameLen, "limb name");
+  db.limbName_.assign(bytes.data() + r.pos, nameLen);
+  r.pos += nameLen;
+  db.limbIndex_ = r.pod<std::int32_t>("limb index");
+  db.seed_ = r.pod<std::uint64_t>("seed");
+  db.nj_ = r.pod<std::int32_t>("joint count");
+  db.resolution_ = r.pod<double>("resolution");
+  db.attempts_ = static_cast<long>(r.pod<std::int64_t>("attempts"));
+  const auto n = r.pod<std::int64_t>("sample count");
+  if (db.nj_ < 1 || db.nj_ > kMaxLimbJoints || n < 0 || !(db.resolution_ > 0) || !std::isfinite(db.resolution_))
+    throw Error(source + ": corrupt sample database (joint count, sample count or resolution out of range)");
+  const auto N = static_cast<std::size_t>(n);
+  r.doubles(db.q_, N * static_cast<std::size_t>(db.nj_), "joint values");
+  r.doubles(db.pos_, 3 * N, "positions");
+  r.doubles(db.rot_, 4 * N, "orientations");
+  r.doubles(db.manip_, N, "manipulability");
+  r.doubles(db.jjt_, 6 * N, "J J^T");
+  if (r.pos != r.end) throw Error(source + ": corrupt sample database (trailing payload bytes)");
+  db.index();
+  return db;
+}
+
+std::uint64_t sampleDatabaseKey(const RobotDescription& d, int limbIndex, const SampleDatabaseParameters& p) {
+  const Limb& limb = d.limbs.at(static_cast<std::size_t>(limbIndex));
+  std::ostringstream os;
+  os.precision(17);
+  os << "acyclic-samples-v" << kVersion << '\n' << readFile(d.urdfPath) << '\n';
+  if (!d.srdfPath.empty()) os << readFile(d.srdfPath) << '\n';
+  os << limb.name << ' ' << d.model.joint(limb.rootJoint).name << ' ' << d.model.frame(limb.effectorFrame).name << ' '
+     << limb.effectorOffset.transpose() << ' ' << limb.contactNormal.transpose() << ' '
+     << contactTypeName(limb.contactType) << ' ' << limb.soleSize.transpose() << '\n';
+  for (int j : limb.joints)
+    os << d.model.joint(j).name << ' ' << d.model.joint(j).lower << ' ' << d.model.joint(j).upper << '\n';
+  os << d.defaultConfiguration().transpose() << '\n';
+  os << p.samples << ' ' << p.seed << ' ' << p.resolution << ' ' << p.selfCollision << '\n';
+  const std::string s = os.str();
+  const std::uint64_t h = fnv1a(s.data(), s.size());
+  return h == 0 ? 1 : h;  // 0 means "any key" in deserialize
+}
+
+std::string defaultSampleCacheDir() {
+  namespace fs = std::filesystem;
+  if (const char* e = std::getenv("ACYCLIC_CACHE_DIR"); e && *e) return (fs::path(e) / "samples").string();
+  if (const char* e = std::getenv("XDG_CACHE_HOME"); e && *e) return (fs::path(e) / "acyclic" / "samples").string();
+  if (const char* e = std::getenv("HOME"); e && *e) return (fs::path(e) / ".cache" / "acyclic" / "samples").string();
+  std::error_code ec;
+  return (fs::temp_directory_path(ec) / "acyclic" / "samples").string();
+}
+
+std::string sampleDatabaseCachePath(const RobotDescription& d, int limbIndex, const SampleDatabaseParameters& p,
+                                    const std::string& cacheDir) {
+  namespace fs = std::filesystem;
+  const Limb& limb = d.limbs.at(static_cast<std::size_t>(limbIndex));
+  const std::string dir = cacheDir.empty() ? defaultSampleCacheDir() : cacheDir;
+  return (fs::path(dir) / (d.name + "_" + limb.name + "_" + hex16(sampleDatabaseKey(d, limbIndex, p)) + ".samples"))
+      .string();
+}
+
+LimbSampleDatabase loadOrBuildSampleDatabase(const RobotDescription& d, int limbIndex,
+                                             const SampleDatabaseParameters& p, const std::string& cacheDir,
+                                             SampleCacheStatus* status) {
+  namespace fs = std::filesystem;
+  SampleCacheStatus local;
+  SampleCacheStatus& st = status ? *status : local;
+  st = SampleCacheStatus();
+  st.path = sampleDatabaseCachePath(d, limbIndex, p, cacheDir);
+  const std::uint64_t key = sampleDatabaseKey(d, limbIndex, p);
+  if (fileExists(st.path)) {
+    try {
+      LimbSampleDatabase db = LimbSampleDatabase::deserialize(readFile(st.path), key, st.path);
+      if (db.size() == p.samples && db.limbIndex() == limbIndex) {
+        st.fromCache = true;
+        ACYCLIC_DEBUG("samples " << d.limbs[static_cast<std::size_t>(limbIndex)].name << ": cache hit " << st.path);
+        return db;
+      }
+      st.rebuildReason = st.path + ": sample database does not match the request (limb or sample count)";
+    } catch (const Error& e) {
+      st.rebuildReason = e.what();
+    }
+    ACYCLIC_WARN("rebuilding the limb sample database: " << st.rebuildReason);
+  }
+  LimbSampleDatabase db = LimbSampleDatabase::build(d, limbIndex, p);
+  std::error_code ec;
+  fs::create_directories(fs::path(st.path).parent_path(), ec);
+  try {
+    writeFileAtomic(st.path, db.serialize());
+  } catch (const Error& e) {
+    ACYCLIC_WARN("cannot cache the sample database of limb " << db.limbName() << ": " << e.what());
+  }
+  return db;
+}
+
+}  // namespace acyclic

@@ -1,0 +1,53 @@
+// Heap allocations of the IK hot path, counted through the global operator new of this test
+// binary (it only counts; behaviour is unchanged for the other tests).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "acyclic/contact/limb_kinematics.hpp"
+#include "acyclic/robot/kinematics.hpp"
+#include "contact/contact_test_utils.hpp"
+
+namespace {
+std::atomic<long long> gNews{0};
+}
+
+void* operator new(std::size_t n) {
+  gNews.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace acyclic;
+
+TEST(ContactAllocations, IkSolveAllocatesNothing) {
+  const RobotDescription& d = test::hrp2();
+  LimbChain chain(d.model, d.limb("rleg"));
+  RobotData data(d.model);
+  forwardKinematics(d.model, data, d.defaultConfiguration());
+  chain.setBase(data.X_WJ[static_cast<std::size_t>(chain.parentJoint())]);
+  LimbVector q0, q;
+  chain.get(d.defaultConfiguration(), q0);
+  chain.update(q0);
+  IkTarget target;
+  target.kind = IkTarget::Kind::Pose;
+  target.position = chain.X_WC().translation() + Vec3(0.05, 0.02, 0.03);
+  target.rotation = chain.X_WC().linear();
+  IkParameters p;
+  IkResult r;
+  const long long before = gNews.load();
+  int converged = 0;
+  for (int k = 0; k < 50; ++k) {
+    q = q0;
+    converged += solveIk(chain, target, p, q, r) ? 1 : 0;
+    target.kind = IkTarget::Kind::Position;
+    converged += solveIk(chain, target, p, q, r) ? 1 : 0;
+    target.kind = IkTarget::Kind::Pose;
+  }
+  EXPECT_EQ(gNews.load() - before, 0);
+  EXPECT_EQ(converged, 100);
+}
