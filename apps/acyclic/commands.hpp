@@ -16,5 +16,6 @@ std::string dataDir();
 void registerInfo(CLI::App& app, Runner& run);
 void registerEquilibrium(CLI::App& app, Runner& run);
 void registerRom(CLI::App& app, Runner& run);
+void registerVerify(CLI::App& app, Runner& run);
 
 }  // namespace acyclic::cli

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   cli::registerInfo(app, run);
   cli::registerEquilibrium(app, run);
   cli::registerRom(app, run);
+  cli::registerVerify(app, run);
 
   try {
     app.parse(argc, argv);
