@@ -36,7 +36,8 @@ struct ProblemParameters {
   std::uint64_t seed = 0;              ///< seeds every random choice
   int threads = 1;                     ///< independent seeded attempts run in parallel; first success kept
   bool simplifyGuide = false;          ///< OMPL path shortening that keeps every state valid
-  double validationResolution = 0.01;  ///< guide motion validation: states every 0.01 of weighted distance
+  /// Guide motion validation: states every this much weighted distance along each edge.
+  double validationResolution = GuideParameters{}.validationResolution;
 };
 
 /// A start given as a full configuration (instead of a root placement only).
