@@ -1,13 +1,16 @@
 #pragma once
-// Private: "does this convex shape intersect a triangle of this obstacle BVH", with a
-// bounding box of the shape computed once instead of per query. FCL's BVH-vs-shape collision
-// fits an OBBRSS to the shape (covariance + eigen decomposition) on every call, which cost
-// 35-50% of a reachability check; this traversal uses FCL's OBB overlap test and its
-// shape-triangle GJK (libccd) at the leaves, so the answer is FCL's, only cheaper to get.
+// Private: "does this convex shape intersect a triangle of this obstacle BVH". FCL's
+// BVH-vs-shape collision fits an OBBRSS to the query shape (covariance + eigen decomposition)
+// on every call and allocates its libccd objects for every triangle tested, which together
+// cost most of a reachability check. This traversal uses a bounding box of the shape computed
+// once, FCL's OBB overlap test on the obstacle's own OBBRSS tree, and libccd's MPR
+// intersection test (what FCL's libccd solver runs for a shape-triangle query) with support
+// functions written here: the same answers (tested against the scene's collide()), no
+// allocation.
+#include <ccd/ccd.h>
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/math/bv/OBB.h>
 #include <fcl/math/bv/OBBRSS.h>
-#include <fcl/narrowphase/detail/gjk_solver_libccd.h>
 
 #include <vector>
 
@@ -21,19 +24,77 @@ struct ShapeBox {
   Vec3 halfExtent = Vec3::Zero();
 };
 
+/// A convex query shape for libccd: a box (half extents) or the convex hull of points, both
+/// given in the shape frame S and placed in the obstacle frame O by (R, t).
+struct CcdShape {
+  const Vec3* points = nullptr;  ///< hull vertices in S (nullptr: a box)
+  int count = 0;
+  Vec3 half = Vec3::Zero();     ///< box half extents
+  Vec3 centerS = Vec3::Zero();  ///< an interior point in S
+  Mat3 R = Mat3::Identity();
+  Vec3 t = Vec3::Zero();
+};
+
+struct CcdTriangle {
+  Vec3 a, b, c;
+};
+
+inline void ccdShapeSupport(const void* obj, const ccd_vec3_t* dir, ccd_vec3_t* out) {
+  const auto& s = *static_cast<const CcdShape*>(obj);
+  const Vec3 d = s.R.transpose() * Vec3(dir->v[0], dir->v[1], dir->v[2]);
+  Vec3 p;
+  if (s.points) {
+    int best = 0;
+    double bestDot = s.points[0].dot(d);
+    for (int i = 1; i < s.count; ++i) {
+      const double v = s.points[i].dot(d);
+      if (v > bestDot) bestDot = v, best = i;
+    }
+    p = s.points[best];
+  } else {
+    p = Vec3(d.x() >= 0 ? s.half.x() : -s.half.x(), d.y() >= 0 ? s.half.y() : -s.half.y(),
+             d.z() >= 0 ? s.half.z() : -s.half.z());
+  }
+  const Vec3 w = s.R * p + s.t;
+  out->v[0] = w.x(), out->v[1] = w.y(), out->v[2] = w.z();
+}
+inline void ccdShapeCenter(const void* obj, ccd_vec3_t* out) {
+  const auto& s = *static_cast<const CcdShape*>(obj);
+  const Vec3 w = s.R * s.centerS + s.t;
+  out->v[0] = w.x(), out->v[1] = w.y(), out->v[2] = w.z();
+}
+inline void ccdTriangleSupport(const void* obj, const ccd_vec3_t* dir, ccd_vec3_t* out) {
+  const auto& tr = *static_cast<const CcdTriangle*>(obj);
+  const Vec3 d(dir->v[0], dir->v[1], dir->v[2]);
+  const double da = tr.a.dot(d), db = tr.b.dot(d), dc = tr.c.dot(d);
+  const Vec3& w = da >= db ? (da >= dc ? tr.a : tr.c) : (db >= dc ? tr.b : tr.c);
+  out->v[0] = w.x(), out->v[1] = w.y(), out->v[2] = w.z();
+}
+inline void ccdTriangleCenter(const void* obj, ccd_vec3_t* out) {
+  const auto& tr = *static_cast<const CcdTriangle*>(obj);
+  const Vec3 w = (tr.a + tr.b + tr.c) / 3.0;
+  out->v[0] = w.x(), out->v[1] = w.y(), out->v[2] = w.z();
+}
+
 /// First triangle of `bvh` (placed at X_WO) intersecting `shape` (placed at X_WS), -1 if none.
 /// `stack` is reused scratch (no allocation once grown).
-template <class Shape>
-int firstIntersectingTriangle(const fcl::BVHModel<fcl::OBBRSSd>& bvh, const Iso3& X_WO, const Shape& shape,
-                              const Iso3& X_WS, const ShapeBox& box,
-                              const fcl::detail::GJKSolver_libccd<double>& solver, std::vector<int>& stack) {
+inline int firstIntersectingTriangle(const fcl::BVHModel<fcl::OBBRSSd>& bvh, const Iso3& X_WO, CcdShape& shape,
+                                     const Iso3& X_WS, const ShapeBox& box, std::vector<int>& stack) {
   if (bvh.num_tris <= 0) return -1;
   const Iso3 X_OS = X_WO.inverse() * X_WS;
-  fcl::Transform3d tf = fcl::Transform3d::Identity();
-  tf.linear() = X_OS.linear();
-  tf.translation() = X_OS.translation();
+  shape.R = X_OS.linear();
+  shape.t = X_OS.translation();
   const Mat3& R = X_OS.linear();     // box axes in O (the box is axis-aligned in S)
   const Vec3 c = X_OS * box.center;  // box centre in O
+  ccd_t ccd;
+  CCD_INIT(&ccd);
+  ccd.support1 = ccdShapeSupport;
+  ccd.support2 = ccdTriangleSupport;
+  ccd.center1 = ccdShapeCenter;
+  ccd.center2 = ccdTriangleCenter;
+  ccd.max_iterations = 500;  // FCL's libccd solver settings
+  ccd.mpr_tolerance = 1e-6;
+  CcdTriangle tri;
   stack.clear();
   stack.push_back(0);
   while (!stack.empty()) {
@@ -48,10 +109,11 @@ int firstIntersectingTriangle(const fcl::BVHModel<fcl::OBBRSSd>& bvh, const Iso3
     if (fcl::obbDisjoint<double>(B, T, obb.extent, box.halfExtent)) continue;
     if (node.isLeaf()) {
       const int t = node.primitiveId();
-      const fcl::Triangle& tri = bvh.tri_indices[t];
-      if (solver.shapeTriangleIntersect(shape, tf, bvh.vertices[tri[0]], bvh.vertices[tri[1]], bvh.vertices[tri[2]])) {
-        return t;
-      }
+      const fcl::Triangle& ids = bvh.tri_indices[t];
+      tri.a = bvh.vertices[ids[0]];
+      tri.b = bvh.vertices[ids[1]];
+      tri.c = bvh.vertices[ids[2]];
+      if (ccdMPRIntersect(&shape, &tri, &ccd)) return t;
     } else {
       stack.push_back(node.rightChild());
       stack.push_back(node.leftChild());

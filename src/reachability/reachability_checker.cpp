@@ -43,6 +43,9 @@ ReachabilityChecker::ReachabilityChecker(const ReachabilityVolumes& volumes, con
     auto convex = std::make_shared<fcl::Convexd>(vertices, l.rom.faceCount(), faces);
     convex->computeLocalAABB();
     limbShapes_.push_back(convex);
+    Vec3 centre = Vec3::Zero();
+    for (const auto& p : l.rom.mesh.vertices) centre += p;
+    limbCentres_.push_back(centre / static_cast<double>(l.rom.mesh.vertices.size()));
     const Eigen::AlignedBox3d b = l.rom.mesh.bounds();
     detail::ShapeBox sb;
     sb.center = b.center();
@@ -126,8 +129,11 @@ bool ReachabilityChecker::limbTest(int limb, const Iso3& X_WR, const RootConfigu
   const Vec3 centre = X_WL * sb.center;
   const Obstacle& surfaces = fs.scene.obstacle(0);
   if (!surfaces.bounds().intersects(Eigen::AlignedBox3d(centre - reach, centre + reach))) return false;
-  const int t =
-      detail::firstIntersectingTriangle(*surfaces.bvh(), surfaces.pose(), *limbShapes_[k], X_WL, sb, solver_, stack_);
+  detail::CcdShape cs;
+  cs.points = v.rom.mesh.vertices.data();
+  cs.count = v.rom.vertexCount();
+  cs.centerS = limbCentres_[k];
+  const int t = detail::firstIntersectingTriangle(*surfaces.bvh(), surfaces.pose(), cs, X_WL, sb, stack_);
   if (t < 0) return false;
   const auto& src = fs.source[static_cast<std::size_t>(t)];
   obstacle = src.first;
@@ -144,10 +150,12 @@ int ReachabilityChecker::trunkHit(int box, const Iso3& X_WB) {
   const Eigen::AlignedBox3d aabb(X_WB.translation() - reach, X_WB.translation() + reach);
   detail::ShapeBox sb;
   sb.halfExtent = half;
+  detail::CcdShape cs;
+  cs.half = half;
   for (std::size_t o = 0; o < scene_.size(); ++o) {
     const Obstacle& ob = scene_.obstacle(o);
     if (!ob.bounds().intersects(aabb)) continue;
-    if (detail::firstIntersectingTriangle(*ob.bvh(), ob.pose(), shape, X_WB, sb, solver_, stack_) >= 0) {
+    if (detail::firstIntersectingTriangle(*ob.bvh(), ob.pose(), cs, X_WB, sb, stack_) >= 0) {
       return static_cast<int>(o);
     }
   }

@@ -1,9 +1,14 @@
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
 #include <filesystem>
 
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/files.hpp"
+#include "acyclic/core/se3.hpp"
 #include "acyclic/reachability/rom_builder.hpp"
 #include "acyclic/robot/kinematics.hpp"
 
@@ -46,4 +51,140 @@ TEST(RomBuilder, EverySampleInsideHullAndRomInsideHull) {
                   r.rom.faceCount(), r.rom.volume(), r.seconds);
     }
   }
+}
+
+TEST(RomBuilder, DeterministicForAFixedSeed) {
+  RomParameters p;
+  p.samples = 3000;
+  p.seed = 9;
+  const RomBuildResult a = buildRom(hyq(), 0, p), b = buildRom(hyq(), 0, p);
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (std::size_t i = 0; i < a.points.size(); ++i) ASSERT_EQ(a.points[i], b.points[i]);
+  ASSERT_EQ(a.rom.mesh.vertices.size(), b.rom.mesh.vertices.size());
+  for (std::size_t i = 0; i < a.rom.mesh.vertices.size(); ++i)
+    EXPECT_EQ(a.rom.mesh.vertices[i], b.rom.mesh.vertices[i]);
+  p.seed = 10;
+  const RomBuildResult c = buildRom(hyq(), 0, p);
+  EXPECT_NE(a.points[0], c.points[0]);
+}
+
+TEST(RomBuilder, EffectorPointsMatchForwardKinematicsInTheLimbRootFrame) {
+  // With the reference posture's leg joints the sampled point formula gives the FK foot.
+  const RobotDescription& d = hyq();
+  const Limb& limb = d.limbs[0];
+  RobotData data(d.model);
+  VecX q = d.defaultConfiguration();
+  forwardKinematics(d.model, data, q);
+  const Joint& J = d.model.joint(limb.rootJoint);
+  const Iso3 X_WL = data.X_WJ[static_cast<std::size_t>(J.parent)] * J.X_PJ;
+  const Vec3 p_L = X_WL.inverse() * framePoint(data, limb.effectorFrame, limb.effectorOffset);
+  // The standing foot is about 0.58 m below the hip, inside the ROM built from the URDF.
+  RomParameters p;
+  p.samples = 20000;
+  const RomBuildResult r = buildRom(d, 0, p);
+  EXPECT_TRUE(r.hull.contains(p_L, 1e-3)) << p_L.transpose();
+  EXPECT_NEAR(p_L.norm(), 0.6, 0.1);
+}
+
+TEST(RomBuilder, BadParametersNameTheField) {
+  RomParameters p;
+  p.samples = 0;
+  try {
+    buildRom(hyq(), 0, p);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "samples");
+    EXPECT_EQ(e.message(), "expected a number of samples > 0, got 0");
+  }
+  p.samples = 10;
+  p.faces = 3;
+  try {
+    buildRom(hyq(), 0, p);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "faces");
+  }
+}
+
+TEST(RomCache, BuildsThenHitsAndRebuildsCorruptOrStaleFiles) {
+  const std::string dir = tempDir("cache");
+  RomParameters p;
+  p.samples = 2000;
+  p.seed = 4;
+  const std::string key = romCacheKey(hyq(), 1, p);
+  EXPECT_EQ(key.size(), 16u);
+  const std::string file = dir + "/hyq_rf_" + key + ".obj";
+  EXPECT_FALSE(fileExists(file));
+  const ConvexPolytope built = loadOrBuildRom(hyq(), 1, p, dir);
+  ASSERT_TRUE(fileExists(file));
+  EXPECT_LE(built.faceCount(), 38);
+  // A cache hit gives the same polytope as the fresh build (both read back from the file).
+  const ConvexPolytope hit = loadOrBuildRom(hyq(), 1, p, dir);
+  ASSERT_EQ(hit.mesh.vertices.size(), built.mesh.vertices.size());
+  for (std::size_t i = 0; i < hit.mesh.vertices.size(); ++i) EXPECT_EQ(hit.mesh.vertices[i], built.mesh.vertices[i]);
+  // Corrupt file: rebuilt, same result.
+  writeFileAtomic(file, "v 0 0 0\nthis is not an obj\n");
+  const ConvexPolytope rebuilt = loadOrBuildRom(hyq(), 1, p, dir);
+  ASSERT_EQ(rebuilt.mesh.vertices.size(), built.mesh.vertices.size());
+  for (std::size_t i = 0; i < rebuilt.mesh.vertices.size(); ++i) {
+    EXPECT_EQ(rebuilt.mesh.vertices[i], built.mesh.vertices[i]);
+  }
+  // Other parameters: another key, another file.
+  RomParameters p2 = p;
+  p2.faces = 20;
+  EXPECT_NE(romCacheKey(hyq(), 1, p2), key);
+  EXPECT_NE(romCacheKey(hyq(), 0, p), key);
+  p2.seed = 5;
+  p2.faces = 38;
+  EXPECT_NE(romCacheKey(hyq(), 1, p2), key);
+  const ConvexPolytope other = loadOrBuildRom(hyq(), 1, p2, dir);
+  EXPECT_TRUE(fileExists(dir + "/hyq_rf_" + romCacheKey(hyq(), 1, p2) + ".obj"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RomCache, UserMeshIsLoadedAsItsConvexHull) {
+  const std::string dir = tempDir("user");
+  std::filesystem::create_directories(dir);
+  TriangleMesh box = makeBoxMesh(Vec3(0.4, 0.4, 0.6));
+  box.transform(makeIso(Vec3(0, 0, -0.4)));
+  saveMesh(box, dir + "/rom.stl");
+  const ConvexPolytope rom = loadRomMesh(dir + "/rom.stl");
+  EXPECT_EQ(rom.vertexCount(), 8);
+  EXPECT_NEAR(rom.volume(), 0.4 * 0.4 * 0.6, 1e-6);
+  EXPECT_TRUE(rom.contains(Vec3(0, 0, -0.4)));
+  RobotDescription d = hyq();
+  d.limbs[2].romPath = dir + "/rom.stl";
+  const ConvexPolytope viaCache = loadOrBuildRom(d, 2, RomParameters{}, dir);
+  EXPECT_EQ(viaCache.vertexCount(), 8);
+  try {
+    loadRomMesh(dir + "/missing.obj");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), dir + "/missing.obj");
+    EXPECT_EQ(e.message(), "mesh file not found");
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RomCli, WritesMeshesAndRejectsBadInputWithExitCode2) {
+  const std::string cli = ACYCLIC_CLI_PATH;
+  if (!fileExists(cli)) GTEST_SKIP() << "CLI not built: " << cli;
+  const std::string dir = tempDir("cli");
+  const std::string robot = std::string(ACYCLIC_DATA_DIR) + "/robots/hyq/hyq.yaml";
+  const std::string err = dir + ".err";
+  auto run = [&](const std::string& args) {
+    const int status = std::system((cli + " rom " + robot + " " + args + " 2>" + err + " >/dev/null").c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  EXPECT_EQ(run("--limb lh --samples 2000 --faces 20 --seed 3 -o " + dir + " --format stl"), 0);
+  const ConvexPolytope lh = loadRomMesh(dir + "/lh.stl");
+  EXPECT_LE(lh.faceCount(), 20);
+  EXPECT_EQ(run("--limb tail -o " + dir), 2);
+  EXPECT_NE(readFile(err).find("--limb: unknown limb 'tail'"), std::string::npos) << readFile(err);
+  EXPECT_EQ(run("--samples 0 -o " + dir), 2);
+  EXPECT_NE(readFile(err).find("--samples: expected a number of samples > 0"), std::string::npos);
+  EXPECT_EQ(run("--faces 3 -o " + dir), 2);
+  EXPECT_NE(readFile(err).find("--faces: expected at least 4 faces"), std::string::npos);
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove(err);
 }
