@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
+#include <vector>
 
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/se3.hpp"
@@ -192,5 +194,26 @@ TEST(GuidePlanner, BadParametersAreInputErrors) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "guide.position_bounds");
+  }
+}
+
+TEST(GuidePlanner, ConcurrentPlannersGiveTheSerialPaths) {
+  // OMPL's global seed is not used: planners on several threads reproduce the serial paths.
+  auto run = [](std::uint64_t seed) {
+    GuidePlanner planner(stairsValid, stairsParameters(seed));
+    return planner.plan(at(0, 0, 0.65), at(2.5, 0, 1.1));
+  };
+  std::vector<GuideResult> serial;
+  for (std::uint64_t s = 20; s < 24; ++s) serial.push_back(run(s));
+  std::vector<GuideResult> parallel(4);
+  std::vector<std::thread> threads;
+  for (int i = 0; i < 4; ++i) threads.emplace_back([&, i] { parallel[i] = run(20 + i); });
+  for (auto& t : threads) t.join();
+  for (int i = 0; i < 4; ++i) {
+    ASSERT_TRUE(serial[i].solved() && parallel[i].solved());
+    ASSERT_EQ(serial[i].path.size(), parallel[i].path.size());
+    for (std::size_t k = 0; k < serial[i].path.size(); ++k) {
+      EXPECT_EQ(serial[i].path.waypoints[k].position, parallel[i].path.waypoints[k].position);
+    }
   }
 }
