@@ -9,6 +9,9 @@ namespace {
 
 constexpr unsigned kTreeDepth = 16;
 constexpr int kKeyOffset = 32768;  // octomap's tree_max_val for depth 16
+// The traversal stops kLeafLevels above the leaves and tests the samples of the node's voxels
+// directly (contiguous in Morton order): fewer node-triangle tests for a few more samples.
+constexpr unsigned kLeafLevels = 1;
 
 struct Traversal {
   const octomap::OcTree& tree;
@@ -29,17 +32,18 @@ struct Traversal {
     for (int a = 0; a < 3; ++a) c[a] = (static_cast<double>(static_cast<int>(k[a]) - kKeyOffset)) * res + h;
     const std::size_t mine = data.active.size();
     const double reach = h + eps;
+    result.triangleTests += static_cast<int>(end - begin);
     for (std::size_t t = begin; t < end; ++t) {
       const int ti = data.active[t];
       const CandidateQueryData::Triangle& T = data.triangles[static_cast<std::size_t>(ti)];
       if ((T.lo.array() > c.array() + reach).any() || (T.hi.array() < c.array() - reach).any()) continue;
-      if (std::abs(T.n.dot(c - T.a)) > h * T.n.cwiseAbs().sum() + eps) continue;
+      if (std::abs(T.n.dot(c - T.a)) > h * T.nAbsSum + eps) continue;
       data.active.push_back(ti);
     }
     const std::size_t mineEnd = data.active.size();
     if (mineEnd > mine) {
-      if (depth == kTreeDepth) {
-        leaf(k, mine, mineEnd);
+      if (depth == kTreeDepth - kLeafLevels) {
+        samples(k, mine, mineEnd);
       } else if (tree.nodeHasChildren(node)) {
         const unsigned half = 1u << (kTreeDepth - depth - 1);
         for (unsigned i = 0; i < 8; ++i) {
@@ -53,19 +57,23 @@ struct Traversal {
     data.active.resize(mine);
   }
 
-  void leaf(const unsigned k[3], std::size_t begin, std::size_t end) {
+  // Every sample below the node of min key k (its voxels are contiguous in Morton order).
+  void samples(const unsigned k[3], std::size_t begin, std::size_t end) {
     const octomap::OcTreeKey key(static_cast<octomap::key_type>(k[0]), static_cast<octomap::key_type>(k[1]),
                                  static_cast<octomap::key_type>(k[2]));
     const std::uint64_t code = mortonCode(key);
     cursor = db.voxelFrom(code, cursor);
-    if (cursor >= db.voxelCount() || db.voxelCode(cursor) != code) return;
-    const int first = db.voxelStart(cursor), last = db.voxelStart(cursor + 1);
+    const int v1 = db.voxelFrom(code + (std::uint64_t{1} << (3 * kLeafLevels)), cursor);
+    const int first = cursor < db.voxelCount() ? db.voxelStart(cursor) : db.size();
+    const int last = v1 < db.voxelCount() ? db.voxelStart(v1) : db.size();
+    cursor = v1;
     for (int i = first; i < last; ++i) {
       const Vec3 p = db.position(i);
       ++result.samplesTested;
       double best = eps * eps;
       int bestT = -1;
       Vec3 bestPoint = Vec3::Zero();
+      result.triangleTests += static_cast<int>(end - begin);
       for (std::size_t t = begin; t < end; ++t) {
         const int ti = data.active[t];
         const CandidateQueryData::Triangle& T = data.triangles[static_cast<std::size_t>(ti)];
@@ -141,6 +149,7 @@ void findCandidates(const LimbSampleDatabase& db, const Scene& scene, const Iso3
       if ((T.lo.array() > boxL.max().array()).any() || (T.hi.array() < boxL.min().array()).any()) continue;
       if (T.n.squaredNorm() < 0.5) continue;  // degenerate triangle: no surface, no normal
       T.n.normalize();
+      T.nAbsSum = T.n.cwiseAbs().sum();
       T.ea = T.n.cross(T.b - T.a);
       T.eb = T.n.cross(T.c - T.b);
       T.ec = T.n.cross(T.a - T.c);

@@ -276,12 +276,14 @@ void ContactGenerator::generate(const ContactRequest& req, ContactResult& result
     s.order.emplace_back(score, static_cast<int>(c));
   }
   // Best score first; candidates are sorted by sample index, so ties keep the lower sample.
-  std::sort(s.order.begin(), s.order.end(), [](const std::pair<double, int>& a, const std::pair<double, int>& b) {
-    return a.first > b.first || (a.first == b.first && a.second < b.second);
-  });
+  // Only the first maxCandidates are ever tried: a partial sort orders just those.
+  const int tries = std::min<int>(std::max(0, parameters_.maxCandidates), static_cast<int>(s.order.size()));
+  std::partial_sort(s.order.begin(), s.order.begin() + tries, s.order.end(),
+                    [](const std::pair<double, int>& a, const std::pair<double, int>& b) {
+                      return a.first > b.first || (a.first == b.first && a.second < b.second);
+                    });
 
   ContactStatus furthest = ContactStatus::NoCandidates;
-  const int tries = std::min<int>(parameters_.maxCandidates, static_cast<int>(s.order.size()));
   LimbContact contact;
   contact.limb = req.limb;
   contact.type = limb.contactType;

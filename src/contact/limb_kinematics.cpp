@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/se3.hpp"
@@ -121,6 +122,8 @@ bool solveIk(LimbChain& chain, const IkTarget& target, const IkParameters& p, Li
   const bool pose = target.kind == IkTarget::Kind::Pose;
   const double lambda2 = p.damping * p.damping;
   result = IkResult();
+  double bestErr = std::numeric_limits<double>::infinity();
+  int stalled = 0;
   for (int it = 0;; ++it) {
     chain.update(qLimb);
     const Vec3 ep = target.position - chain.X_WC().translation();
@@ -134,6 +137,15 @@ bool solveIk(LimbChain& chain, const IkTarget& target, const IkParameters& p, Li
       return true;
     }
     if (it >= p.maxIterations) return false;
+    // Stalled (typically pressed against a joint limit): give up early rather than iterate to
+    // the bound; the error is a weighted sum so position and angle stalls count alike.
+    const double err = result.positionError / p.positionTolerance + result.angleError / p.angleTolerance;
+    if (err < bestErr * (1.0 - p.stallImprovement)) {
+      bestErr = err;
+      stalled = 0;
+    } else if (++stalled >= p.stallIterations) {
+      return false;
+    }
     chain.jacobian(J);
     if (pose) {
       Vec6 e;

@@ -57,6 +57,7 @@ void BM_Retrieval(benchmark::State& state) {
   const LimbSampleDatabase& db = test::database(c.d, c.d.limbs[static_cast<std::size_t>(c.limb)].name);
   const Iso3 X_WL = limbRoot(c);
   CandidateRequest req;
+  req.epsilon = 1e-3 * static_cast<double>(state.range(0));
   CandidateResult r;
   CandidateQueryData data;
   for (auto _ : state) {
@@ -66,6 +67,7 @@ void BM_Retrieval(benchmark::State& state) {
   state.counters["candidates"] = static_cast<double>(r.candidates.size());
   state.counters["samples_tested"] = r.samplesTested;
   state.counters["nodes"] = r.nodesVisited;
+  state.counters["tests"] = r.triangleTests;
   state.counters["triangles"] = r.trianglesConsidered;
 }
 
@@ -156,8 +158,9 @@ void BM_MaintainContact(benchmark::State& state) {
 BENCHMARK_CAPTURE(BM_BuildDatabase, hrp2_rleg, &test::hrp2(), "rleg")->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_BuildDatabase, hrp2_rarm, &test::hrp2(), "rarm")->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_BuildDatabase, hyq_lf, &test::hyq(), "lf")->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_TEMPLATE(BM_Retrieval, Hrp2Stair)->Unit(benchmark::kMicrosecond);
-BENCHMARK_TEMPLATE(BM_Retrieval, HyqRubble)->Unit(benchmark::kMicrosecond);
+// Argument: epsilon in mm (30 = the default of ContactGeneratorParameters).
+BENCHMARK_TEMPLATE(BM_Retrieval, Hrp2Stair)->Arg(30)->Arg(20)->Arg(10)->Unit(benchmark::kMicrosecond);
+BENCHMARK_TEMPLATE(BM_Retrieval, HyqRubble)->Arg(30)->Arg(20)->Arg(10)->Unit(benchmark::kMicrosecond);
 BENCHMARK_TEMPLATE(BM_IkProjection, Hrp2Stair)->Unit(benchmark::kMicrosecond);
 BENCHMARK_TEMPLATE(BM_IkProjection, HyqRubble)->Unit(benchmark::kMicrosecond);
 BENCHMARK_TEMPLATE(BM_GenerateContact, Hrp2Stair)->Unit(benchmark::kMicrosecond);

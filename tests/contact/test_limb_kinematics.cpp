@@ -141,7 +141,7 @@ TEST(InverseKinematics, UnreachableTargetStaysWithinLimits) {
   IkResult r;
   IkParameters p;
   EXPECT_FALSE(solveIk(chain, target, p, q, r));
-  EXPECT_EQ(r.iterations, p.maxIterations);
+  EXPECT_LE(r.iterations, p.maxIterations);
   EXPECT_TRUE(chain.withinLimits(q, 0.0));
   EXPECT_GT(r.positionError, 1.0);
 }

@@ -7,9 +7,9 @@
 /// Method: the scene's usable triangles near the database's bounds are moved into the
 /// limb-root frame L; the octree is traversed from its root, keeping at each node only the
 /// triangles whose AABB and plane slab meet the node's box inflated by epsilon (a conservative
-/// test); at each occupied leaf the exact point-triangle distance of its samples to the
-/// remaining triangles decides. The result is therefore the same set as a scan of all samples
-/// (tested), without visiting the samples of voxels far from the scene.
+/// test); one level above the leaves the exact point-triangle distance of the node's samples
+/// (contiguous, the database stores them in Morton order) to the remaining triangles decides. The result is therefore
+/// the same set as a scan of all samples (tested), without visiting the samples of voxels far from the scene.
 #include <vector>
 
 #include "acyclic/contact/limb_sample_database.hpp"
@@ -39,9 +39,10 @@ struct CandidateResult {
   int trianglesConsidered = 0;        ///< usable triangles near the database's bounds
   int nodesVisited = 0;               ///< octree nodes traversed
   int samplesTested = 0;              ///< samples whose exact distance was computed
+  int triangleTests = 0;              ///< node-triangle and sample-triangle tests
   void clear() {
     candidates.clear();
-    trianglesConsidered = nodesVisited = samplesTested = 0;
+    trianglesConsidered = nodesVisited = samplesTested = triangleTests = 0;
   }
 };
 
@@ -50,6 +51,7 @@ struct CandidateQueryData {
   struct Triangle {
     Vec3 a, b, c;     // in L
     Vec3 n;           // unit normal in L
+    double nAbsSum;   // abs(n_x) + abs(n_y) + abs(n_z)
     Vec3 lo, hi;      // AABB in L
     Vec3 ea, eb, ec;  // inward edge normals n x (b - a), n x (c - b), n x (a - c): inside test
     int obstacle, triangle;

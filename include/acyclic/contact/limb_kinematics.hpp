@@ -102,6 +102,10 @@ struct IkParameters {
   int maxIterations = 60;           ///< bound on DLS steps
   double damping = 1e-2;            ///< lambda of J^T (J J^T + lambda^2 I)^-1 e
   double maxStep = 0.4;             ///< largest joint change per step (rad or m), the step is scaled down
+  /// Early stop: no relative decrease of the error by stallImprovement over stallIterations
+  /// consecutive steps (pressed against joint limits) ends the solve as not converged.
+  int stallIterations = 6;
+  double stallImprovement = 0.02;
 };
 
 struct IkResult {
@@ -118,9 +122,9 @@ Mat3 alignContactRotation(const Mat3& R_WC, const Vec3& n_W);
 
 /// Damped least squares over the limb joints (root and other limbs fixed): starting from qLimb
 /// (the warm start, e.g. a sample), iterate dq = J^T (J J^T + lambda^2 I)^-1 e, scale the step to
-/// maxStep, clamp to the joint limits; stop when the errors are within tolerance or after
-/// maxIterations. qLimb is always within limits on return. Needs chain.setBase first.
-/// Allocation-free. @return result.converged.
+/// maxStep, clamp to the joint limits; stop when the errors are within tolerance, after
+/// maxIterations, or when the error stalls (see IkParameters). qLimb is always within limits on return. Needs
+/// chain.setBase first. Allocation-free. @return result.converged.
 bool solveIk(LimbChain& chain, const IkTarget& target, const IkParameters& parameters, LimbVector& qLimb,
              IkResult& result);
 
