@@ -33,16 +33,6 @@ ReachabilityChecker::ReachabilityChecker(const ReachabilityVolumes& volumes, con
     boxes_.push_back(box);
   }
   for (const auto& l : volumes_.limbs()) {
-    auto vertices = std::make_shared<std::vector<fcl::Vector3d>>();
-    for (const auto& v : l.rom.mesh.vertices) vertices->push_back(v);
-    auto faces = std::make_shared<std::vector<int>>();
-    for (const auto& t : l.rom.mesh.triangles) {
-      faces->push_back(3);
-      for (int i = 0; i < 3; ++i) faces->push_back(t[i]);
-    }
-    auto convex = std::make_shared<fcl::Convexd>(vertices, l.rom.faceCount(), faces);
-    convex->computeLocalAABB();
-    limbShapes_.push_back(convex);
     Vec3 centre = Vec3::Zero();
     for (const auto& p : l.rom.mesh.vertices) centre += p;
     limbCentres_.push_back(centre / static_cast<double>(l.rom.mesh.vertices.size()));

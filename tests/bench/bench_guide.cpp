@@ -106,7 +106,7 @@ void BM_GuideHrp2StairsTuning(benchmark::State& state) {
   });
 }
 BENCHMARK(BM_GuideHrp2StairsTuning)
-    ->ArgsProduct({{100}, {10, 20, 30, 50}, {0, 200, 500}})
+    ->ArgsProduct({{30}, {10, 20, 30, 50}, {0, 200, 500}})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 }  // namespace

@@ -1,3 +1,5 @@
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/convex.h>
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -6,20 +6,20 @@
 /// required limbs), each limb only on the contact surfaces its filter accepts (e.g. legs on
 /// surfaces within 45 degrees of horizontal).
 ///
-/// Implementation: FCL shapes for the W0 boxes (fcl::Boxd) and each W^k (fcl::Convexd, a
-/// solid, so an obstacle triangle lying entirely inside a limb volume counts as touching) are
-/// built once per checker. A check places them and walks the obstacles' OBBRSS BVHs with
-/// FCL's OBB overlap test and libccd's MPR shape-triangle test at the leaves (as FCL's libccd
-/// solver), the same answers as the scene's collide() (tested) without FCL's per-call fitting
-/// of a bounding volume to the query shape and its per-triangle allocations. W0 boxes are tested obstacle by obstacle
-/// after an AABB test; limb volumes against one obstacle merging the triangles their surface filter accepts (built once
-/// per filter), so the first intersecting triangle decides. With a reused checker and result a check allocates nothing
-/// of its own (FCL's narrow phase allocates its traversal objects, as for every scene query).
+/// Implementation: W0 boxes and each W^k are solids (an obstacle triangle lying entirely
+/// inside a limb volume counts as touching). A check places them and walks the obstacles'
+/// OBBRSS trees with FCL's OBB overlap test, and libccd's MPR intersection test (what FCL's
+/// libccd solver runs for a shape-triangle query) at the leaves: the same answers as the
+/// scene's collide() with fcl::Boxd / fcl::Convexd (tested), without FCL's per-call fitting
+/// of a bounding volume to the query shape and its per-triangle allocations. W0 boxes are
+/// tested obstacle by obstacle after an AABB test; limb volumes against one obstacle merging
+/// the triangles their surface filter accepts (built once per filter), so the first
+/// intersecting triangle decides. With a reused checker and result a check allocates nothing
+/// (tested by counting operator new).
 ///
 /// Threads: a checker is per-caller scratch (like RobotData); build one per thread over the
 /// same immutable ReachabilityVolumes and Scene. After editing the scene call refresh().
 #include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/convex.h>
 
 #include <memory>
 #include <string>
@@ -107,9 +107,8 @@ class ReachabilityChecker {
   const Scene& scene_;
   double scale_ = -1;
   std::vector<std::shared_ptr<fcl::Boxd>> boxes_;
-  std::vector<std::shared_ptr<fcl::Convexd>> limbShapes_;  // W^k in the limb-root frame
-  std::vector<detail::ShapeBox> limbBounds_;               // their boxes in that frame
-  std::vector<Vec3> limbCentres_;                          // vertex centroids (interior points)
+  std::vector<detail::ShapeBox> limbBounds_;  // their boxes in that frame
+  std::vector<Vec3> limbCentres_;             // vertex centroids (interior points)
   // The contact surfaces a filter accepts, as a scene of their own: one obstacle holding the
   // accepted triangles of every contact obstacle (world frame). One collision query against
   // it, stopping at the first hit, is exact (no hit on a rejected triangle can hide an
