@@ -9,19 +9,15 @@ namespace {
 
 constexpr unsigned kTreeDepth = 16;
 constexpr int kKeyOffset = 32768;  // octomap's tree_max_val for depth 16
-// The traversal stops kLeafLevels above the leaves and tests the samples of the node's voxels
-// directly (contiguous in Morton order): fewer node-triangle tests for a few more samples.
-constexpr unsigned kLeafLevels = 1;
 
 struct Traversal {
   const octomap::OcTree& tree;
   const LimbSampleDatabase& db;
-  const Scene& scene;
-  const Iso3& X_WL;
   double eps, res;
   CandidateQueryData& data;
   CandidateResult& result;
-  int cursor = 0;  // voxel table position: leaves are met in increasing Morton order
+  unsigned levels;  // blocks are the nodes `levels` above the leaves
+  int cursor = 0;   // voxel table position: leaves are met in increasing Morton order
 
   // Keeps the triangles of data.active[begin, end) that may be within eps of the node box.
   void visit(const octomap::OcTreeNode* node, unsigned depth, const unsigned k[3], std::size_t begin, std::size_t end) {
@@ -42,7 +38,7 @@ struct Traversal {
     }
     const std::size_t mineEnd = data.active.size();
     if (mineEnd > mine) {
-      if (depth == kTreeDepth - kLeafLevels) {
+      if (depth == kTreeDepth - levels) {
         samples(k, mine, mineEnd);
       } else if (tree.nodeHasChildren(node)) {
         const unsigned half = 1u << (kTreeDepth - depth - 1);
@@ -57,66 +53,37 @@ struct Traversal {
     data.active.resize(mine);
   }
 
-  // Every sample below the node of min key k (its voxels are contiguous in Morton order).
+  // Records the samples below the node of min key k (contiguous in Morton order) with the
+  // node's triangles as one block.
   void samples(const unsigned k[3], std::size_t begin, std::size_t end) {
     const octomap::OcTreeKey key(static_cast<octomap::key_type>(k[0]), static_cast<octomap::key_type>(k[1]),
                                  static_cast<octomap::key_type>(k[2]));
     const std::uint64_t code = mortonCode(key);
     cursor = db.voxelFrom(code, cursor);
-    const int v1 = db.voxelFrom(code + (std::uint64_t{1} << (3 * kLeafLevels)), cursor);
+    const int v1 = db.voxelFrom(code + (std::uint64_t{1} << (3 * levels)), cursor);
     const int first = cursor < db.voxelCount() ? db.voxelStart(cursor) : db.size();
     const int last = v1 < db.voxelCount() ? db.voxelStart(v1) : db.size();
     cursor = v1;
-    for (int i = first; i < last; ++i) {
-      const Vec3 p = db.position(i);
-      ++result.samplesTested;
-      double best = eps * eps;
-      int bestT = -1;
-      Vec3 bestPoint = Vec3::Zero();
-      result.triangleTests += static_cast<int>(end - begin);
-      for (std::size_t t = begin; t < end; ++t) {
-        const int ti = data.active[t];
-        const CandidateQueryData::Triangle& T = data.triangles[static_cast<std::size_t>(ti)];
-        // The plane distance bounds the triangle distance from below; a point projecting inside
-        // the triangle is at exactly that distance (the common case, no closest-point search).
-        const double dp = T.n.dot(p - T.a);
-        if (dp * dp > best) continue;
-        Vec3 x;
-        if (T.ea.dot(p - T.a) >= 0 && T.eb.dot(p - T.b) >= 0 && T.ec.dot(p - T.c) >= 0) {
-          x = p - dp * T.n;
-        } else {
-          x = closestPointOnTriangle(p, T.a, T.b, T.c);
-        }
-        const double d2 = (x - p).squaredNorm();
-        // Triangles are in scene order: on a tie the first (lowest obstacle, triangle) wins.
-        if (d2 < best || (d2 == best && bestT < 0) || (d2 == best && ti < bestT)) {
-          best = d2;
-          bestT = ti;
-          bestPoint = x;
-        }
-      }
-      if (bestT < 0) continue;
-      const CandidateQueryData::Triangle& T = data.triangles[static_cast<std::size_t>(bestT)];
-      Candidate cand;
-      cand.sample = i;
-      cand.distance = std::sqrt(best);
-      cand.point = X_WL * bestPoint;
-      cand.obstacle = T.obstacle;
-      cand.triangle = T.triangle;
-      cand.normal =
-          scene.obstacle(static_cast<std::size_t>(T.obstacle)).worldNormals()[static_cast<std::size_t>(T.triangle)];
-      result.candidates.push_back(cand);
-    }
+    if (first >= last) return;
+    CandidateQueryData::Block b;
+    b.first = first;
+    b.last = last;
+    b.triBegin = static_cast<int>(data.blockTriangles.size());
+    for (std::size_t t = begin; t < end; ++t) data.blockTriangles.push_back(data.active[t]);
+    b.triEnd = static_cast<int>(data.blockTriangles.size());
+    data.blocks.push_back(b);
   }
 };
 
 }  // namespace
 
-void findCandidates(const LimbSampleDatabase& db, const Scene& scene, const Iso3& X_WL, const CandidateRequest& request,
-                    CandidateResult& result, CandidateQueryData& data) {
+void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, const Iso3& X_WL,
+                            const CandidateRequest& request, CandidateResult& result, CandidateQueryData& data) {
   result.clear();
   data.triangles.clear();
   data.active.clear();
+  data.blocks.clear();
+  data.blockTriangles.clear();
   if (db.size() == 0 || scene.empty()) return;
   const double eps = std::max(0.0, request.epsilon);
   // The database's bounds inflated by eps, in L and as a world AABB.
@@ -169,11 +136,68 @@ void findCandidates(const LimbSampleDatabase& db, const Scene& scene, const Iso3
   const octomap::OcTreeNode* root = tree.getRoot();
   if (!root) return;
   for (std::size_t t = 0; t < data.triangles.size(); ++t) data.active.push_back(static_cast<int>(t));
-  Traversal tr{tree, db, scene, X_WL, eps, db.resolution(), data, result, 0};
+  const unsigned levels = static_cast<unsigned>(std::min(8, std::max(0, request.blockLevels)));
+  Traversal tr{tree, db, eps, db.resolution(), data, result, levels, 0};
   const unsigned k0[3] = {0, 0, 0};
   tr.visit(root, 0, k0, 0, data.active.size());
-  // Children are visited 0..7 and samples are stored in that (Morton) order: the candidates
-  // come out sorted by sample index.
+}
+
+bool evaluateCandidate(const LimbSampleDatabase& db, const Scene& scene, const Iso3& X_WL, double epsilon,
+                       const CandidateQueryData& data, int block, int sample, Candidate& out) {
+  const CandidateQueryData::Block& B = data.blocks[static_cast<std::size_t>(block)];
+  const Vec3 p = db.position(sample);
+  const double eps = std::max(0.0, epsilon);
+  double best = eps * eps;
+  int bestT = -1;
+  Vec3 bestPoint = Vec3::Zero();
+  for (int t = B.triBegin; t < B.triEnd; ++t) {
+    const int ti = data.blockTriangles[static_cast<std::size_t>(t)];
+    const CandidateQueryData::Triangle& T = data.triangles[static_cast<std::size_t>(ti)];
+    // The plane distance bounds the triangle distance from below; a point projecting inside
+    // the triangle is at exactly that distance (the common case, no closest-point search).
+    const double dp = T.n.dot(p - T.a);
+    if (dp * dp > best) continue;
+    Vec3 x;
+    if (T.ea.dot(p - T.a) >= 0 && T.eb.dot(p - T.b) >= 0 && T.ec.dot(p - T.c) >= 0) {
+      x = p - dp * T.n;
+    } else {
+      x = closestPointOnTriangle(p, T.a, T.b, T.c);
+    }
+    const double d2 = (x - p).squaredNorm();
+    // Triangles are in scene order: on a tie the first (lowest obstacle, triangle) wins.
+    if (d2 < best || (d2 == best && bestT < 0)) {
+      best = d2;
+      bestT = ti;
+      bestPoint = x;
+    }
+  }
+  if (bestT < 0) return false;
+  const CandidateQueryData::Triangle& T = data.triangles[static_cast<std::size_t>(bestT)];
+  out.sample = sample;
+  out.distance = std::sqrt(best);
+  out.point = X_WL * bestPoint;
+  out.obstacle = T.obstacle;
+  out.triangle = T.triangle;
+  out.normal =
+      scene.obstacle(static_cast<std::size_t>(T.obstacle)).worldNormals()[static_cast<std::size_t>(T.triangle)];
+  return true;
+}
+
+void findCandidates(const LimbSampleDatabase& db, const Scene& scene, const Iso3& X_WL, const CandidateRequest& request,
+                    CandidateResult& result, CandidateQueryData& data) {
+  collectCandidateBlocks(db, scene, X_WL, request, result, data);
+  // Children are visited 0..7 and samples are stored in that (Morton) order: blocks, hence
+  // the candidates, come out sorted by sample index.
+  Candidate c;
+  for (std::size_t b = 0; b < data.blocks.size(); ++b) {
+    const CandidateQueryData::Block& B = data.blocks[b];
+    result.samplesTested += B.last - B.first;
+    result.triangleTests += (B.last - B.first) * (B.triEnd - B.triBegin);
+    for (int i = B.first; i < B.last; ++i) {
+      if (evaluateCandidate(db, scene, X_WL, request.epsilon, data, static_cast<int>(b), i, c))
+        result.candidates.push_back(c);
+    }
+  }
 }
 
 }  // namespace acyclic

@@ -79,7 +79,12 @@ struct ContactGenerator::Scratch {
   std::vector<std::vector<int>> limbGeoms, liftGeoms, fixedGeoms;
   CandidateResult cand;
   CandidateQueryData cq;
-  std::vector<std::pair<double, int>> order;
+  struct Ranked {
+    double score;
+    int sample;
+    int block;  // lazy: the block of the sample; eager: the index of the candidate
+  };
+  std::vector<Ranked> heap;
   ContactSet cs;
   StaticEquilibrium eq;
   EquilibriumResult eqr;
@@ -252,44 +257,79 @@ void ContactGenerator::generate(const ContactRequest& req, ContactResult& result
   const Iso3 X_WL = chain.X_WL();
   CandidateRequest creq;
   creq.epsilon = parameters_.epsilon;
-  findCandidates(*db, scene_, X_WL, creq, s.cand, s.cq);
-  result.candidates = static_cast<int>(s.cand.candidates.size());
-  if (s.cand.candidates.empty()) {
-    counts_.record(result.status);
-    return;
-  }
-  const Mat3 R_LW = X_WL.linear().transpose();
-  HeuristicContext ctx;
-  if (req.hasPreviousRoot) {
-    const Vec3 d = rootPlacement(model, s.q).translation() - req.previousRoot;
-    if (d.norm() > 1e-12) ctx.motion = R_LW * d.normalized();
-  }
   const Heuristic& h = *heuristics_[L];
-  s.order.clear();
-  for (std::size_t c = 0; c < s.cand.candidates.size(); ++c) {
-    const Candidate& cand = s.cand.candidates[c];
-    ctx.normal = R_LW * cand.normal;
-    const auto& f = scene_.obstacle(static_cast<std::size_t>(cand.obstacle)).friction();
-    ctx.mu = f ? *f : parameters_.defaultFriction;
-    double score = h.score(*db, cand.sample, ctx);
-    if (std::isnan(score)) score = -std::numeric_limits<double>::infinity();
-    s.order.emplace_back(score, static_cast<int>(c));
+  const bool lazy = !h.usesContext();
+  auto better = [](const Scratch::Ranked& a, const Scratch::Ranked& b) {
+    return a.score < b.score || (a.score == b.score && a.sample > b.sample);  // heap: best on top
+  };
+  auto scoreOf = [](double x) { return std::isnan(x) ? -std::numeric_limits<double>::infinity() : x; };
+  int tries = 0;
+  if (lazy) {
+    // The score does not depend on the surface: rank every sample of the blocks near the
+    // scene, and run the exact surface test only on those popped in order (the same sequence
+    // as ranking the exact candidates).
+    creq.blockLevels = parameters_.lazyBlockLevels;
+    collectCandidateBlocks(*db, scene_, X_WL, creq, s.cand, s.cq);
+    s.heap.clear();
+    const HeuristicContext none;
+    for (std::size_t b = 0; b < s.cq.blocks.size(); ++b) {
+      for (int i = s.cq.blocks[b].first; i < s.cq.blocks[b].last; ++i)
+        s.heap.push_back({scoreOf(h.score(*db, i, none)), i, static_cast<int>(b)});
+    }
+    std::make_heap(s.heap.begin(), s.heap.end(), better);
+    tries = std::max(0, parameters_.maxCandidates);
+  } else {
+    findCandidates(*db, scene_, X_WL, creq, s.cand, s.cq);
+    result.candidates = static_cast<int>(s.cand.candidates.size());
+    if (s.cand.candidates.empty()) {
+      counts_.record(result.status);
+      return;
+    }
+    const Mat3 R_LW = X_WL.linear().transpose();
+    HeuristicContext ctx;
+    if (req.hasPreviousRoot) {
+      const Vec3 d = rootPlacement(model, s.q).translation() - req.previousRoot;
+      if (d.norm() > 1e-12) ctx.motion = R_LW * d.normalized();
+    }
+    s.heap.clear();
+    for (std::size_t c = 0; c < s.cand.candidates.size(); ++c) {
+      const Candidate& cand = s.cand.candidates[c];
+      ctx.normal = R_LW * cand.normal;
+      const auto& f = scene_.obstacle(static_cast<std::size_t>(cand.obstacle)).friction();
+      ctx.mu = f ? *f : parameters_.defaultFriction;
+      s.heap.push_back({scoreOf(h.score(*db, cand.sample, ctx)), cand.sample, static_cast<int>(c)});
+    }
+    // Only the first maxCandidates are ever tried: a partial sort orders just those (best
+    // score first, ties to the lower sample index).
+    tries = std::min<int>(std::max(0, parameters_.maxCandidates), static_cast<int>(s.heap.size()));
+    std::partial_sort(s.heap.begin(), s.heap.begin() + tries, s.heap.end(),
+                      [&](const Scratch::Ranked& a, const Scratch::Ranked& b) { return better(b, a); });
   }
-  // Best score first; candidates are sorted by sample index, so ties keep the lower sample.
-  // Only the first maxCandidates are ever tried: a partial sort orders just those.
-  const int tries = std::min<int>(std::max(0, parameters_.maxCandidates), static_cast<int>(s.order.size()));
-  std::partial_sort(s.order.begin(), s.order.begin() + tries, s.order.end(),
-                    [](const std::pair<double, int>& a, const std::pair<double, int>& b) {
-                      return a.first > b.first || (a.first == b.first && a.second < b.second);
-                    });
 
   ContactStatus furthest = ContactStatus::NoCandidates;
   LimbContact contact;
   contact.limb = req.limb;
   contact.type = limb.contactType;
   contact.halfSize = 0.5 * limb.soleSize;
-  for (int t = 0; t < tries; ++t) {
-    const Candidate& cand = s.cand.candidates[static_cast<std::size_t>(s.order[static_cast<std::size_t>(t)].second)];
+  Candidate lazyCandidate;
+  std::size_t next = 0;
+  while (result.tried < tries) {
+    const Candidate* pc = nullptr;
+    if (lazy) {
+      while (!s.heap.empty() && !pc) {
+        std::pop_heap(s.heap.begin(), s.heap.end(), better);
+        const Scratch::Ranked top = s.heap.back();
+        s.heap.pop_back();
+        if (evaluateCandidate(*db, scene_, X_WL, creq.epsilon, s.cq, top.block, top.sample, lazyCandidate)) {
+          pc = &lazyCandidate;
+          ++result.candidates;
+        }
+      }
+      if (!pc) break;
+    } else {
+      pc = &s.cand.candidates[static_cast<std::size_t>(s.heap[next++].block)];
+    }
+    const Candidate& cand = *pc;
     ++result.tried;
     db->joints(cand.sample, s.ql);
     chain.update(s.ql);
@@ -328,7 +368,7 @@ void ContactGenerator::generate(const ContactRequest& req, ContactResult& result
     result.rejected.record(failure);
     if (stageRank(failure) > stageRank(furthest)) furthest = failure;
   }
-  result.status = furthest;
+  result.status = result.candidates == 0 ? ContactStatus::NoCandidates : furthest;
   counts_.record(result.status);
 }
 

@@ -4,6 +4,10 @@
 // generation <= 0.3 ms median. Run the binary directly for the quoted figures.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
 #include "acyclic/contact/contact_generator.hpp"
 #include "acyclic/robot/kinematics.hpp"
 #include "contact/contact_test_utils.hpp"
@@ -104,14 +108,23 @@ void BM_IkProjection(benchmark::State& state) {
   IkResult res;
   LimbVector q;
   const IkParameters p;
+  std::vector<double> us;
+  us.reserve(1 << 20);
   for (auto _ : state) {
     const auto& t = targets[k];
     k = (k + 1) % targets.size();
     db.joints(t.second, q);
+    const auto t0 = std::chrono::steady_clock::now();
     converged += solveIk(chain, t.first, p, q, res) ? 1 : 0;
+    if (us.size() < us.capacity())
+      us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
     ++total;
   }
   state.counters["converged"] = static_cast<double>(converged) / static_cast<double>(total);
+  // Median over the candidates' projections (each call timed; the mean above mixes quick
+  // convergences with stalled failures).
+  std::nth_element(us.begin(), us.begin() + static_cast<std::ptrdiff_t>(us.size() / 2), us.end());
+  state.counters["median_us"] = us.empty() ? 0.0 : us[us.size() / 2];
 }
 
 template <class Case>

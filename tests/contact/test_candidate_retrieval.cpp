@@ -110,6 +110,7 @@ TEST(CandidateRetrieval, OctreeQueryEqualsBruteForceOnStairs) {
                        makeIso(Vec3(rng.uniform(0.6, 1.5), rng.uniform(-0.5, 0.1), rng.uniform(0.6, 1.0)), yaw * tilt));
       const Iso3 X_WL = limbRoot(d, limb, q);
       req.epsilon = k % 2 ? 0.05 : 0.02;
+      req.blockLevels = k % 4;  // the block size changes the work, never the result
       findCandidates(db, scene, X_WL, req, r, data);
       expectSameSets(r.candidates, bruteForce(db, scene, X_WL, req.epsilon));
       nonEmpty += r.candidates.empty() ? 0 : 1;

@@ -241,3 +241,46 @@ TEST(ContactGenerator, MaintainContactKeepsThePlacement) {
   EXPECT_EQ(gen.counts().kinematic, 1);
   EXPECT_EQ(gen.counts().success, 2);
 }
+
+namespace {
+// Manipulability, declared as depending on the context: forces the eager path (every candidate
+// evaluated exactly, then ranked).
+class EagerManipulability : public Heuristic {
+ public:
+  const char* name() const override { return "eager_manipulability"; }
+  double score(const LimbSampleDatabase& db, int sample, const HeuristicContext&) const override {
+    return db.manipulability(sample);
+  }
+};
+}  // namespace
+
+TEST(ContactGenerator, LazyRankingEqualsEagerRanking) {
+  const RobotDescription& d = test::hrp2();
+  const Scene scene = test::stairsScene();
+  const VecX q = test::hrp2OnStep();
+  const std::vector<LimbContact> stance{test::contactAt(d, d.limbIndex("lleg"), q)};
+  for (double threshold : {0.0, 1e6}) {
+    ContactGeneratorParameters p;
+    p.robustnessThreshold = threshold;
+    p.maxCandidates = 60;
+    ContactGenerator lazy(d, scene, test::databases(d), p);
+    ContactGenerator eager(d, scene, test::databases(d), p);
+    eager.setHeuristic(d.limbIndex("rleg"), std::make_unique<EagerManipulability>());
+    ContactRequest req;
+    req.configuration = &q;
+    req.limb = d.limbIndex("rleg");
+    req.contacts = &stance;
+    ContactResult a, b;
+    lazy.generate(req, a);
+    eager.generate(req, b);
+    EXPECT_EQ(a.status, b.status);
+    EXPECT_EQ(a.sample, b.sample);
+    EXPECT_EQ(a.tried, b.tried);
+    EXPECT_EQ(a.rejected.kinematic, b.rejected.kinematic);
+    EXPECT_EQ(a.rejected.unsupported, b.rejected.unsupported);
+    EXPECT_EQ(a.rejected.collision, b.rejected.collision);
+    EXPECT_EQ(a.rejected.equilibrium, b.rejected.equilibrium);
+    if (a.status == ContactStatus::Success) EXPECT_EQ(a.configuration, b.configuration);
+    EXPECT_LE(a.candidates, b.candidates);
+  }
+}

@@ -22,6 +22,10 @@ struct CandidateRequest {
   double epsilon = 0.03;  ///< m: a sample qualifies when its contact point is within epsilon of a surface
   /// Usable obstacles (by default contact surfaces only: Obstacle::contact()).
   ObstacleFilter filter{true, {}};
+  /// The traversal stops this many levels above the leaves: each node reached there is one
+  /// block of 8^blockLevels voxels whose samples are tested exactly (fewer node tests, more
+  /// sample tests as it grows). The result does not depend on it.
+  int blockLevels = 1;
 };
 
 /// One candidate sample (world frame).
@@ -58,8 +62,28 @@ struct CandidateQueryData {
   };
   std::vector<Triangle> triangles;
   std::vector<int> active;  // per-depth lists of triangle indices, concatenated
+  /// A block: samples [first, last) of one octree node and the triangles that may be within
+  /// epsilon of it, blockTriangles[triBegin, triEnd).
+  struct Block {
+    int first, last, triBegin, triEnd;
+  };
+  std::vector<Block> blocks;
+  std::vector<int> blockTriangles;
 };
 
+/// First phase of findCandidates: fills data.blocks (increasing sample ranges), a superset of
+/// the candidates, each block with its triangles. Used by the contact generator to evaluate
+/// candidates lazily in heuristic order.
+void collectCandidateBlocks(const LimbSampleDatabase& database, const Scene& scene, const Iso3& X_WL,
+                            const CandidateRequest& request, CandidateResult& result, CandidateQueryData& data);
+
+/// Second phase: the exact test of sample `sample` of block `block` (after
+/// collectCandidateBlocks with the same arguments). @return true and fills `out` when the
+/// sample's contact point is within epsilon of one of the block's triangles.
+bool evaluateCandidate(const LimbSampleDatabase& database, const Scene& scene, const Iso3& X_WL, double epsilon,
+                       const CandidateQueryData& data, int block, int sample, Candidate& out);
+
+/// Both phases over every block: all candidates, sorted by sample index.
 /// @param X_WL placement of the limb-root frame in the world (LimbChain::X_WL()).
 void findCandidates(const LimbSampleDatabase& database, const Scene& scene, const Iso3& X_WL,
                     const CandidateRequest& request, CandidateResult& result, CandidateQueryData& data);

@@ -56,6 +56,9 @@ struct ContactGeneratorParameters {
   double epsilon = 0.03;    ///< candidate distance to a surface (m)
   IkParameters ik;          ///< tolerances 1e-4 m / 1e-3 rad, bounded iterations
   int maxCandidates = 100;  ///< candidates projected at most per call (best first)
+  /// Heuristics whose score ignores the surface (manipulability, reference): blocks of
+  /// 8^lazyBlockLevels voxels are ranked before the exact surface test (candidate_retrieval.hpp).
+  int lazyBlockLevels = 2;
   /// Surface contacts: a candidate whose sample contact normal deviates more than this from the
   /// surface normal is a kinematic failure without running the IK (rad; such projections mostly
   /// end at the joint limits, see docs/contact-generation.md).

@@ -33,12 +33,16 @@ class Heuristic {
   virtual const char* name() const = 0;
   /// Score of sample i of db in context (higher is better).
   virtual double score(const LimbSampleDatabase& db, int sample, const HeuristicContext& context) const = 0;
+  /// False when the score ignores the context (the candidate's surface and the motion): the
+  /// contact generator then ranks samples before their exact surface test (lazy retrieval).
+  virtual bool usesContext() const { return true; }
 };
 
 class ManipulabilityHeuristic : public Heuristic {
  public:
   const char* name() const override { return "manipulability"; }
   double score(const LimbSampleDatabase& db, int sample, const HeuristicContext& context) const override;
+  bool usesContext() const override { return false; }
 };
 
 class EfortHeuristic : public Heuristic {
@@ -53,6 +57,7 @@ class ReferencePostureHeuristic : public Heuristic {
   explicit ReferencePostureHeuristic(LimbVector reference) : reference_(std::move(reference)) {}
   const char* name() const override { return "reference"; }
   double score(const LimbSampleDatabase& db, int sample, const HeuristicContext& context) const override;
+  bool usesContext() const override { return false; }
 
  private:
   LimbVector reference_;
