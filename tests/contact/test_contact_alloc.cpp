@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <new>
 
+#include "acyclic/contact/candidate_retrieval.hpp"
 #include "acyclic/contact/limb_kinematics.hpp"
 #include "acyclic/robot/kinematics.hpp"
 #include "contact/contact_test_utils.hpp"
@@ -50,4 +51,25 @@ TEST(ContactAllocations, IkSolveAllocatesNothing) {
   }
   EXPECT_EQ(gNews.load() - before, 0);
   EXPECT_EQ(converged, 100);
+}
+
+TEST(ContactAllocations, RetrievalAllocatesNothingOnceWarm) {
+  const RobotDescription& d = test::hrp2();
+  const LimbSampleDatabase& db = test::database(d, "rleg");
+  const Scene scene = test::stairsScene();
+  LimbChain chain(d.model, d.limb("rleg"));
+  RobotData data(d.model);
+  const VecX q = test::hrp2OnStep();
+  forwardKinematics(d.model, data, q);
+  chain.setBase(data.X_WJ[static_cast<std::size_t>(chain.parentJoint())]);
+  CandidateRequest req;
+  CandidateResult r;
+  CandidateQueryData qd;
+  findCandidates(db, scene, chain.X_WL(), req, r, qd);  // warm the buffers
+  const std::size_t n = r.candidates.size();
+  const long long before = gNews.load();
+  for (int k = 0; k < 20; ++k) findCandidates(db, scene, chain.X_WL(), req, r, qd);
+  EXPECT_EQ(gNews.load() - before, 0);
+  EXPECT_EQ(r.candidates.size(), n);
+  EXPECT_GT(n, 0u);
 }

@@ -5,7 +5,8 @@
 /// (candidate_retrieval.hpp), sort them by the limb's heuristic (heuristic.hpp, ties broken by
 /// sample index), project each onto its surface point with the IK (limb_kinematics.hpp) and
 /// return the first projected contact that is accepted:
-///  1. kinematic: the IK converged (1e-4 m / 1e-3 rad) and the joint limits hold;
+///  1. kinematic: (surface contacts) the sample's contact normal is within maxNormalDeviation of
+///     the surface normal, the IK converged (1e-4 m / 1e-3 rad) and the joint limits hold;
 ///  2. support (surface contacts): the sole's four corners lie on a usable surface within
 ///     supportTolerance, on triangles whose normal is within supportAngle of the contact normal;
 ///  3. collision: the limb is free of the rest of the robot (self-collision pairs with the limb's
