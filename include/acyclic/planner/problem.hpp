@@ -24,18 +24,18 @@ struct ProblemParameters {
   /// Guide discretisation step, as metres of pure root translation: key configurations are
   /// `0.7 * step` apart in the paper's weighted distance (paper: torso moves ~15 cm, 3 cm in the car).
   double step = 0.15;
-  double friction = 0.5;               ///< default friction coefficient mu (obstacles may override)
-  double robustness = 0.0;             ///< threshold on r = k b0 [N], the peer-compatible robustness (paper: 2, 10, 20)
-  int samples = 10000;                 ///< limb samples per limb database (paper: N = 10^4)
-  double octreeResolution = 0.03;      ///< sample database octree leaf size [m]
-  double epsilon = 0.03;               ///< candidate effector within epsilon of a surface [m]
-  int maxTries = 5;                    ///< MAX_TRIES of Algorithm 1
-  double timeLimit = 60.0;             ///< whole planning time limit [s]
-  double guideTimeLimit = 10.0;        ///< time limit of one guide search (P1) [s]
-  int maxReplans = 10;                 ///< guides discarded and replanned when P2 fails
-  std::uint64_t seed = 0;              ///< seeds every random choice
-  int threads = 1;                     ///< independent seeded attempts run in parallel; first success kept
-  bool simplifyGuide = false;          ///< OMPL path shortening that keeps every state valid
+  double friction = 0.5;           ///< default friction coefficient mu (obstacles may override)
+  double robustness = 0.0;         ///< threshold on r = k b0 [N], the peer-compatible robustness (paper: 2, 10, 20)
+  int samples = 10000;             ///< limb samples per limb database (paper: N = 10^4)
+  double octreeResolution = 0.03;  ///< sample database octree leaf size [m]
+  double epsilon = 0.03;           ///< candidate effector within epsilon of a surface [m]
+  int maxTries = 5;                ///< MAX_TRIES of Algorithm 1
+  double timeLimit = 60.0;         ///< whole planning time limit [s]
+  double guideTimeLimit = 10.0;    ///< time limit of one guide search (P1) [s]
+  int maxReplans = 10;             ///< guides discarded and replanned when P2 fails
+  std::uint64_t seed = 0;          ///< seeds every random choice
+  int threads = 1;                 ///< independent seeded attempts run in parallel; first success kept
+  bool simplifyGuide = false;      ///< OMPL path shortening that keeps every state valid
   /// Guide motion validation: states every this much weighted distance along each edge.
   double validationResolution = GuideParameters{}.validationResolution;
 };
