@@ -32,7 +32,9 @@ struct Traversal {
     for (std::size_t t = begin; t < end; ++t) {
       const int ti = data.active[t];
       const CandidateQueryData::Triangle& T = data.triangles[static_cast<std::size_t>(ti)];
-      if ((T.lo.array() > c.array() + reach).any() || (T.hi.array() < c.array() - reach).any()) continue;
+      if (T.lo.x() > c.x() + reach || T.lo.y() > c.y() + reach || T.lo.z() > c.z() + reach ||
+          T.hi.x() < c.x() - reach || T.hi.y() < c.y() - reach || T.hi.z() < c.z() - reach)
+        continue;
       if (std::abs(T.n.dot(c - T.a)) > h * T.nAbsSum + eps) continue;
       data.active.push_back(ti);
     }
@@ -117,9 +119,9 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
       if (T.n.squaredNorm() < 0.5) continue;  // degenerate triangle: no surface, no normal
       T.n.normalize();
       T.nAbsSum = T.n.cwiseAbs().sum();
-      T.ea = T.n.cross(T.b - T.a);
-      T.eb = T.n.cross(T.c - T.b);
-      T.ec = T.n.cross(T.a - T.c);
+      T.ea = T.n.cross(T.b - T.a).normalized();
+      T.eb = T.n.cross(T.c - T.b).normalized();
+      T.ec = T.n.cross(T.a - T.c).normalized();
       if (T.ea.dot(T.c - T.a) < 0) {  // normal and winding disagree: flip the inside test
         T.ea = -T.ea;
         T.eb = -T.eb;
@@ -157,10 +159,15 @@ bool evaluateCandidate(const LimbSampleDatabase& db, const Scene& scene, const I
     // the triangle is at exactly that distance (the common case, no closest-point search).
     const double dp = T.n.dot(p - T.a);
     if (dp * dp > best) continue;
+    // Signed distances to the edges' lines in the plane (unit inward edge normals): all >= 0
+    // inside; otherwise the largest violation adds to a lower bound of the distance.
+    const double sa = T.ea.dot(p - T.a), sb = T.eb.dot(p - T.b), sc = T.ec.dot(p - T.c);
     Vec3 x;
-    if (T.ea.dot(p - T.a) >= 0 && T.eb.dot(p - T.b) >= 0 && T.ec.dot(p - T.c) >= 0) {
+    if (sa >= 0 && sb >= 0 && sc >= 0) {
       x = p - dp * T.n;
     } else {
+      const double out = std::min(std::min(sa, sb), sc);
+      if (dp * dp + out * out > best) continue;
       x = closestPointOnTriangle(p, T.a, T.b, T.c);
     }
     const double d2 = (x - p).squaredNorm();
