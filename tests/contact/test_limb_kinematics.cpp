@@ -117,6 +117,7 @@ TEST(LimbChain, RejectsLimbsItCannotHandle) {
 TEST(InverseKinematics, ConvergesForHrp2Legs) {
   for (const char* l : {"rleg", "lleg"}) {
     const double rate = ikSuccessRate(test::hrp2(), l, 200);
+    RecordProperty(std::string("success_") + l, std::to_string(rate));
     EXPECT_GE(rate, 0.95) << l;
   }
 }
@@ -124,6 +125,7 @@ TEST(InverseKinematics, ConvergesForHrp2Legs) {
 TEST(InverseKinematics, ConvergesForHyqLegs) {
   for (const char* l : {"lf", "rf", "lh", "rh"}) {
     const double rate = ikSuccessRate(test::hyq(), l, 200);
+    RecordProperty(std::string("success_") + l, std::to_string(rate));
     EXPECT_GE(rate, 0.95) << l;
   }
 }
