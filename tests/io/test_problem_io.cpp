@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <functional>
 
 #include "acyclic/core/error.hpp"
@@ -131,4 +132,15 @@ TEST(ProblemIo, InlineObstacles) {
   EXPECT_EQ(p.scene->size(), 1u);
   EXPECT_TRUE(p.sceneFile.empty());
   EXPECT_EQ(p.robot->name, "hyq");
+}
+
+TEST(ProblemIo, EveryShippedProblemLoads) {
+  for (const auto& e : std::filesystem::directory_iterator(kData + "/problems")) {
+    if (e.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(e.path().string());
+    const Problem p = loadProblem(e.path().string());
+    EXPECT_FALSE(p.scene->empty());
+    EXPECT_TRUE(p.positionBounds.contains(p.start.position));
+    EXPECT_TRUE(p.positionBounds.contains(p.goal.position));
+  }
 }
