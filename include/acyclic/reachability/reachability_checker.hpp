@@ -69,7 +69,7 @@ struct ReachabilityResult {
   /// "valid", "trunk collision", "no limb touches a usable surface",
   /// "required limb LIMB touches no usable surface".
   std::string reason() const;
-  /// Names of the limbs tested and touching nothing (for diagnostics).
+  /// Indices of the limbs tested and touching nothing (for diagnostics).
   std::vector<int> limbsTouchingNothing() const;
   int requiredLimbFailed = -1;  ///< the first required limb that touches nothing
 };
