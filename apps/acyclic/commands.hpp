@@ -17,5 +17,6 @@ void registerInfo(CLI::App& app, Runner& run);
 void registerEquilibrium(CLI::App& app, Runner& run);
 void registerRom(CLI::App& app, Runner& run);
 void registerVerify(CLI::App& app, Runner& run);
+void registerPlan(CLI::App& app, Runner& run);
 
 }  // namespace acyclic::cli

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   cli::registerEquilibrium(app, run);
   cli::registerRom(app, run);
   cli::registerVerify(app, run);
+  cli::registerPlan(app, run);
 
   try {
     app.parse(argc, argv);

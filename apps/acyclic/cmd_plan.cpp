@@ -1,0 +1,83 @@
+// `acyclic plan [PROBLEM.yaml] [-o PLAN.json] [--force] [--seed N] [--time-limit S]`: plans a
+// problem (planner/planner.hpp) and writes the plan (io/plan_io.hpp). Without a problem it plans
+// the shipped default, data/problems/hrp2_stairs.yaml. Output: `-o FILE` (written even if it
+// exists), else `<problem name>.plan.json` in the current folder, which is never overwritten
+// silently (an existing file is an error unless --force). Exit 0 solved, 1 not solved
+// (diagnostics printed), 2 bad input.
+#include <cstdio>
+#include <filesystem>
+
+#include "acyclic/core/error.hpp"
+#include "acyclic/io/plan_io.hpp"
+#include "acyclic/io/problem_io.hpp"
+#include "acyclic/planner/planner.hpp"
+#include "commands.hpp"
+
+namespace acyclic::cli {
+
+void registerPlan(CLI::App& app, Runner& run) {
+  auto* sub = app.add_subcommand("plan", "Plan a contact sequence (P1 guide, then P2 contacts) and write it as JSON");
+  static std::string problemFile, output;
+  static bool force = false;
+  static std::uint64_t seed = 0;
+  static double timeLimit = 0;
+  sub->add_option("PROBLEM", problemFile, "problem file (YAML); default: the shipped hrp2_stairs.yaml");
+  sub->add_option("-o,--output", output, "plan file to write (default: <problem name>.plan.json, not overwritten)");
+  sub->add_flag("--force", force, "overwrite the default output file when it exists");
+  auto* seedOpt = sub->add_option("--seed", seed, "seed (overrides the problem's parameters.seed)");
+  auto* timeOpt =
+      sub->add_option("--time-limit", timeLimit, "whole planning time limit in s (overrides parameters.time_limit)")
+          ->check(CLI::PositiveNumber);
+  sub->callback([&run, seedOpt, timeOpt]() {
+    const bool hasSeed = seedOpt->count() > 0, hasTime = timeOpt->count() > 0;
+    run = [hasSeed, hasTime]() {
+      const std::string file = problemFile.empty() ? dataDir() + "/problems/hrp2_stairs.yaml" : problemFile;
+      Problem problem = loadProblem(file);
+      if (hasSeed) problem.parameters.seed = seed;
+      if (hasTime) problem.parameters.timeLimit = timeLimit;
+      std::string out = output;
+      if (out.empty()) {
+        out = problem.name + ".plan.json";
+        std::error_code ec;
+        if (std::filesystem::exists(out, ec) && !force)
+          throw InputError(out, "output",
+                           "exists; pass --force to overwrite it or -o to choose another file (nothing planned)");
+      }
+      const PlanResult r = Planner().solve(problem);
+      const Plan& plan = r.plan;
+      int changes = 0;
+      for (const PlanState& s : plan.states) changes += !s.broke.empty() + !s.made.empty();
+      std::printf("%s: %s (seed %llu)\n", problem.name.c_str(), toString(r.status),
+                  static_cast<unsigned long long>(problem.parameters.seed));
+      std::printf("  states %zu, contact changes %d, key configurations %zu, guides %d\n", plan.states.size(), changes,
+                  plan.keyConfigurations.size(), r.diagnostics.guides);
+      auto t = [&plan](const char* k) {
+        const auto it = plan.timings.find(k);
+        return it == plan.timings.end() ? 0.0 : 1e3 * it->second;
+      };
+      std::printf(
+          "  time [ms]: total %.1f = setup %.1f + guide %.1f + contacts %.1f (generate %.1f, maintain %.1f, "
+          "state collision %.1f, state equilibrium %.1f)\n",
+          t("total"), t("setup"), t("guide"), t("contacts"), t("generate"), t("maintain"), t("collision"),
+          t("equilibrium"));
+      const ContactOutcomeCounts& o = r.diagnostics.outcomes;
+      std::printf(
+          "  contact outcomes: %ld success, %ld kinematic, %ld collision, %ld equilibrium, %ld unsupported, %ld "
+          "no candidates\n",
+          o.success, o.kinematic, o.collision, o.equilibrium, o.unsupported, o.noCandidates);
+      if (!r.solved()) {
+        std::printf("  %s\n", r.message.c_str());
+        if (r.diagnostics.keyConfiguration >= 0)
+          std::printf("  failed at key configuration %d%s%s\n", r.diagnostics.keyConfiguration,
+                      r.diagnostics.limb.empty() ? "" : ", limb ", r.diagnostics.limb.c_str());
+      }
+      if (!plan.states.empty()) {
+        writePlan(plan, problem.robot->model, out);
+        std::printf("  plan written to %s\n", out.c_str());
+      }
+      return r.solved() ? 0 : 1;
+    };
+  });
+}
+
+}  // namespace acyclic::cli

@@ -1,0 +1,136 @@
+#pragma once
+/// @file
+/// P2, the contact sequence planner (paper Section V-B, Algorithms 1-3): along the key root
+/// configurations of the guide, a sequence of whole-body states, each collision-free (scene and
+/// self), within joint limits and in robust static equilibrium (r >= threshold), two consecutive
+/// states differing by at most one contact broken and one created (the same limb may do both).
+///
+///  - Interpolate (Alg. 1): for each key configuration, GenFullBody from the last state; when it
+///    fails, IntermediateContactState at the last state's root and GenFullBody again, at most
+///    MAX_TRIES times, then failure (with the key configuration, limb and reason).
+///  - GenFullBody (Alg. 2): the previous state's configuration at the new root; MaintainContact
+///    for every contact, oldest first (a contact that cannot be kept is broken, at most one);
+///    then GenerateContact for the free limbs, longest free first, until one contact is made;
+///    then the whole state is checked (collision of the free limbs and the trunk, self-collision,
+///    equilibrium with every contact).
+///  - IntermediateContactState (Alg. 3), root unchanged: a contact for a free limb, else the
+///    oldest contact repositioned (broken and made elsewhere by the same limb), else only broken.
+///
+/// Free limbs take a collision-free configuration: their joints kept when still free of
+/// collision, else the reference posture's limb joints, else the limb's samples closest to the
+/// reference posture (deterministic order).
+///
+/// Holds references to the description, scene and databases (immutable, shared) and its own
+/// ContactGenerator and scratch: one planner per thread. Deterministic: no random choice.
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "acyclic/contact/contact_generator.hpp"
+#include "acyclic/contact/state.hpp"
+
+namespace acyclic {
+
+struct SequencePlannerParameters {
+  int maxTries = 5;                     ///< MAX_TRIES of Algorithm 1
+  ContactGeneratorParameters contacts;  ///< epsilon, robustness threshold, friction, ...
+  /// Limbs (indices in RobotDescription::limbs) that may make contacts; empty: every limb with
+  /// a sample database.
+  std::vector<int> limbs;
+  /// Per robot limb: heuristic name overriding the description's (empty or "": keep).
+  std::vector<std::string> heuristics;
+  /// Free-limb fallback: samples closest to the reference posture tried at most.
+  int freeLimbSamples = 200;
+  /// A repositioned contact must move at least this far (m) or turn by the normal tolerance.
+  double minReposition = 0.01;
+  /// Planning stops (status TimeLimit) when the steady clock passes this many seconds from the
+  /// call of plan(); infinity: no limit.
+  double timeLimit = std::numeric_limits<double>::infinity();
+  /// GenFullBody extension: when every contact is maintained but the state is not valid (the
+  /// COM left the support), reposition the oldest contact that can be at the new root.
+  bool repositionAtNewRoot = true;
+};
+
+enum class SequenceStatus { Success, InvalidStart, Failed, TimeLimit };
+/// "success", "invalid_start", "failed", "time_limit".
+const char* toString(SequenceStatus status);
+
+/// Where and why P2 stopped, and what it spent (seconds).
+struct SequenceDiagnostics {
+  int keyConfiguration = -1;                        ///< key configuration index that could not be reached (-1: none)
+  int limb = -1;                                    ///< limb of the last failure (-1: not limb-specific)
+  std::string reason;                               ///< one line, e.g. "2 contacts cannot be maintained (rleg, lleg)"
+  ContactOutcomeCounts outcomes;                    ///< every generate/maintain call (Table III)
+  ContactOutcomeCounts maintainOutcomes;            ///< the MaintainContact calls only
+  int intermediateStates = 0;                       ///< states added by IntermediateContactState
+  double generateSeconds = 0, maintainSeconds = 0;  ///< in GenerateContact / MaintainContact (IK, their tests)
+  double collisionSeconds = 0, equilibriumSeconds = 0;  ///< whole-state checks
+};
+
+struct SequenceResult {
+  SequenceStatus status = SequenceStatus::Failed;
+  std::vector<State> states;  ///< the sequence (on failure: as far as it got)
+  SequenceDiagnostics diagnostics;
+  bool success() const { return status == SequenceStatus::Success; }
+};
+
+class ContactSequencePlanner {
+ public:
+  /// @param databases one per limb of the description (nullptr for limbs without one).
+  /// @throws InputError for an unknown heuristic name or a planned limb without database.
+  ContactSequencePlanner(const RobotDescription& description, const Scene& scene,
+                         std::vector<const LimbSampleDatabase*> databases, const SequencePlannerParameters& parameters);
+  ~ContactSequencePlanner();
+
+  /// The initial state at `root`: q = `start` when given (its contacts: the planned limbs whose
+  /// contact frame lies on a usable surface), else the reference posture at `root` with the
+  /// limbs already on a surface kept there and a contact generated for every other planned limb
+  /// that can make one. @return false (diagnostics.reason) when no valid state results.
+  bool initialState(const RootConfiguration& root, const VecX* start, State& state);
+  /// Algorithm 2. `keyIndex` only labels diagnostics. @return false when no valid state.
+  bool genFullBody(const State& previous, const RootConfiguration& root, State& next, int keyIndex = -1);
+  /// Algorithm 3. @return false when no valid state.
+  bool intermediateContactState(const State& previous, State& next, int keyIndex = -1);
+  /// Algorithm 1 from an initial state along keys (keys[0] is the initial state's root).
+  SequenceResult interpolate(const State& initial, const std::vector<RootConfiguration>& keys);
+  /// initialState at keys[0] (or `start`), then interpolate.
+  SequenceResult plan(const std::vector<RootConfiguration>& keys, const VecX* start = nullptr);
+
+  /// MaintainContact: the limb's IK from its joints in q onto the contact (position, and
+  /// orientation for surface contacts), then the limb's collision tests (the effector link
+  /// against every obstacle but the supporting one, the rest of the limb in place, the limb
+  /// against the robot). No equilibrium test: Algorithm 2 checks equilibrium once, for the
+  /// whole state. On success q holds the new limb joints.
+  ContactStatus maintainContact(const LimbContact& contact, VecX& q);
+  /// The whole-state test: joint limits, free limbs and trunk against the scene, self-collision,
+  /// equilibrium with every contact (fills com, b0, robustness). Exposed for tests.
+  bool validState(State& state);
+
+  const ContactGenerator& generator() const { return *generator_; }
+  const SequenceDiagnostics& diagnostics() const { return diagnostics_; }
+  const SequencePlannerParameters& parameters() const { return parameters_; }
+
+ private:
+  struct Scratch;
+  bool freeLimbFree(int limb, VecX& q);  // gives a free limb a collision-free configuration
+  bool contactLimbCollides(const LimbContact& contact, const VecX& q);
+  ContactOutcomeCounts outcomes() const {
+    ContactOutcomeCounts o = generator_->counts();
+    o += diagnostics_.maintainOutcomes;
+    return o;
+  }
+  bool limbCollides(int limb, const VecX& q);  // limb geometries vs scene and robot
+  void fail(int key, int limb, std::string reason);
+  bool timeUp() const;
+
+  const RobotDescription& description_;
+  const Scene& scene_;
+  std::vector<const LimbSampleDatabase*> databases_;
+  SequencePlannerParameters parameters_;
+  std::unique_ptr<ContactGenerator> generator_;
+  std::unique_ptr<Scratch> s_;
+  SequenceDiagnostics diagnostics_;
+};
+
+}  // namespace acyclic

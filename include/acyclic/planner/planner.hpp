@@ -1,0 +1,68 @@
+#pragma once
+/// @file
+/// The whole planner (paper Section II): P1, the guide (guide/guide_planner.hpp) over the
+/// reachability condition (eq. 5), its discretisation into key root configurations, then P2, the
+/// contact sequence (contact/contact_sequence_planner.hpp, Algorithms 1-3). When P2 fails the
+/// guide is discarded and a new one planned with a derived seed, at most max_replans times and
+/// within the time limit.
+///
+/// Set-up per solve: the limb volumes W^k (reachability/rom_builder.hpp, ROM cache) and the limb
+/// sample databases (contact/limb_sample_database.hpp, sample cache). Deterministic: the same
+/// problem and seed give the same Plan, apart from Plan::timings (and apart from runs stopped by
+/// the time limit).
+#include <cstdint>
+#include <string>
+
+#include "acyclic/contact/contact_generator.hpp"
+#include "acyclic/planner/plan.hpp"
+#include "acyclic/planner/problem.hpp"
+#include "acyclic/reachability/rom_builder.hpp"
+
+namespace acyclic {
+
+enum class PlanStatus { Solved, GuideFailed, ContactPlanningFailed, TimeLimit, InvalidStart, InvalidGoal };
+/// "solved", "guide_failed", "contact_planning_failed", "time_limit", "invalid_start",
+/// "invalid_goal" (also Plan::status).
+const char* toString(PlanStatus status);
+
+/// Where planning failed and the outcome counts (the paper's Table III).
+struct PlanDiagnostics {
+  int guides = 0;                 ///< guides planned (1 + replans)
+  int keyConfiguration = -1;      ///< P2: key configuration (of the last guide) that failed, -1: none
+  std::string limb;               ///< P2: limb of the failure ("" when not limb-specific)
+  std::string reason;             ///< one line
+  ContactOutcomeCounts outcomes;  ///< every GenerateContact / MaintainContact of every attempt
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::GuideFailed;
+  Plan plan;            ///< solved: the plan; otherwise the last attempt as far as it got
+  std::string message;  ///< one line for the user
+  PlanDiagnostics diagnostics;
+  bool solved() const { return status == PlanStatus::Solved; }
+};
+
+struct PlannerOptions {
+  RomParameters rom;               ///< W^k built from the URDF (the shipped ROMs use the defaults)
+  std::string romCacheDir;         ///< "" : defaultRomCacheDir()
+  std::string sampleCacheDir;      ///< "" : defaultSampleCacheDir()
+  std::uint64_t databaseSeed = 0;  ///< the sample databases are offline data: one seed for all problems
+  bool progress = false;           ///< progress of database builds on a terminal
+};
+
+class Planner {
+ public:
+  explicit Planner(PlannerOptions options = {}) : options_(std::move(options)) {}
+  /// Plans `problem`. Planning failures are statuses; bad input (inconsistent problem built in
+  /// code) throws InputError.
+  PlanResult solve(const Problem& problem) const;
+  const PlannerOptions& options() const { return options_; }
+
+ private:
+  PlannerOptions options_;
+};
+
+/// The seed of guide attempt `attempt` (0: the problem's seed itself).
+std::uint64_t guideSeed(std::uint64_t seed, int attempt);
+
+}  // namespace acyclic

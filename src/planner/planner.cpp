@@ -1,0 +1,199 @@
+#include "acyclic/planner/planner.hpp"
+
+#include <algorithm>
+#include <memory>
+
+#include "acyclic/contact/contact_sequence_planner.hpp"
+#include "acyclic/contact/limb_sample_database.hpp"
+#include "acyclic/core/error.hpp"
+#include "acyclic/core/log.hpp"
+#include "acyclic/core/stopwatch.hpp"
+#include "acyclic/guide/guide_planner.hpp"
+#include "acyclic/reachability/reachability_checker.hpp"
+
+namespace acyclic {
+
+const char* toString(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::Solved:
+      return "solved";
+    case PlanStatus::GuideFailed:
+      return "guide_failed";
+    case PlanStatus::ContactPlanningFailed:
+      return "contact_planning_failed";
+    case PlanStatus::TimeLimit:
+      return "time_limit";
+    case PlanStatus::InvalidStart:
+      return "invalid_start";
+    case PlanStatus::InvalidGoal:
+      return "invalid_goal";
+  }
+  return "?";
+}
+
+std::uint64_t guideSeed(std::uint64_t seed, int attempt) {
+  if (attempt == 0) return seed;
+  // splitmix64 of the seed and the attempt: independent streams per replan.
+  std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(attempt);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+namespace {
+
+PlanState toPlanState(const RobotDescription& d, const Scene& scene, const State& s) {
+  PlanState p;
+  p.root = s.root;
+  p.q = s.q;
+  p.com = s.com;
+  p.b0 = s.b0;
+  p.robustness = s.robustness;
+  for (const LimbContact& c : s.contacts) {
+    PlanContact pc;
+    pc.limb = d.limbs[static_cast<std::size_t>(c.limb)].name;
+    pc.placement = c.X_WC;
+    pc.normal = c.normal();
+    pc.friction = c.mu;
+    pc.obstacle = c.obstacle >= 0 ? scene.obstacle(static_cast<std::size_t>(c.obstacle)).name() : std::string();
+    p.contacts.push_back(pc);
+  }
+  if (s.broke >= 0) p.broke = d.limbs[static_cast<std::size_t>(s.broke)].name;
+  if (s.made >= 0) p.made = d.limbs[static_cast<std::size_t>(s.made)].name;
+  return p;
+}
+
+}  // namespace
+
+PlanResult Planner::solve(const Problem& problem) const {
+  Stopwatch total;
+  if (!problem.robot || !problem.scene) throw InputError(problem.file, "robot", "the problem has no robot or scene");
+  const RobotDescription& robot = *problem.robot;
+  const Scene& scene = *problem.scene;
+  const ProblemParameters& pp = problem.parameters;
+  PlanResult result;
+  Plan& plan = result.plan;
+  plan.problem = problem.name;
+  plan.problemFile = problem.file;
+  plan.robot = robot.model.name();
+  plan.seed = pp.seed;
+  double setupSeconds = 0, guideSeconds = 0, contactSeconds = 0;
+  SequenceDiagnostics p2;  // accumulated over the attempts
+
+  // Set-up: limb volumes (ROM cache) and sample databases (sample cache).
+  Stopwatch setup;
+  const ReachabilityVolumes volumes = loadOrBuildVolumes(robot, options_.rom, options_.romCacheDir);
+  std::vector<LimbSampleDatabase> storage(robot.limbs.size());
+  std::vector<const LimbSampleDatabase*> databases(robot.limbs.size(), nullptr);
+  SampleDatabaseParameters dp;
+  dp.samples = pp.samples;
+  dp.seed = options_.databaseSeed;
+  dp.resolution = pp.octreeResolution;
+  dp.progress = options_.progress;
+  for (int k : problem.limbs) {
+    const auto L = static_cast<std::size_t>(k);
+    storage[L] = loadOrBuildSampleDatabase(robot, k, dp, options_.sampleCacheDir);
+    databases[L] = &storage[L];
+  }
+  setupSeconds = setup.seconds();
+
+  ReachabilityChecker checker(volumes, scene);
+  const RootValidityFn validity = reachabilityValidity(checker, problem.reachabilityRequest());
+  GuideParameters gp = problem.guideParameters();
+  SequencePlannerParameters sp;
+  sp.maxTries = pp.maxTries;
+  sp.limbs = problem.limbs;
+  sp.heuristics = problem.heuristics;
+  sp.contacts.epsilon = pp.epsilon;
+  sp.contacts.defaultFriction = pp.friction;
+  sp.contacts.robustnessThreshold = pp.robustness;
+  const VecX* start = problem.startConfiguration ? &problem.startConfiguration->q : nullptr;
+
+  auto finish = [&](PlanStatus status, std::string message) {
+    result.status = status;
+    result.message = std::move(message);
+    plan.status = toString(status);
+    result.diagnostics.outcomes = p2.outcomes;
+    plan.timings["setup"] = setupSeconds;
+    plan.timings["guide"] = guideSeconds;
+    plan.timings["contacts"] = contactSeconds;
+    plan.timings["generate"] = p2.generateSeconds;
+    plan.timings["maintain"] = p2.maintainSeconds;
+    plan.timings["collision"] = p2.collisionSeconds;
+    plan.timings["equilibrium"] = p2.equilibriumSeconds;
+    plan.timings["total"] = total.seconds();
+    int changes = 0;
+    for (const PlanState& s : plan.states) changes += !s.broke.empty() + !s.made.empty();
+    plan.counters["guides"] = result.diagnostics.guides;
+    plan.counters["states"] = static_cast<double>(plan.states.size());
+    plan.counters["contact_changes"] = changes;
+    plan.counters["key_configurations"] = static_cast<double>(plan.keyConfigurations.size());
+    plan.counters["intermediate_states"] = p2.intermediateStates;
+    const ContactOutcomeCounts& o = p2.outcomes;
+    plan.counters["outcome_success"] = static_cast<double>(o.success);
+    plan.counters["outcome_no_candidates"] = static_cast<double>(o.noCandidates);
+    plan.counters["outcome_kinematic"] = static_cast<double>(o.kinematic);
+    plan.counters["outcome_unsupported"] = static_cast<double>(o.unsupported);
+    plan.counters["outcome_collision"] = static_cast<double>(o.collision);
+    plan.counters["outcome_equilibrium"] = static_cast<double>(o.equilibrium);
+    return result;
+  };
+
+  for (int attempt = 0; attempt <= std::max(0, pp.maxReplans); ++attempt) {
+    const double remaining = pp.timeLimit - total.seconds();
+    if (remaining <= 0)
+      return finish(PlanStatus::TimeLimit, "time limit of " + std::to_string(pp.timeLimit) + " s reached");
+    gp.seed = guideSeed(pp.seed, attempt);
+    gp.timeLimit = std::min(pp.guideTimeLimit, remaining);
+    Stopwatch gw;
+    GuidePlanner guide(validity, gp, static_cast<int>(robot.extraRootJoints.size()));
+    const GuideResult g = guide.plan(problem.start, problem.goal);
+    guideSeconds += gw.seconds();
+    ++result.diagnostics.guides;
+    if (g.status == GuideStatus::InvalidStart) return finish(PlanStatus::InvalidStart, "invalid start: " + g.message);
+    if (g.status == GuideStatus::InvalidGoal) return finish(PlanStatus::InvalidGoal, "invalid goal: " + g.message);
+    if (!g.solved()) {
+      if (total.seconds() >= pp.timeLimit) return finish(PlanStatus::TimeLimit, "guide: " + g.message);
+      result.diagnostics.reason = g.message;
+      if (g.status == GuideStatus::Timeout) return finish(PlanStatus::GuideFailed, "guide failed: " + g.message);
+      continue;  // an invalid key configuration: another guide
+    }
+    plan.guide = g.path;
+    plan.keyConfigurations = g.keyConfigurations;
+    sp.timeLimit = pp.timeLimit - total.seconds();
+    Stopwatch cw;
+    ContactSequencePlanner sequence(robot, scene, databases, sp);
+    const SequenceResult s = sequence.plan(g.keyConfigurations, start);
+    contactSeconds += cw.seconds();
+    p2.outcomes += s.diagnostics.outcomes;
+    p2.generateSeconds += s.diagnostics.generateSeconds;
+    p2.maintainSeconds += s.diagnostics.maintainSeconds;
+    p2.collisionSeconds += s.diagnostics.collisionSeconds;
+    p2.equilibriumSeconds += s.diagnostics.equilibriumSeconds;
+    p2.intermediateStates += s.diagnostics.intermediateStates;
+    plan.states.clear();
+    for (const State& st : s.states) plan.states.push_back(toPlanState(robot, scene, st));
+    result.diagnostics.keyConfiguration = s.diagnostics.keyConfiguration;
+    result.diagnostics.limb =
+        s.diagnostics.limb >= 0 ? robot.limbs[static_cast<std::size_t>(s.diagnostics.limb)].name : std::string();
+    result.diagnostics.reason = s.diagnostics.reason;
+    if (s.success()) {
+      result.diagnostics.reason.clear();
+      return finish(PlanStatus::Solved, "solved");
+    }
+    if (s.status == SequenceStatus::InvalidStart)
+      return finish(PlanStatus::InvalidStart, "invalid start: " + s.diagnostics.reason);
+    if (s.status == SequenceStatus::TimeLimit)
+      return finish(PlanStatus::TimeLimit,
+                    "time limit reached at key configuration " + std::to_string(s.diagnostics.keyConfiguration));
+    ACYCLIC_INFO("guide " << attempt << ": contact planning failed at key configuration "
+                          << s.diagnostics.keyConfiguration << ": " << s.diagnostics.reason);
+  }
+  return finish(PlanStatus::ContactPlanningFailed,
+                "contact planning failed at key configuration " + std::to_string(result.diagnostics.keyConfiguration) +
+                    " of guide " + std::to_string(result.diagnostics.guides) +
+                    (result.diagnostics.limb.empty() ? std::string() : " (limb " + result.diagnostics.limb + ")") +
+                    ": " + result.diagnostics.reason);
+}
+
+}  // namespace acyclic

@@ -1,0 +1,113 @@
+// End-to-end tests of the P1 -> P2 pipeline (planner/planner.hpp): problems built in code (the
+// planner module does not link the io module), every plan re-checked by verifyPlan.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "acyclic/core/se3.hpp"
+#include "acyclic/planner/planner.hpp"
+#include "acyclic/planner/verify.hpp"
+#include "acyclic/scene/scene_io.hpp"
+
+using namespace acyclic;
+
+namespace {
+
+std::string dump(const VerifyReport& r) {
+  std::string out;
+  for (const auto& v : r.violations) out += "[" + std::to_string(v.state) + " " + v.check + "] " + v.message + "\n";
+  return out;
+}
+
+std::shared_ptr<const RobotDescription> robot(const std::string& name) {
+  static std::map<std::string, std::shared_ptr<const RobotDescription>> cache;
+  auto& slot = cache[name];
+  if (!slot)
+    slot = std::make_shared<RobotDescription>(
+        loadRobotDescription(std::string(ACYCLIC_DATA_DIR) + "/robots/" + name + "/" + name + ".yaml"));
+  return slot;
+}
+
+// HyQ on a flat floor (top at z = 0), walking `distance` forward from the standing posture.
+Problem hyqFlat(double distance, std::uint64_t seed) {
+  Problem p;
+  p.name = "hyq_flat_walk";
+  p.robot = robot("hyq");
+  auto scene = std::make_shared<Scene>();
+  scene->add(Obstacle::box("floor", Vec3(6, 4, 0.1), makeIso(Vec3(0, 0, -0.05))));
+  p.scene = scene;
+  for (int k = 0; k < 4; ++k) p.limbs.push_back(k);
+  for (const Limb& l : p.robot->limbs) p.heuristics.push_back(l.heuristic);
+  const double z = 0.59257;  // the standing posture's root height (hyq.yaml)
+  p.start = RootConfiguration(Vec3(0, 0, z), Quat::Identity());
+  p.goal = RootConfiguration(Vec3(distance, 0, z), Quat::Identity());
+  p.positionBounds = Eigen::AlignedBox3d(Vec3(-0.5, -0.5, 0.45), Vec3(distance + 0.5, 0.5, 0.7));
+  p.rpyLower = Vec3(-0.1, -0.1, -0.2);
+  p.rpyUpper = Vec3(0.1, 0.1, 0.2);
+  p.surfaceFilters = {};
+  p.parameters.scale = 1.0;
+  p.parameters.samples = 3000;
+  p.parameters.seed = seed;
+  p.parameters.timeLimit = 60;
+  return p;
+}
+
+// data/problems/hrp2_stairs.yaml, built in code.
+Problem hrp2Stairs(std::uint64_t seed) {
+  Problem p;
+  p.name = "hrp2_stairs";
+  p.robot = robot("hrp2");
+  p.scene = std::make_shared<Scene>(loadScene(std::string(ACYCLIC_DATA_DIR) + "/scenes/stairs.yaml"));
+  const RobotDescription& d = *p.robot;
+  p.limbs = {d.limbIndex("rleg"), d.limbIndex("lleg"), d.limbIndex("rarm")};
+  for (const Limb& l : d.limbs) p.heuristics.push_back(l.heuristic);
+  p.heuristics[static_cast<std::size_t>(d.limbIndex("rarm"))] = "efort";
+  p.requiredLimbs = {"rleg", "lleg"};
+  SurfaceFilter legs;
+  legs.maxAngle = 30.0 * kPi / 180.0;
+  p.surfaceFilters = {{"rleg", legs}, {"lleg", legs}};
+  ExtraRootJoints extra(2);
+  extra << 0, 0;
+  p.start = RootConfiguration(Vec3(0, 0, 0.6487), Quat::Identity(), extra);
+  p.goal = RootConfiguration(Vec3(2.1, 0, 1.0987), Quat::Identity(), extra);
+  p.positionBounds = Eigen::AlignedBox3d(Vec3(-0.5, -0.5, 0.55), Vec3(2.6, 0.5, 1.2));
+  p.rpyLower = Vec3(-0.1, -0.1, -0.3);
+  p.rpyUpper = Vec3(0.1, 0.1, 0.3);
+  p.parameters.samples = 3000;
+  p.parameters.seed = seed;
+  p.parameters.timeLimit = 60;
+  return p;
+}
+
+}  // namespace
+
+TEST(Planner, StatusNames) {
+  EXPECT_STREQ(toString(PlanStatus::Solved), "solved");
+  EXPECT_STREQ(toString(PlanStatus::ContactPlanningFailed), "contact_planning_failed");
+  EXPECT_STREQ(toString(PlanStatus::InvalidGoal), "invalid_goal");
+  EXPECT_EQ(guideSeed(7, 0), 7u);
+  EXPECT_NE(guideSeed(7, 1), guideSeed(7, 2));
+}
+
+TEST(Planner, HyqWalksOnFlatGround) {
+  for (std::uint64_t seed : {0, 1, 2}) {
+    const Problem problem = hyqFlat(0.8, seed);
+    const PlanResult r = Planner().solve(problem);
+    ASSERT_TRUE(r.solved()) << "seed " << seed << ": " << r.message;
+    EXPECT_EQ(r.plan.status, "solved");
+    EXPECT_GE(r.plan.states.size(), r.plan.keyConfigurations.size());
+    const VerifyReport v = verifyPlan(problem, r.plan);
+    EXPECT_TRUE(v.ok()) << "seed " << seed << ":\n" << dump(v);
+    EXPECT_NEAR(r.plan.states.back().root.position.x(), 0.8, 1e-9);
+  }
+}
+
+TEST(Planner, Hrp2ClimbsTheStairs) {
+  for (std::uint64_t seed : {0, 1}) {
+    const Problem problem = hrp2Stairs(seed);
+    const PlanResult r = Planner().solve(problem);
+    ASSERT_TRUE(r.solved()) << "seed " << seed << ": " << r.message;
+    const VerifyReport v = verifyPlan(problem, r.plan);
+    EXPECT_TRUE(v.ok()) << "seed " << seed << ":\n" << dump(v);
+  }
+}
