@@ -28,6 +28,26 @@ const char* toString(SequenceStatus s) {
   return "?";
 }
 
+namespace {
+// The limb's heuristic with some samples ranked last (score -inf): GenerateContact then returns
+// the next best candidate after one rejected by the planner's own collision rule.
+class ExcludingHeuristic : public Heuristic {
+ public:
+  ExcludingHeuristic(std::unique_ptr<Heuristic> base, const std::vector<char>* excluded)
+      : base_(std::move(base)), excluded_(excluded) {}
+  const char* name() const override { return base_->name(); }
+  double score(const LimbSampleDatabase& db, int sample, const HeuristicContext& context) const override {
+    if ((*excluded_)[static_cast<std::size_t>(sample)]) return -std::numeric_limits<double>::infinity();
+    return base_->score(db, sample, context);
+  }
+  bool usesContext() const override { return base_->usesContext(); }
+
+ private:
+  std::unique_ptr<Heuristic> base_;
+  const std::vector<char>* excluded_;
+};
+}  // namespace
+
 struct ContactSequencePlanner::Scratch {
   explicit Scratch(const RobotDescription& d, int generators) : data(d.model), cdata(d.collision), cs(generators) {}
   RobotData data;
@@ -45,7 +65,8 @@ struct ContactSequencePlanner::Scratch {
   std::vector<std::vector<int>> effectorGeoms;  // per limb: geometries of the effector frame's link
   std::vector<int> one;
   RobotSceneRequest ereq;
-  std::vector<char> planned;  // per limb
+  std::vector<char> planned;                // per limb
+  std::vector<std::vector<char>> excluded;  // per limb, per sample: ranked last by the heuristic
   RobotSceneRequest rreq;
   RobotSceneResult rres;
   SelfCollisionRequest sreq;
@@ -74,15 +95,21 @@ ContactSequencePlanner::ContactSequencePlanner(const RobotDescription& d, const 
     s_->planned[static_cast<std::size_t>(k)] = 1;
   }
   s_->geomLimb.assign(static_cast<std::size_t>(d.collision.ngeometries()), -1);
+  s_->excluded.reserve(nl);  // the heuristics point into it
   for (std::size_t k = 0; k < nl; ++k) {
     const Limb& limb = d.limbs[k];
     s_->chains.emplace_back(model, limb);
     LimbVector ref;
     s_->chains.back().get(d.defaultConfiguration(), ref);
     s_->reference.push_back(ref);
-    if (k < parameters_.heuristics.size() && !parameters_.heuristics[k].empty() &&
-        parameters_.heuristics[k] != limb.heuristic)
-      generator_->setHeuristic(static_cast<int>(k), makeHeuristic(parameters_.heuristics[k], ref, "", "heuristics"));
+    const std::string heuristic = k < parameters_.heuristics.size() && !parameters_.heuristics[k].empty()
+                                      ? parameters_.heuristics[k]
+                                      : limb.heuristic;
+    s_->excluded.emplace_back(databases_[k] ? static_cast<std::size_t>(databases_[k]->size()) : 0u, 0);
+    if (databases_[k])
+      generator_->setHeuristic(
+          static_cast<int>(k),
+          std::make_unique<ExcludingHeuristic>(makeHeuristic(heuristic, ref, "", "heuristics"), &s_->excluded.back()));
     std::vector<int> bodies;
     for (int j = 1; j < model.njoints(); ++j)
       if (model.isAncestor(limb.rootJoint, j)) bodies.push_back(j);
@@ -158,6 +185,30 @@ bool ContactSequencePlanner::contactLimbCollides(const LimbContact& c, const Vec
   if (c.obstacle >= 0) s.ereq.collision.filter.mask[static_cast<std::size_t>(c.obstacle)] = false;
   s.ereq.geometries = &eg;
   return !eg.empty() && collideRobot(scene_, description_.collision, s.cdata, s.ereq, s.rres, s.sq);
+}
+
+ContactStatus ContactSequencePlanner::generateContact(const ContactRequest& request, ContactResult& result) {
+  auto& excluded = s_->excluded[static_cast<std::size_t>(request.limb)];
+  std::vector<int> marked;
+  ContactStatus status = ContactStatus::NoCandidates;
+  for (int attempt = 0; attempt <= parameters_.collisionRetries; ++attempt) {
+    {
+      ScopedTimer t(diagnostics_.generateSeconds);
+      generator_->generate(request, result);
+    }
+    status = result.status;
+    if (status != ContactStatus::Success) break;
+    if (!contactLimbCollides(result.contact, result.configuration)) break;
+    // Accepted by the generator, but the limb (below the effector link) touches the scene: rank
+    // that sample last and ask for the next one.
+    status = ContactStatus::Collision;
+    diagnostics_.rejectedContacts.record(ContactStatus::Collision);
+    excluded[static_cast<std::size_t>(result.sample)] = 1;
+    marked.push_back(result.sample);
+  }
+  for (int i : marked) excluded[static_cast<std::size_t>(i)] = 0;
+  result.status = status;
+  return status;
 }
 
 ContactStatus ContactSequencePlanner::maintainContact(const LimbContact& c, VecX& q) {
@@ -359,9 +410,7 @@ bool ContactSequencePlanner::initialState(const RootConfiguration& root, const V
       req.configuration = &state.q;
       req.limb = k;
       req.contacts = &state.contacts;
-      Stopwatch sw;
-      generator_->generate(req, s.cres);
-      diagnostics_.generateSeconds += sw.seconds();
+      generateContact(req, s.cres);
       if (s.cres.status == ContactStatus::Success) {
         state.q = s.cres.configuration;
         state.makeContact(s.cres.contact);
@@ -411,9 +460,7 @@ bool ContactSequencePlanner::genFullBody(const State& previous, const RootConfig
     req.contacts = &next.contacts;
     req.hasPreviousRoot = true;
     req.previousRoot = previous.root.position;
-    Stopwatch sw;
-    generator_->generate(req, s.cres);
-    diagnostics_.generateSeconds += sw.seconds();
+    generateContact(req, s.cres);
     if (s.cres.status != ContactStatus::Success) {
       why = description_.limbs[static_cast<std::size_t>(k)].name + ": " + toString(s.cres.status);
       continue;
@@ -448,9 +495,7 @@ bool ContactSequencePlanner::genFullBody(const State& previous, const RootConfig
       req.contacts = &base.contacts;
       req.hasPreviousRoot = true;
       req.previousRoot = previous.root.position;
-      Stopwatch sw;
-      generator_->generate(req, s.cres);
-      diagnostics_.generateSeconds += sw.seconds();
+      generateContact(req, s.cres);
       if (s.cres.status != ContactStatus::Success) continue;
       const LimbContact& c = s.cres.contact;
       if ((c.position() - old.position()).norm() <= parameters_.minReposition &&
@@ -488,9 +533,7 @@ bool ContactSequencePlanner::intermediateContactState(const State& previous, Sta
     req.configuration = &previous.q;
     req.limb = k;
     req.contacts = &previous.contacts;
-    Stopwatch sw;
-    generator_->generate(req, s.cres);
-    diagnostics_.generateSeconds += sw.seconds();
+    generateContact(req, s.cres);
     if (s.cres.status != ContactStatus::Success) continue;
     State candidate = previous;
     candidate.broke = -1;
@@ -513,9 +556,7 @@ bool ContactSequencePlanner::intermediateContactState(const State& previous, Sta
     req.configuration = &base.q;
     req.limb = k;
     req.contacts = &base.contacts;
-    Stopwatch sw;
-    generator_->generate(req, s.cres);
-    diagnostics_.generateSeconds += sw.seconds();
+    generateContact(req, s.cres);
     if (s.cres.status == ContactStatus::Success) {
       const LimbContact& c = s.cres.contact;
       const bool moved = (c.position() - old.position()).norm() > parameters_.minReposition ||

@@ -46,6 +46,7 @@ Problem hyqFlat(double distance, std::uint64_t seed) {
   p.rpyUpper = Vec3(0.1, 0.1, 0.2);
   p.surfaceFilters = {};
   p.parameters.scale = 1.0;
+  p.parameters.step = 0.06;  // HyQ steps are shorter than HRP-2's 15 cm: with 0.15 the hind shanks reach the floor
   p.parameters.samples = 3000;
   p.parameters.seed = seed;
   p.parameters.timeLimit = 60;
@@ -90,7 +91,7 @@ TEST(Planner, StatusNames) {
 }
 
 TEST(Planner, HyqWalksOnFlatGround) {
-  for (std::uint64_t seed : {0, 1, 2}) {
+  for (std::uint64_t seed : {0, 1, 2, 3, 4}) {
     const Problem problem = hyqFlat(0.8, seed);
     const PlanResult r = Planner().solve(problem);
     ASSERT_TRUE(r.solved()) << "seed " << seed << ": " << r.message;
@@ -103,11 +104,85 @@ TEST(Planner, HyqWalksOnFlatGround) {
 }
 
 TEST(Planner, Hrp2ClimbsTheStairs) {
-  for (std::uint64_t seed : {0, 1}) {
+  for (std::uint64_t seed : {0, 1, 2}) {
     const Problem problem = hrp2Stairs(seed);
     const PlanResult r = Planner().solve(problem);
     ASSERT_TRUE(r.solved()) << "seed " << seed << ": " << r.message;
     const VerifyReport v = verifyPlan(problem, r.plan);
     EXPECT_TRUE(v.ok()) << "seed " << seed << ":\n" << dump(v);
   }
+}
+
+namespace {
+void expectSamePlan(const Plan& a, const Plan& b) {
+  ASSERT_EQ(a.states.size(), b.states.size());
+  EXPECT_EQ(a.status, b.status);
+  ASSERT_EQ(a.guide.size(), b.guide.size());
+  for (std::size_t i = 0; i < a.guide.size(); ++i)
+    EXPECT_EQ(a.guide.waypoints[i].position, b.guide.waypoints[i].position) << "waypoint " << i;
+  for (std::size_t i = 0; i < a.states.size(); ++i) {
+    const PlanState &s = a.states[i], &t = b.states[i];
+    EXPECT_EQ(s.q, t.q) << "state " << i;
+    EXPECT_EQ(s.b0, t.b0) << "state " << i;
+    EXPECT_EQ(s.broke, t.broke) << "state " << i;
+    EXPECT_EQ(s.made, t.made) << "state " << i;
+    ASSERT_EQ(s.contacts.size(), t.contacts.size()) << "state " << i;
+    for (std::size_t c = 0; c < s.contacts.size(); ++c) {
+      EXPECT_EQ(s.contacts[c].limb, t.contacts[c].limb);
+      EXPECT_EQ(s.contacts[c].placement.matrix(), t.contacts[c].placement.matrix());
+    }
+  }
+  EXPECT_EQ(a.counters, b.counters);
+}
+}  // namespace
+
+TEST(Planner, SameSeedSamePlan) {
+  const Problem problem = hrp2Stairs(3);
+  const PlanResult a = Planner().solve(problem), b = Planner().solve(problem);
+  EXPECT_EQ(a.status, b.status);
+  expectSamePlan(a.plan, b.plan);
+  // Another seed, another guide.
+  const PlanResult c = Planner().solve(hrp2Stairs(4));
+  ASSERT_GE(a.plan.guide.size(), 2u);
+  ASSERT_GE(c.plan.guide.size(), 2u);
+  EXPECT_NE(c.plan.guide.waypoints[1].position, a.plan.guide.waypoints[1].position);
+}
+
+TEST(Planner, StatusesOfBadStartsAndGoals) {
+  Problem p = hyqFlat(0.8, 0);
+  p.goal.position.z() = 1.4;  // within the bounds, but no leg reaches the floor from there
+  p.positionBounds.max().z() = 1.5;
+  PlanResult r = Planner().solve(p);
+  EXPECT_EQ(r.status, PlanStatus::InvalidGoal);
+  EXPECT_EQ(r.plan.status, "invalid_goal");
+  EXPECT_NE(r.message.find("invalid goal"), std::string::npos) << r.message;
+
+  p = hyqFlat(0.8, 0);
+  p.start.position.z() = 1.4;
+  p.positionBounds.max().z() = 1.5;
+  r = Planner().solve(p);
+  EXPECT_EQ(r.status, PlanStatus::InvalidStart);
+  EXPECT_NE(r.message.find("invalid start"), std::string::npos) << r.message;
+}
+
+TEST(Planner, ReportsWhereContactPlanningFailed) {
+  Problem p = hyqFlat(0.8, 0);
+  p.parameters.robustness = 1e6;  // no state holds a million newtons of margin
+  p.parameters.maxReplans = 1;
+  const PlanResult r = Planner().solve(p);
+  EXPECT_EQ(r.status, PlanStatus::InvalidStart);
+  EXPECT_NE(r.message.find("not in robust static equilibrium"), std::string::npos) << r.message;
+
+  p = hyqFlat(0.8, 0);
+  p.parameters.maxTries = 0;
+  p.parameters.step = 2.0;  // one key configuration at the goal, 0.8 m away: no foot can stay
+  p.parameters.maxReplans = 2;
+  const PlanResult f = Planner().solve(p);
+  EXPECT_EQ(f.status, PlanStatus::ContactPlanningFailed);
+  EXPECT_EQ(f.diagnostics.guides, 3);
+  EXPECT_EQ(f.diagnostics.keyConfiguration, 1);
+  EXPECT_NE(f.message.find("contact planning failed at key configuration 1 of guide 3"), std::string::npos)
+      << f.message;
+  EXPECT_EQ(f.plan.counters.at("guides"), 3);
+  EXPECT_GT(f.diagnostics.outcomes.total(), 0);
 }

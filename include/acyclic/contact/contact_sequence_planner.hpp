@@ -50,6 +50,10 @@ struct SequencePlannerParameters {
   /// GenFullBody extension: when every contact is maintained but the state is not valid (the
   /// COM left the support), reposition the oldest contact that can be at the new root.
   bool repositionAtNewRoot = true;
+  /// A contact accepted by GenerateContact whose limb touches the scene below the effector link
+  /// (the rule of verifyPlan, stricter than the generator's lifted effector body) is rejected
+  /// and the next candidate asked for, at most this many times per call.
+  int collisionRetries = 8;
 };
 
 enum class SequenceStatus { Success, InvalidStart, Failed, TimeLimit };
@@ -63,6 +67,7 @@ struct SequenceDiagnostics {
   std::string reason;                               ///< one line, e.g. "2 contacts cannot be maintained (rleg, lleg)"
   ContactOutcomeCounts outcomes;                    ///< every generate/maintain call (Table III)
   ContactOutcomeCounts maintainOutcomes;            ///< the MaintainContact calls only
+  ContactOutcomeCounts rejectedContacts;            ///< generated contacts rejected by the planner's collision rule
   int intermediateStates = 0;                       ///< states added by IntermediateContactState
   double generateSeconds = 0, maintainSeconds = 0;  ///< in GenerateContact / MaintainContact (IK, their tests)
   double collisionSeconds = 0, equilibriumSeconds = 0;  ///< whole-state checks
@@ -115,6 +120,7 @@ class ContactSequencePlanner {
   struct Scratch;
   bool freeLimbFree(int limb, VecX& q);  // gives a free limb a collision-free configuration
   bool contactLimbCollides(const LimbContact& contact, const VecX& q);
+  ContactStatus generateContact(const ContactRequest& request, ContactResult& result);
   ContactOutcomeCounts outcomes() const {
     ContactOutcomeCounts o = generator_->counts();
     o += diagnostics_.maintainOutcomes;
