@@ -1,4 +1,4 @@
-// `acyclic plan [PROBLEM.yaml] [-o PLAN.json] [--force] [--seed N] [--time-limit S]`: plans a
+// `acyclic plan [PROBLEM.yaml] [-o PLAN.json] [--force] [--seed N] [--time-limit S] [--threads N]`: plans a
 // problem (planner/planner.hpp) and writes the plan (io/plan_io.hpp). Without a problem it plans
 // the shipped default, data/problems/hrp2_stairs.yaml. Output: `-o FILE` (written even if it
 // exists), else `<problem name>.plan.json` in the current folder, which is never overwritten
@@ -21,6 +21,7 @@ void registerPlan(CLI::App& app, Runner& run) {
   static bool force = false;
   static std::uint64_t seed = 0;
   static double timeLimit = 0;
+  static int threads = 0;
   sub->add_option("PROBLEM", problemFile, "problem file (YAML); default: the shipped hrp2_stairs.yaml");
   sub->add_option("-o,--output", output, "plan file to write (default: <problem name>.plan.json, not overwritten)");
   sub->add_flag("--force", force, "overwrite the default output file when it exists");
@@ -28,13 +29,18 @@ void registerPlan(CLI::App& app, Runner& run) {
   auto* timeOpt =
       sub->add_option("--time-limit", timeLimit, "whole planning time limit in s (overrides parameters.time_limit)")
           ->check(CLI::PositiveNumber);
-  sub->callback([&run, seedOpt, timeOpt]() {
-    const bool hasSeed = seedOpt->count() > 0, hasTime = timeOpt->count() > 0;
-    run = [hasSeed, hasTime]() {
+  auto* threadsOpt = sub->add_option("--threads", threads,
+                                     "independently seeded attempts run in parallel, the first success in attempt "
+                                     "order kept (overrides parameters.threads)")
+                         ->check(CLI::PositiveNumber);
+  sub->callback([&run, seedOpt, timeOpt, threadsOpt]() {
+    const bool hasSeed = seedOpt->count() > 0, hasTime = timeOpt->count() > 0, hasThreads = threadsOpt->count() > 0;
+    run = [hasSeed, hasTime, hasThreads]() {
       const std::string file = problemFile.empty() ? dataDir() + "/problems/hrp2_stairs.yaml" : problemFile;
       Problem problem = loadProblem(file);
       if (hasSeed) problem.parameters.seed = seed;
       if (hasTime) problem.parameters.timeLimit = timeLimit;
+      if (hasThreads) problem.parameters.threads = threads;
       std::string out = output;
       if (out.empty()) {
         out = problem.name + ".plan.json";

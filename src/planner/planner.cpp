@@ -1,7 +1,9 @@
 #include "acyclic/planner/planner.hpp"
 
 #include <algorithm>
+#include <exception>
 #include <memory>
+#include <thread>
 
 #include "acyclic/contact/contact_sequence_planner.hpp"
 #include "acyclic/contact/limb_sample_database.hpp"
@@ -97,9 +99,8 @@ PlanResult Planner::solve(const Problem& problem) const {
   }
   setupSeconds = setup.seconds();
 
-  ReachabilityChecker checker(volumes, scene);
-  const RootValidityFn validity = reachabilityValidity(checker, problem.reachabilityRequest());
-  GuideParameters gp = problem.guideParameters();
+  const ReachabilityRequest reachability = problem.reachabilityRequest();
+  const GuideParameters baseGuide = problem.guideParameters();
   SequencePlannerParameters sp;
   sp.maxTries = pp.maxTries;
   sp.limbs = problem.limbs;
@@ -139,55 +140,103 @@ PlanResult Planner::solve(const Problem& problem) const {
     return result;
   };
 
-  for (int attempt = 0; attempt <= std::max(0, pp.maxReplans); ++attempt) {
-    const double remaining = pp.timeLimit - total.seconds();
-    if (remaining <= 0)
-      return finish(PlanStatus::TimeLimit, "time limit of " + std::to_string(pp.timeLimit) + " s reached");
+  // One attempt: a guide with the attempt's seed, then P2 along it. Everything mutable is
+  // local (checker, guide planner, contact generator), so attempts run on several threads.
+  struct Attempt {
+    GuideResult guide;
+    SequenceResult p2;
+    bool ranP2 = false;
+    double guideSeconds = 0, contactSeconds = 0;
+  };
+  auto runAttempt = [&](int attempt, double remaining, Attempt& a) {
+    ReachabilityChecker checker(volumes, scene);
+    GuideParameters gp = baseGuide;
     gp.seed = guideSeed(pp.seed, attempt);
     gp.timeLimit = std::min(pp.guideTimeLimit, remaining);
     Stopwatch gw;
-    GuidePlanner guide(validity, gp, static_cast<int>(robot.extraRootJoints.size()));
-    const GuideResult g = guide.plan(problem.start, problem.goal);
-    guideSeconds += gw.seconds();
-    ++result.diagnostics.guides;
-    if (g.status == GuideStatus::InvalidStart) return finish(PlanStatus::InvalidStart, "invalid start: " + g.message);
-    if (g.status == GuideStatus::InvalidGoal) return finish(PlanStatus::InvalidGoal, "invalid goal: " + g.message);
-    if (!g.solved()) {
-      if (total.seconds() >= pp.timeLimit) return finish(PlanStatus::TimeLimit, "guide: " + g.message);
-      result.diagnostics.reason = g.message;
-      if (g.status == GuideStatus::Timeout) return finish(PlanStatus::GuideFailed, "guide failed: " + g.message);
-      continue;  // an invalid key configuration: another guide
-    }
-    plan.guide = g.path;
-    plan.keyConfigurations = g.keyConfigurations;
-    sp.timeLimit = pp.timeLimit - total.seconds();
+    GuidePlanner guide(reachabilityValidity(checker, reachability), gp, static_cast<int>(robot.extraRootJoints.size()));
+    a.guide = guide.plan(problem.start, problem.goal);
+    a.guideSeconds = gw.seconds();
+    if (!a.guide.solved()) return;
+    SequencePlannerParameters local = sp;
+    local.timeLimit = std::max(0.0, remaining - a.guideSeconds);
     Stopwatch cw;
-    ContactSequencePlanner sequence(robot, scene, databases, sp);
-    const SequenceResult s = sequence.plan(g.keyConfigurations, start);
-    contactSeconds += cw.seconds();
-    p2.outcomes += s.diagnostics.outcomes;
-    p2.generateSeconds += s.diagnostics.generateSeconds;
-    p2.maintainSeconds += s.diagnostics.maintainSeconds;
-    p2.collisionSeconds += s.diagnostics.collisionSeconds;
-    p2.equilibriumSeconds += s.diagnostics.equilibriumSeconds;
-    p2.intermediateStates += s.diagnostics.intermediateStates;
-    plan.states.clear();
-    for (const State& st : s.states) plan.states.push_back(toPlanState(robot, scene, st));
-    result.diagnostics.keyConfiguration = s.diagnostics.keyConfiguration;
-    result.diagnostics.limb =
-        s.diagnostics.limb >= 0 ? robot.limbs[static_cast<std::size_t>(s.diagnostics.limb)].name : std::string();
-    result.diagnostics.reason = s.diagnostics.reason;
-    if (s.success()) {
-      result.diagnostics.reason.clear();
-      return finish(PlanStatus::Solved, "solved");
+    ContactSequencePlanner sequence(robot, scene, databases, local);
+    a.p2 = sequence.plan(a.guide.keyConfigurations, start);
+    a.ranP2 = true;
+    a.contactSeconds = cw.seconds();
+  };
+
+  // Attempts 0, 1, ... in rounds of `threads` run in parallel; the results are taken in
+  // attempt order and the first decisive one ends planning, exactly as a serial run would
+  // (same plan and counters for any thread count; only the timings differ).
+  const int threads = std::max(1, pp.threads);
+  const int attempts = std::max(0, pp.maxReplans) + 1;
+  for (int first = 0; first < attempts;) {
+    const double remaining = pp.timeLimit - total.seconds();
+    if (remaining <= 0)
+      return finish(PlanStatus::TimeLimit, "time limit of " + std::to_string(pp.timeLimit) + " s reached");
+    const int n = std::min(threads, attempts - first);
+    std::vector<Attempt> round(static_cast<std::size_t>(n));
+    if (n == 1) {
+      runAttempt(first, remaining, round[0]);
+    } else {
+      std::vector<std::thread> workers;
+      std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n));
+      for (int i = 0; i < n; ++i)
+        workers.emplace_back([&, i]() {
+          try {
+            runAttempt(first + i, remaining, round[static_cast<std::size_t>(i)]);
+          } catch (...) {
+            errors[static_cast<std::size_t>(i)] = std::current_exception();
+          }
+        });
+      for (std::thread& w : workers) w.join();
+      for (const std::exception_ptr& e : errors)
+        if (e) std::rethrow_exception(e);
     }
-    if (s.status == SequenceStatus::InvalidStart)
-      return finish(PlanStatus::InvalidStart, "invalid start: " + s.diagnostics.reason);
-    if (s.status == SequenceStatus::TimeLimit)
-      return finish(PlanStatus::TimeLimit,
-                    "time limit reached at key configuration " + std::to_string(s.diagnostics.keyConfiguration));
-    ACYCLIC_INFO("guide " << attempt << ": contact planning failed at key configuration "
-                          << s.diagnostics.keyConfiguration << ": " << s.diagnostics.reason);
+    for (int i = 0; i < n; ++i) {
+      const Attempt& a = round[static_cast<std::size_t>(i)];
+      const GuideResult& g = a.guide;
+      guideSeconds += a.guideSeconds;
+      ++result.diagnostics.guides;
+      if (g.status == GuideStatus::InvalidStart) return finish(PlanStatus::InvalidStart, "invalid start: " + g.message);
+      if (g.status == GuideStatus::InvalidGoal) return finish(PlanStatus::InvalidGoal, "invalid goal: " + g.message);
+      if (!g.solved()) {
+        if (total.seconds() >= pp.timeLimit) return finish(PlanStatus::TimeLimit, "guide: " + g.message);
+        result.diagnostics.reason = g.message;
+        if (g.status == GuideStatus::Timeout) return finish(PlanStatus::GuideFailed, "guide failed: " + g.message);
+        continue;  // an invalid key configuration: another guide
+      }
+      const SequenceResult& s = a.p2;
+      plan.guide = g.path;
+      plan.keyConfigurations = g.keyConfigurations;
+      contactSeconds += a.contactSeconds;
+      p2.outcomes += s.diagnostics.outcomes;
+      p2.generateSeconds += s.diagnostics.generateSeconds;
+      p2.maintainSeconds += s.diagnostics.maintainSeconds;
+      p2.collisionSeconds += s.diagnostics.collisionSeconds;
+      p2.equilibriumSeconds += s.diagnostics.equilibriumSeconds;
+      p2.intermediateStates += s.diagnostics.intermediateStates;
+      plan.states.clear();
+      for (const State& st : s.states) plan.states.push_back(toPlanState(robot, scene, st));
+      result.diagnostics.keyConfiguration = s.diagnostics.keyConfiguration;
+      result.diagnostics.limb =
+          s.diagnostics.limb >= 0 ? robot.limbs[static_cast<std::size_t>(s.diagnostics.limb)].name : std::string();
+      result.diagnostics.reason = s.diagnostics.reason;
+      if (s.success()) {
+        result.diagnostics.reason.clear();
+        return finish(PlanStatus::Solved, "solved");
+      }
+      if (s.status == SequenceStatus::InvalidStart)
+        return finish(PlanStatus::InvalidStart, "invalid start: " + s.diagnostics.reason);
+      if (s.status == SequenceStatus::TimeLimit)
+        return finish(PlanStatus::TimeLimit,
+                      "time limit reached at key configuration " + std::to_string(s.diagnostics.keyConfiguration));
+      ACYCLIC_INFO("guide " << first + i << ": contact planning failed at key configuration "
+                            << s.diagnostics.keyConfiguration << ": " << s.diagnostics.reason);
+    }
+    first += n;
   }
   return finish(PlanStatus::ContactPlanningFailed,
                 "contact planning failed at key configuration " + std::to_string(result.diagnostics.keyConfiguration) +

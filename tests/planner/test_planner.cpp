@@ -186,3 +186,22 @@ TEST(Planner, ReportsWhereContactPlanningFailed) {
   EXPECT_EQ(f.plan.counters.at("guides"), 3);
   EXPECT_GT(f.diagnostics.outcomes.total(), 0);
 }
+
+TEST(Planner, ParallelAttemptsGiveTheSerialPlan) {
+  // Seed 2 of the stairs needs several guides (replanning); with 3 threads the attempts of a
+  // round run at once, and the first success in attempt order is kept, as serially.
+  for (std::uint64_t seed : {1, 2}) {
+    Problem serial = hrp2Stairs(seed);
+    const PlanResult a = Planner().solve(serial);
+    Problem parallel = serial;
+    parallel.parameters.threads = 3;
+    const PlanResult b = Planner().solve(parallel), c = Planner().solve(parallel);
+    ASSERT_TRUE(a.solved()) << a.message;
+    EXPECT_EQ(b.status, a.status);
+    expectSamePlan(a.plan, b.plan);
+    expectSamePlan(b.plan, c.plan);
+    EXPECT_EQ(b.diagnostics.guides, a.diagnostics.guides);
+    const VerifyReport v = verifyPlan(parallel, b.plan);
+    EXPECT_TRUE(v.ok()) << dump(v);
+  }
+}
