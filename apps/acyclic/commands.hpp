@@ -18,5 +18,6 @@ void registerEquilibrium(CLI::App& app, Runner& run);
 void registerRom(CLI::App& app, Runner& run);
 void registerVerify(CLI::App& app, Runner& run);
 void registerPlan(CLI::App& app, Runner& run);
+void registerBench(CLI::App& app, Runner& run);
 
 }  // namespace acyclic::cli

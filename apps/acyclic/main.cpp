@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   cli::registerRom(app, run);
   cli::registerVerify(app, run);
   cli::registerPlan(app, run);
+  cli::registerBench(app, run);
 
   try {
     app.parse(argc, argv);
