@@ -2,7 +2,12 @@
 // planner module does not link the io module), every plan re-checked by verifyPlan.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "acyclic/core/se3.hpp"
 #include "acyclic/planner/planner.hpp"
@@ -204,4 +209,63 @@ TEST(Planner, ParallelAttemptsGiveTheSerialPlan) {
     const VerifyReport v = verifyPlan(parallel, b.plan);
     EXPECT_TRUE(v.ok()) << dump(v);
   }
+}
+
+namespace {
+struct CliRun {
+  int code;
+  std::string out;
+};
+// Runs the acyclic CLI in `dir` (the CLI binary is built with the tests, as tests/app's).
+CliRun cli(const std::filesystem::path& dir, const std::string& args) {
+  const std::string cmd = "cd '" + dir.string() + "' && " + std::string(ACYCLIC_CLI_PATH) + " " + args + " 2>&1";
+  std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p.get())) out += buf.data();
+  const int status = pclose(p.release());
+  return {WEXITSTATUS(status), out};
+}
+std::string withoutTimings(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  return text.substr(0, text.find("\"timings\""));
+}
+}  // namespace
+
+TEST(PlanCli, DefaultProblemOutputPolicyAndByteStablePlans) {
+  const auto dir = std::filesystem::temp_directory_path() / "acyclic_test_plan_cli";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  // No problem: the shipped HRP-2 stairs, written to hrp2_stairs.plan.json.
+  CliRun r = cli(dir, "plan");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("hrp2_stairs: solved (seed 0)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("plan written to hrp2_stairs.plan.json"), std::string::npos) << r.out;
+  const std::string stairs = std::string(ACYCLIC_DATA_DIR) + "/problems/hrp2_stairs.yaml";
+  r = cli(dir, "verify " + stairs + " hrp2_stairs.plan.json");
+  EXPECT_EQ(r.code, 0) << r.out;
+  // The default output is never overwritten silently.
+  r = cli(dir, "plan --seed 1");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("hrp2_stairs.plan.json: output: exists; pass --force"), std::string::npos) << r.out;
+  r = cli(dir, "plan --seed 1 --force");
+  EXPECT_EQ(r.code, 0) << r.out;
+  // Same seed, same file apart from the timings; also with parallel attempts.
+  ASSERT_EQ(cli(dir, "plan " + stairs + " --seed 2 -o a.json").code, 0);
+  ASSERT_EQ(cli(dir, "plan " + stairs + " --seed 2 -o b.json --threads 2").code, 0);
+  const std::string a = withoutTimings(dir / "a.json");
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_EQ(a, withoutTimings(dir / "b.json"));
+  // Bad input.
+  r = cli(dir, "plan missing.yaml");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("missing.yaml"), std::string::npos) << r.out;
+  // Not solved: exit 1 with the diagnostics.
+  r = cli(dir, "plan " + stairs + " --time-limit 0.000001 -o c.json");
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("time_limit"), std::string::npos) << r.out;
+  std::filesystem::remove_all(dir);
 }
