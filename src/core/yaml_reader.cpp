@@ -27,8 +27,10 @@ YamlReader YamlReader::fromString(const std::string& text, const std::string& na
 
 void YamlReader::fail(const std::string& message) const {
   std::string field = path_;
-  if (node_.IsDefined() && node_.Mark().line >= 0)
-    field += (field.empty() ? "" : " ") + std::string("(line ") + std::to_string(node_.Mark().line + 1) + ")";
+  if (node_.IsDefined() && node_.Mark().line >= 0) {
+    const std::string line = std::to_string(node_.Mark().line + 1);
+    field = field.empty() ? "line " + line : field + " (line " + line + ")";
+  }
   throw InputError(file_, field, message);
 }
 

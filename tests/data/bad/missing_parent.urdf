@@ -1,0 +1,5 @@
+<robot name="orphan">
+  <link name="a"/><link name="b"/>
+  <joint name="xb" type="revolute"><parent link="nowhere"/><child link="b"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+</robot>

@@ -1,0 +1,2 @@
+obstacles:
+  - {name: junk, mesh: broken_mesh.stl}

@@ -1,0 +1,3 @@
+obstacles:
+  - {name: a, box: {size: [1, 1, 1]}}
+  - {name: a, box: {size: [1, 1, 1]}}

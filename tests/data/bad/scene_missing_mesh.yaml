@@ -1,0 +1,2 @@
+obstacles:
+  - {name: rock, mesh: no_such_rock.stl}

@@ -1,0 +1,2 @@
+obstacles:
+  - {name: a, box: {size: [1, -1, 1]}}

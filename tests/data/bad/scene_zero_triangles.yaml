@@ -1,0 +1,2 @@
+obstacles:
+  - {name: flat, mesh: zero_triangles.obj}

@@ -1,0 +1,4 @@
+robot: ../../../data/robots/hrp2/hrp2.yaml
+scene: ../../../data/scenes/stairs.yaml
+start: {root: {xyz: [0, 0, 0.6487], quaternion: [0, 0, 0, 2]}}
+goal: {root: {xyz: [2.1, 0, 1.0987]}}
