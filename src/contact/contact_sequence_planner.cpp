@@ -347,7 +347,10 @@ bool ContactSequencePlanner::initialState(const RootConfiguration& root, const V
   state = State();
   state.root = root;
   state.q = start ? *start : description_.defaultConfiguration();
-  if (!start) setRoot(description_, root, state.q);
+  if (start)
+    state.root = rootOf(description_, state.q);  // the state's root is its configuration's
+  else
+    setRoot(description_, root, state.q);
   forwardKinematics(model, s.data, state.q);
   // Stance: the planned limbs whose contact frame already lies on a usable surface.
   std::vector<LimbContact> stance;

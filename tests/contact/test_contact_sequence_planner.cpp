@@ -159,3 +159,17 @@ TEST(ContactSequencePlanner, FailureNamesTheKeyConfiguration) {
   EXPECT_NE(r.diagnostics.reason.find("cannot both be maintained"), std::string::npos) << r.diagnostics.reason;
   EXPECT_STREQ(toString(SequenceStatus::Failed), "failed");
 }
+
+TEST(ContactSequencePlanner, GivenStartConfigurationKeepsItsStanceAndMakesNoOtherContact) {
+  HyqFlat f;
+  ContactSequencePlanner planner(test::hyq(), f.scene, f.dbs, SequencePlannerParameters{});
+  VecX q = test::hyq().defaultConfiguration();
+  // Lift the right hind foot off the floor (more knee flexion): three stance feet remain.
+  const RobotModel& m = test::hyq().model;
+  q[m.joint(m.jointId("rh_kfe_joint")).idxQ] += 0.4;
+  State s;
+  ASSERT_TRUE(planner.initialState(f.start, &q, s)) << planner.diagnostics().reason;
+  EXPECT_EQ(s.contacts.size(), 3u);
+  EXPECT_EQ(s.freeLimbs, std::deque<int>({test::hyq().limbIndex("rh")}));
+  EXPECT_LT((s.q - q).norm(), 1e-3);  // the stance was already on the floor: MaintainContact barely moves it
+}
