@@ -63,3 +63,11 @@ if(CLANG_FORMAT)
   add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
   set_tests_properties(format_check PROPERTIES LABELS "unit;format")
 endif()
+
+# Scenario benchmark through the CLI (short; `acyclic bench PROBLEM --runs 100` for the figures
+# quoted in docs/planner.md).
+if(ACYCLIC_BUILD_BENCHMARKS)
+  add_test(NAME bench_plan_hrp2_stairs
+           COMMAND $<TARGET_FILE:acyclic_cli> bench ${PROJECT_SOURCE_DIR}/data/problems/hrp2_stairs.yaml --runs 5)
+  set_tests_properties(bench_plan_hrp2_stairs PROPERTIES LABELS bench TIMEOUT 300)
+endif()
