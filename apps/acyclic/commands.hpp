@@ -19,5 +19,6 @@ void registerRom(CLI::App& app, Runner& run);
 void registerVerify(CLI::App& app, Runner& run);
 void registerPlan(CLI::App& app, Runner& run);
 void registerBench(CLI::App& app, Runner& run);
+void registerView(CLI::App& app, Runner& run);
 
 }  // namespace acyclic::cli

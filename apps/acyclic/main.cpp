@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   cli::registerVerify(app, run);
   cli::registerPlan(app, run);
   cli::registerBench(app, run);
+  cli::registerView(app, run);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,191 @@
+#include "acyclic/io/html_viewer.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "acyclic/core/error.hpp"
+#include "acyclic/core/files.hpp"
+#include "acyclic/robot/kinematics.hpp"
+#include "io/viewer_page.hpp"
+
+namespace acyclic {
+
+namespace {
+
+const char* kDebianThree = "/usr/share/javascript/three";
+
+nlohmann::json meshJson(const std::string& name, const TriangleMesh& mesh) {
+  std::vector<float> v;
+  v.reserve(3 * mesh.vertices.size());
+  for (const Vec3& p : mesh.vertices)
+    for (int k = 0; k < 3; ++k) v.push_back(static_cast<float>(p[k]));
+  std::vector<std::uint32_t> t;
+  t.reserve(3 * mesh.triangles.size());
+  for (const Vec3i& tri : mesh.triangles)
+    for (int k = 0; k < 3; ++k) t.push_back(static_cast<std::uint32_t>(tri[k]));
+  return {{"name", name}, {"vertices", viewer::base64(v)}, {"triangles", viewer::base64(t)}};
+}
+
+nlohmann::json vec(const Vec3& p) { return nlohmann::json::array({p.x(), p.y(), p.z()}); }
+
+// Makes text safe inside a <script> element: "</" ends the element in HTML, whatever the
+// script's type (JSON's "\/" escape is equivalent, so the data stays valid JSON).
+std::string escapeScript(const std::string& s) {
+  std::string out;
+  out.reserve(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '<' && i + 1 < s.size() && s[i + 1] == '/') {
+      out += "<\\/";
+      ++i;
+    } else {
+      out += s[i];
+    }
+  }
+  return out;
+}
+
+std::string escapeHtml(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string findThreeJs(const HtmlViewerOptions& options) {
+  std::vector<std::string> tried;
+  std::error_code ec;
+  if (!options.threeJsPath.empty()) {
+    if (std::filesystem::is_regular_file(options.threeJsPath, ec)) return options.threeJsPath;
+    throw Error("three.js not found at '" + options.threeJsPath + "' (HtmlViewerOptions::threeJsPath)");
+  }
+  if (const char* env = std::getenv("ACYCLIC_THREE_JS"); env && *env) {
+    if (std::filesystem::is_regular_file(env, ec)) return env;
+    throw Error(std::string("three.js not found at '") + env + "' ($ACYCLIC_THREE_JS)");
+  }
+  for (const char* name : {"three.min.js", "three.js"}) {
+    const std::string p = std::string(kDebianThree) + "/" + name;
+    if (std::filesystem::is_regular_file(p, ec)) return p;
+    tried.push_back(p);
+  }
+  std::string list;
+  for (const std::string& p : tried) list += (list.empty() ? "" : ", ") + p;
+  throw Error("three.js not found (tried " + list +
+              "): install the Debian package libjs-three or set $ACYCLIC_THREE_JS to three.min.js");
+}
+
+std::string planToHtml(const Problem& problem, const Plan& plan, const HtmlViewerOptions& options) {
+  if (!problem.robot) throw InputError(problem.file, "robot", "the problem has no robot");
+  const RobotModel& model = problem.robot->model;
+  const RobotCollisionModel& collision = problem.robot->collision;
+  const std::string planName = plan.problem.empty() ? problem.name : plan.problem;
+  if (plan.states.empty()) throw InputError(planName, "states", "the plan has no state to show");
+
+  // three.js first: a missing library is reported before any work.
+  const std::string threePath = findThreeJs(options);
+  std::string scripts = readFile(threePath);
+  // OrbitControls ships with libjs-three next to the build (examples/js, UMD: sets
+  // THREE.OrbitControls); without it the page still renders, with a fixed camera.
+  const auto orbit = std::filesystem::path(threePath).parent_path() / "examples/js/controls/OrbitControls.js";
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(orbit, ec)) scripts += "\n" + readFile(orbit.string());
+
+  nlohmann::json data;
+  data["title"] = options.title.empty() ? "acyclic: " + planName + " (" + std::to_string(plan.states.size()) +
+                                              " states, " + plan.robot + ", " + plan.status + ")"
+                                        : options.title;
+  data["showCones"] = options.frictionCones;
+  data["showGuide"] = options.guide;
+  data["coneHeight"] = options.coneHeight;
+
+  nlohmann::json sceneMeshes = nlohmann::json::array();
+  if (problem.scene)
+    for (std::size_t i = 0; i < problem.scene->size(); ++i) {
+      const Obstacle& o = problem.scene->obstacle(i);
+      sceneMeshes.push_back(meshJson(o.name(), o.worldMesh()));
+    }
+  data["scene"] = std::move(sceneMeshes);
+
+  const auto& geometries = collision.geometries();
+  nlohmann::json robotMeshes = nlohmann::json::array();
+  for (const RobotGeometry& g : geometries) robotMeshes.push_back(meshJson(g.name, g.mesh));
+  data["robot"] = std::move(robotMeshes);
+
+  RobotData kin(model);
+  std::vector<float> poses;
+  poses.reserve(plan.states.size() * geometries.size() * 7);
+  nlohmann::json states = nlohmann::json::array();
+  double robotRadius = 0.3;
+  for (std::size_t i = 0; i < plan.states.size(); ++i) {
+    const PlanState& s = plan.states[i];
+    if (s.q.size() != model.nq())
+      throw InputError(planName, "states[" + std::to_string(i) + "].q",
+                       "expected " + std::to_string(model.nq()) + " values for robot '" + model.name() + "', got " +
+                           std::to_string(s.q.size()));
+    forwardKinematics(model, kin, s.q);
+    const Vec3 root = s.root.position;
+    for (const RobotGeometry& g : geometries) {
+      const Iso3 X_WG = kin.X_WF[g.frame] * g.X_FG;
+      const Quat q(X_WG.linear());
+      const Vec3 p = X_WG.translation();
+      for (int k = 0; k < 3; ++k) poses.push_back(static_cast<float>(p[k]));
+      for (double c : {q.x(), q.y(), q.z(), q.w()}) poses.push_back(static_cast<float>(c));
+      if (i == 0)
+        for (const Vec3& v : g.mesh.vertices) robotRadius = std::max(robotRadius, (X_WG * v - root).norm());
+    }
+    nlohmann::json contacts = nlohmann::json::array();
+    for (const PlanContact& c : s.contacts)
+      contacts.push_back({{"limb", c.limb},
+                          {"p", vec(c.placement.translation())},
+                          {"n", vec(c.normal)},
+                          {"mu", c.friction},
+                          {"obstacle", c.obstacle}});
+    states.push_back({{"root", vec(root)},
+                      {"broke", s.broke},
+                      {"made", s.made},
+                      {"robustness", std::isfinite(s.robustness) ? s.robustness : 0.0},
+                      {"contacts", std::move(contacts)}});
+  }
+  data["robotRadius"] = robotRadius;
+  data["states"] = std::move(states);
+  data["poses"] = viewer::base64(poses);
+  nlohmann::json guide = nlohmann::json::array();
+  for (const RootConfiguration& w : plan.guide.waypoints) guide.push_back(vec(w.position));
+  data["guide"] = std::move(guide);
+
+  const auto& t = viewer::pageTemplate();
+  std::string html = t.parts[0];
+  html += escapeHtml(data["title"].get<std::string>());
+  html += t.parts[1];
+  html += escapeScript(scripts);
+  html += t.parts[2];
+  html += escapeScript(data.dump());
+  html += t.parts[3];
+  return html;
+}
+
+void writePlanHtml(const Problem& problem, const Plan& plan, const std::string& path,
+                   const HtmlViewerOptions& options) {
+  writeFileAtomic(path, planToHtml(problem, plan, options));
+}
+
+}  // namespace acyclic

@@ -1,0 +1,107 @@
+// The HTML viewer in a real browser (issue 8): `acyclic plan` then `acyclic view` on the
+// default problem, the page loaded by headless Chromium kept off the network, which dumps the
+// DOM and takes a screenshot. The page's self-check (docs/viewer.md) must report no JavaScript
+// error, every robot mesh created, the robot covering pixels at the first and the last state
+// and a non-uniform picture; the PNG must be a non-blank 1024x768 picture.
+// Skipped (not failed) when /usr/bin/chromium is not installed.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <regex>
+
+#include "acyclic/io/problem_io.hpp"
+
+using namespace acyclic;
+namespace fs = std::filesystem;
+
+namespace {
+struct ShellRun {
+  int code;
+  std::string out;
+};
+ShellRun shell(const std::string& cmd) {
+  std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p.get())) out += buf.data();
+  const int status = pclose(p.release());
+  return {WEXITSTATUS(status), out};
+}
+const char* kChromium = "/usr/bin/chromium";
+
+std::string attribute(const std::string& dom, const std::string& name) {
+  std::smatch m;
+  if (std::regex_search(dom, m, std::regex(name + "=\"([^\"]*)\""))) return m[1];
+  return "<missing " + name + ">";
+}
+double number(const std::string& dom, const std::string& name) {
+  try {
+    return std::stod(attribute(dom, name));
+  } catch (const std::exception&) {
+    ADD_FAILURE() << name << " is not a number: " << attribute(dom, name);
+    return 0;
+  }
+}
+std::uint32_t bigEndian(const std::string& s, std::size_t at) {
+  std::uint32_t v = 0;
+  for (int k = 0; k < 4; ++k) v = (v << 8) | static_cast<unsigned char>(s[at + k]);
+  return v;
+}
+}  // namespace
+
+TEST(ViewerBrowser, DefaultPlanRendersInHeadlessChromium) {
+  if (!fs::exists(kChromium))
+    GTEST_SKIP() << kChromium << " not installed: the browser test of the HTML viewer is skipped "
+                 << "(install with ACYCLIC_WITH_BROWSER=1 scripts/install-deps.sh)";
+  const fs::path dir = fs::temp_directory_path() / "acyclic_test_viewer_browser";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string cli = ACYCLIC_CLI_PATH;
+  const std::string problem = std::string(ACYCLIC_DATA_DIR) + "/problems/hrp2_stairs.yaml";
+  const std::string plan = (dir / "plan.json").string(), html = (dir / "plan.html").string();
+  ShellRun r = shell(cli + " plan " + problem + " -o " + plan + " --force 2>&1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  r = shell(cli + " view " + problem + " " + plan + " -o " + html + " 2>&1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("wrote " + html), std::string::npos) << r.out;
+  EXPECT_LT(fs::file_size(html), 5'000'000u) << "the page should stay a few MB";
+
+  const std::string png = (dir / "shot.png").string();
+  const std::string cmd = "timeout 90 " + std::string(kChromium) +
+                          " --headless --no-sandbox --disable-gpu --enable-unsafe-swiftshader --disable-quic"
+                          " --no-first-run --disable-background-networking --disable-component-update"
+                          " --disable-sync --disable-extensions --no-proxy-server --user-data-dir=" +
+                          (dir / "profile").string() + " --window-size=1024,768 --virtual-time-budget=3000" +
+                          " --screenshot=" + png + " --dump-dom file://" + html + " 2>/dev/null";
+  r = shell(cmd);
+  ASSERT_EQ(r.code, 0) << cmd;
+  const std::string& dom = r.out;
+  EXPECT_EQ(attribute(dom, "data-viewer-status"), "ok") << dom.substr(dom.find("<body"), 2000);
+  EXPECT_EQ(attribute(dom, "data-viewer-errors"), "0");
+  const Problem p = loadProblem(problem);
+  EXPECT_EQ(number(dom, "data-robot-meshes"), p.robot->collision.ngeometries());
+  EXPECT_EQ(number(dom, "data-scene-meshes"), static_cast<double>(p.scene->size()));
+  // The robot alone (scene hidden, black background) covers pixels at both ends of the plan:
+  // about 6000 and 8000 of 1024x768 for HRP-2 on the stairs; 500 means it is in view.
+  EXPECT_GT(number(dom, "data-robot-pixels-first"), 500);
+  EXPECT_GT(number(dom, "data-robot-pixels-last"), 500);
+  // Luminance variance of the full picture (about 2800; a uniform canvas gives 0).
+  EXPECT_GT(number(dom, "data-pixel-variance"), 100);
+
+  // The screenshot: a 1024x768 PNG, not blank. A uniform 1024x768 picture compresses to a few
+  // kB; the rendered scene is about 37 kB.
+  std::ifstream in(png, std::ios::binary);
+  ASSERT_TRUE(in) << "no screenshot " << png;
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 24u);
+  EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  EXPECT_EQ(bytes.substr(12, 4), "IHDR");
+  EXPECT_EQ(bigEndian(bytes, 16), 1024u);
+  EXPECT_EQ(bigEndian(bytes, 20), 768u);
+  EXPECT_GT(bytes.size(), 15'000u);
+  fs::remove_all(dir);
+}
