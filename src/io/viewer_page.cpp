@@ -37,7 +37,7 @@ const char* kStyle = R"PAGE(</title>
 html,body{margin:0;height:100%;overflow:hidden;background:#20242a;font:13px sans-serif;color:#eee}
 #view{position:absolute;inset:0}
 #panel{position:absolute;left:0;right:0;bottom:0;padding:6px 10px;background:rgba(0,0,0,.55)}
-#panel input[type=range]{width:60%;vertical-align:middle}
+#panel input[type=range]{width:45%;vertical-align:middle}
 #info{position:absolute;left:10px;top:8px;background:rgba(0,0,0,.45);padding:4px 8px;white-space:pre}
 #errors{position:absolute;right:10px;top:8px;color:#f66;white-space:pre;max-width:50%}
 label{margin-left:10px}

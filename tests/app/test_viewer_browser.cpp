@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -103,5 +104,8 @@ TEST(ViewerBrowser, DefaultPlanRendersInHeadlessChromium) {
   EXPECT_EQ(bigEndian(bytes, 16), 1024u);
   EXPECT_EQ(bigEndian(bytes, 20), 768u);
   EXPECT_GT(bytes.size(), 15'000u);
+  // ACYCLIC_VIEWER_PNG=PATH keeps the screenshot (docs/viewer_hrp2_stairs.png is made so).
+  if (const char* keep = std::getenv("ACYCLIC_VIEWER_PNG"); keep && *keep)
+    fs::copy_file(png, keep, fs::copy_options::overwrite_existing);
   fs::remove_all(dir);
 }
