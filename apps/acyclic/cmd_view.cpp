@@ -7,6 +7,7 @@
 #include "acyclic/io/html_viewer.hpp"
 #include "acyclic/io/plan_io.hpp"
 #include "acyclic/io/problem_io.hpp"
+#include "acyclic/reachability/rom_builder.hpp"
 #include "commands.hpp"
 
 namespace acyclic::cli {
@@ -15,7 +16,7 @@ void registerView(CLI::App& app, Runner& run) {
   auto* sub = app.add_subcommand("view", "Write a self-contained HTML viewer of a plan (opens offline in a browser)");
   static std::string problemFile, planFile, output;
   static HtmlViewerOptions options;
-  static bool noCones = false, noGuide = false, quiet = false;
+  static bool noCones = false, noGuide = false, quiet = false, volumes = false;
   sub->add_option("PROBLEM", problemFile, "problem file (YAML) the plan was computed for")->required();
   sub->add_option("PLAN", planFile, "plan file (JSON) written by 'acyclic plan'")->required();
   sub->add_option("-o,--output", output, "HTML file to write")->required();
@@ -23,6 +24,9 @@ void registerView(CLI::App& app, Runner& run) {
                   "three.js to inline (default: $ACYCLIC_THREE_JS, then /usr/share/javascript/three/three.min.js)");
   sub->add_flag("--no-cones", noCones, "Hide the friction cones initially");
   sub->add_flag("--no-guide", noGuide, "Hide the guide path initially");
+  sub->add_flag("--volumes", volumes,
+                "Embed the reachable volumes (W0 scaled by the problem's s, every limb's W^k; ROMs from the cache as "
+                "'acyclic plan' uses them, built when missing) and show them initially");
   sub->add_flag("-q,--quiet", quiet, "Print nothing");
   sub->callback([&run]() {
     run = []() {
@@ -30,6 +34,12 @@ void registerView(CLI::App& app, Runner& run) {
       const Plan plan = readPlan(planFile, problem.robot->model);
       options.frictionCones = !noCones;
       options.guide = !noGuide;
+      ReachabilityVolumes rv;
+      if (volumes) {
+        rv = loadOrBuildVolumes(*problem.robot, RomParameters{});
+        options.volumes = &rv;
+        options.showVolumes = true;
+      }
       const std::string html = planToHtml(problem, plan, options);
       writeFileAtomic(output, html);
       if (!quiet)

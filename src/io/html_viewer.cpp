@@ -165,6 +165,41 @@ std::string planToHtml(const Problem& problem, const Plan& plan, const HtmlViewe
                       {"robustness", std::isfinite(s.robustness) ? s.robustness : 0.0},
                       {"contacts", std::move(contacts)}});
   }
+  // Reachable volumes: meshes once (W0 boxes in their box frame, W^k in the limb-root
+  // frame), one pose per volume and state: X_WB = X_WR * X_RB, X_WL from the volumes.
+  nlohmann::json volumes = nlohmann::json::array();
+  std::vector<float> volumePoses;
+  if (options.volumes) {
+    const ReachabilityVolumes& rv = *options.volumes;
+    const std::vector<TrunkBox> boxes = rv.trunk().scaled(problem.parameters.scale);
+    for (std::size_t b = 0; b < boxes.size(); ++b) {
+      nlohmann::json m = meshJson("W0/" + std::to_string(b), makeBoxMesh(boxes[b].size));
+      m["kind"] = "trunk";
+      volumes.push_back(std::move(m));
+    }
+    for (const LimbVolume& l : rv.limbs()) {
+      nlohmann::json m = meshJson("W/" + l.limb, l.rom.mesh);
+      m["kind"] = "limb";
+      volumes.push_back(std::move(m));
+    }
+    auto push = [&volumePoses](const Iso3& X) {
+      const Quat q(X.linear());
+      for (int k = 0; k < 3; ++k) volumePoses.push_back(static_cast<float>(X.translation()[k]));
+      for (double c : {q.x(), q.y(), q.z(), q.w()}) volumePoses.push_back(static_cast<float>(c));
+    };
+    for (const PlanState& s : plan.states) {
+      const Iso3 X_WR = s.root.placement();
+      for (const TrunkBox& b : boxes) push(X_WR * b.X_RB);
+      for (int k = 0; k < rv.limbCount(); ++k) {
+        if (s.root.extraJoints.size() != rv.extraJointCount())
+          throw InputError(planName, "states.root", "extra root joints do not match the reachability volumes");
+        push(rv.limbRootPlacement(k, s.root));
+      }
+    }
+  }
+  data["volumes"] = std::move(volumes);
+  data["volumePoses"] = viewer::base64(volumePoses);
+  data["showVolumes"] = options.showVolumes;
   data["robotRadius"] = robotRadius;
   data["states"] = std::move(states);
   data["poses"] = viewer::base64(poses);

@@ -37,7 +37,7 @@ const char* kStyle = R"PAGE(</title>
 html,body{margin:0;height:100%;overflow:hidden;background:#20242a;font:13px sans-serif;color:#eee}
 #view{position:absolute;inset:0}
 #panel{position:absolute;left:0;right:0;bottom:0;padding:6px 10px;background:rgba(0,0,0,.55)}
-#panel input[type=range]{width:45%;vertical-align:middle}
+#panel input[type=range]{width:35%;vertical-align:middle}
 #info{position:absolute;left:10px;top:8px;background:rgba(0,0,0,.45);padding:4px 8px;white-space:pre}
 #errors{position:absolute;right:10px;top:8px;color:#f66;white-space:pre;max-width:50%}
 label{margin-left:10px}
@@ -71,6 +71,7 @@ const char* kTail = R"PAGE(</script>
 <span id="index"></span>
 <label><input id="cones" type="checkbox">friction cones</label>
 <label><input id="guide" type="checkbox">guide</label>
+<label><input id="volumes" type="checkbox">reachable volumes</label>
 <label><input id="scene" type="checkbox" checked>scene</label>
 </div>
 <script>
@@ -145,6 +146,18 @@ try {
   var ngeom = robotMeshes.length, nstates = D.states.length;
   if (poses.length !== 7 * ngeom * nstates) throw new Error('pose array size ' + poses.length);
 
+  var volumeGroup = new THREE.Group();
+  var trunkMaterial = new THREE.MeshLambertMaterial({color: 0x66bb6a, transparent: true, opacity: 0.25, depthWrite: false});
+  var limbMaterial = new THREE.MeshLambertMaterial({color: 0x7e57c2, transparent: true, opacity: 0.2, depthWrite: false});
+  var volumeMeshes = D.volumes.map(function (m) {
+    var mesh = new THREE.Mesh(makeGeometry(m), m.kind === 'trunk' ? trunkMaterial : limbMaterial);
+    mesh.name = m.name;
+    volumeGroup.add(mesh);
+    return mesh;
+  });
+  scene.add(volumeGroup);
+  var volumePoses = decode(D.volumePoses, Float32Array), nvol = volumeMeshes.length;
+
   var guideGroup = new THREE.Group();
   if (D.guide.length > 1) {
     var gg = new THREE.BufferGeometry();
@@ -176,6 +189,11 @@ try {
       var o = 7 * (i * ngeom + k);
       robotMeshes[k].position.set(poses[o], poses[o + 1], poses[o + 2]);
       robotMeshes[k].quaternion.set(poses[o + 3], poses[o + 4], poses[o + 5], poses[o + 6]);
+    }
+    for (var v = 0; v < nvol; ++v) {
+      var ov = 7 * (i * nvol + v);
+      volumeMeshes[v].position.set(volumePoses[ov], volumePoses[ov + 1], volumePoses[ov + 2]);
+      volumeMeshes[v].quaternion.set(volumePoses[ov + 3], volumePoses[ov + 4], volumePoses[ov + 5], volumePoses[ov + 6]);
     }
     clearGroup(contactGroup);
     clearGroup(coneGroup);
@@ -237,14 +255,15 @@ try {
   }
   function robotPixels(i) {
     setState(i);
-    var saved = [sceneGroup.visible, guideGroup.visible, contactGroup.visible, coneGroup.visible];
-    sceneGroup.visible = guideGroup.visible = contactGroup.visible = coneGroup.visible = false;
+    var saved = [sceneGroup.visible, guideGroup.visible, contactGroup.visible, coneGroup.visible, volumeGroup.visible];
+    sceneGroup.visible = guideGroup.visible = contactGroup.visible = coneGroup.visible = volumeGroup.visible = false;
     scene.background = new THREE.Color(0x000000);
     render();
     var px = readPixels(), count = 0;
     for (var k = 0; k < px.length; k += 4) if (px[k] + px[k + 1] + px[k + 2] > 30) ++count;
     scene.background = background;
     sceneGroup.visible = saved[0]; guideGroup.visible = saved[1]; contactGroup.visible = saved[2]; coneGroup.visible = saved[3];
+    volumeGroup.visible = saved[4];
     return count;
   }
   function variance() {
@@ -261,16 +280,19 @@ try {
   slider.max = String(nstates - 1);
   slider.addEventListener('input', function () { stop(); setState(+slider.value); render(); });
   var cones = document.getElementById('cones'), guide = document.getElementById('guide');
-  var sceneBox = document.getElementById('scene');
+  var sceneBox = document.getElementById('scene'), volumesBox = document.getElementById('volumes');
+  volumesBox.checked = D.showVolumes;
+  volumesBox.disabled = nvol === 0;
   cones.checked = D.showCones;
   guide.checked = D.showGuide;
   function applyToggles() {
     coneGroup.visible = cones.checked;
     guideGroup.visible = guide.checked;
     sceneGroup.visible = sceneBox.checked;
+    volumeGroup.visible = volumesBox.checked;
     render();
   }
-  [cones, guide, sceneBox].forEach(function (b) { b.addEventListener('change', applyToggles); });
+  [cones, guide, sceneBox, volumesBox].forEach(function (b) { b.addEventListener('change', applyToggles); });
   var timer = null, playButton = document.getElementById('play');
   function stop() {
     if (timer) clearInterval(timer);
@@ -305,6 +327,7 @@ try {
   body.setAttribute('data-states', String(nstates));
   body.setAttribute('data-robot-meshes', String(robotGroup.children.length));
   body.setAttribute('data-scene-meshes', String(sceneGroup.children.length));
+  body.setAttribute('data-volume-meshes', String(volumeGroup.children.length));
   body.setAttribute('data-three-revision', THREE.REVISION);
   body.setAttribute('data-viewer-status', 'ok');
 } catch (e) {

@@ -167,3 +167,28 @@ TEST(HtmlViewer, WritesTheFile) {
   EXPECT_EQ(text, planToHtml(f.problem, f.plan));
   std::filesystem::remove(path);
 }
+
+TEST(HtmlViewer, EmbedsReachableVolumesPosedPerState) {
+  if (!haveThree()) GTEST_SKIP() << "three.js (Debian libjs-three) not installed";
+  test::HyqPlanFixture f;
+  const RobotDescription& robot = *f.problem.robot;
+  std::vector<ConvexPolytope> roms(robot.limbs.size());
+  for (auto& r : roms) r.mesh = makeBoxMesh(Vec3(0.2, 0.3, 0.4));  // stand-ins for W^k
+  const ReachabilityVolumes volumes(robot, roms);
+  HtmlViewerOptions o;
+  o.volumes = &volumes;
+  const nlohmann::json d = pageData(planToHtml(f.problem, f.plan, o));
+  const std::size_t nboxes = volumes.trunk().boxes.size(), nvol = nboxes + robot.limbs.size();
+  ASSERT_EQ(d["volumes"].size(), nvol);
+  EXPECT_EQ(d["volumes"][0]["kind"], "trunk");
+  EXPECT_EQ(d["volumes"][nvol - 1]["kind"], "limb");
+  EXPECT_EQ(d["volumes"][nvol - 1]["name"], "W/" + robot.limbs.back().name);
+  const auto poses = decode<float>(d["volumePoses"].get<std::string>());
+  const std::size_t ns = f.plan.states.size();
+  ASSERT_EQ(poses.size(), 7 * nvol * ns);
+  const Iso3 X_WL = volumes.limbRootPlacement(static_cast<int>(robot.limbs.size()) - 1, f.plan.states[ns - 1].root);
+  const float* p = &poses[7 * ((ns - 1) * nvol + nvol - 1)];
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(p[k], X_WL.translation()[k], 1e-6);
+  // Without volumes: none embedded.
+  EXPECT_TRUE(pageData(planToHtml(f.problem, f.plan))["volumes"].empty());
+}

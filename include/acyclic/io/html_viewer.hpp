@@ -17,6 +17,7 @@
 
 #include "acyclic/planner/plan.hpp"
 #include "acyclic/planner/problem.hpp"
+#include "acyclic/reachability/reachability_volumes.hpp"
 
 namespace acyclic {
 
@@ -28,6 +29,10 @@ struct HtmlViewerOptions {
   bool guide = true;          ///< show the guide path initially
   double coneHeight = 0.12;   ///< friction cone height [m]
   std::string title;          ///< page title; empty: "acyclic: PROBLEM (N states)"
+  /// Reachable volumes to embed (not owned; null: none): the trunk volume W0 scaled by the
+  /// problem's s (eq. 5) and every limb's W^k, posed at each state's root configuration.
+  const ReachabilityVolumes* volumes = nullptr;
+  bool showVolumes = false;  ///< show them initially (a checkbox toggles them)
 };
 
 /// The three.js file used for `options` (see HtmlViewerOptions::threeJsPath).
