@@ -9,6 +9,9 @@ namespace {
 
 constexpr unsigned kTreeDepth = 16;
 constexpr int kKeyOffset = 32768;  // octomap's tree_max_val for depth 16
+// Margin (m) of the conservative node tests, so that their rounding never drops a triangle
+// that the exact test would accept.
+constexpr double kSlack = 1e-9;
 
 struct Traversal {
   const octomap::OcTree& tree;
@@ -19,48 +22,50 @@ struct Traversal {
   unsigned levels;  // blocks are the nodes `levels` above the leaves
   int cursor = 0;   // voxel table position: leaves are met in increasing Morton order
 
-  // Keeps the triangles of data.active[begin, end) that may be within eps of the node box.
-  void visit(const octomap::OcTreeNode* node, unsigned depth, const unsigned k[3], std::size_t begin, std::size_t end) {
+  // Keeps the triangles of data.active[begin, end) that may be within eps of the node box
+  // (min key k, Morton code `code`); data.active[end, ...) is free scratch.
+  void visit(const octomap::OcTreeNode* node, unsigned depth, const unsigned k[3], std::uint64_t code,
+             std::size_t begin, std::size_t end) {
     ++result.nodesVisited;
     const double size = res * static_cast<double>(1u << (kTreeDepth - depth));
     const double h = 0.5 * size;
-    Vec3 c;
+    double c[3];
     for (int a = 0; a < 3; ++a) c[a] = (static_cast<double>(static_cast<int>(k[a]) - kKeyOffset)) * res + h;
-    const std::size_t mine = data.active.size();
-    const double reach = h + eps;
+    const double reach = h + eps + kSlack;
     result.triangleTests += static_cast<int>(end - begin);
+    const double lo0 = c[0] - reach, lo1 = c[1] - reach, lo2 = c[2] - reach;
+    const double hi0 = c[0] + reach, hi1 = c[1] + reach, hi2 = c[2] + reach;
+    const double slab = eps + kSlack;
+    const CandidateQueryData::NodeBound* bounds = data.bounds.data();
+    int* active = data.active.data();
+    // Branch-free filter: every index is written, the cursor only advances for kept ones.
+    std::size_t out = end;
     for (std::size_t t = begin; t < end; ++t) {
-      const int ti = data.active[t];
-      const CandidateQueryData::Triangle& T = data.triangles[static_cast<std::size_t>(ti)];
-      if (T.lo.x() > c.x() + reach || T.lo.y() > c.y() + reach || T.lo.z() > c.z() + reach ||
-          T.hi.x() < c.x() - reach || T.hi.y() < c.y() - reach || T.hi.z() < c.z() - reach)
-        continue;
-      if (std::abs(T.n.dot(c - T.a)) > h * T.nAbsSum + eps) continue;
-      data.active.push_back(ti);
+      const int ti = active[t];
+      const CandidateQueryData::NodeBound& B = bounds[ti];
+      const double s = B.n[0] * c[0] + B.n[1] * c[1] + B.n[2] * c[2] - B.na;
+      const bool keep = (B.lo[0] <= hi0) & (B.lo[1] <= hi1) & (B.lo[2] <= hi2) & (B.hi[0] >= lo0) & (B.hi[1] >= lo1) &
+                        (B.hi[2] >= lo2) & (std::abs(s) <= h * B.nAbsSum + slab);
+      active[out] = ti;
+      out += keep ? 1 : 0;
     }
-    const std::size_t mineEnd = data.active.size();
-    if (mineEnd > mine) {
-      if (depth == kTreeDepth - levels) {
-        samples(k, mine, mineEnd);
-      } else if (tree.nodeHasChildren(node)) {
-        const unsigned half = 1u << (kTreeDepth - depth - 1);
-        for (unsigned i = 0; i < 8; ++i) {
-          if (!tree.nodeChildExists(node, i)) continue;
-          const unsigned kc[3] = {k[0] + ((i & 1) ? half : 0), k[1] + ((i & 2) ? half : 0),
-                                  k[2] + ((i & 4) ? half : 0)};
-          visit(tree.getNodeChild(node, i), depth + 1, kc, mine, mineEnd);
-        }
+    if (out == end) return;
+    if (depth == kTreeDepth - levels) {
+      samples(code, end, out);
+    } else if (tree.nodeHasChildren(node)) {
+      const unsigned half = 1u << (kTreeDepth - depth - 1);
+      const unsigned shift = 3 * (kTreeDepth - depth - 1);
+      for (unsigned i = 0; i < 8; ++i) {
+        if (!tree.nodeChildExists(node, i)) continue;
+        const unsigned kc[3] = {k[0] + ((i & 1) ? half : 0), k[1] + ((i & 2) ? half : 0), k[2] + ((i & 4) ? half : 0)};
+        visit(tree.getNodeChild(node, i), depth + 1, kc, code | (std::uint64_t{i} << shift), end, out);
       }
     }
-    data.active.resize(mine);
   }
 
-  // Records the samples below the node of min key k (contiguous in Morton order) with the
-  // node's triangles as one block.
-  void samples(const unsigned k[3], std::size_t begin, std::size_t end) {
-    const octomap::OcTreeKey key(static_cast<octomap::key_type>(k[0]), static_cast<octomap::key_type>(k[1]),
-                                 static_cast<octomap::key_type>(k[2]));
-    const std::uint64_t code = mortonCode(key);
+  // Records the samples below the node of Morton code `code` (contiguous in Morton order)
+  // with the node's triangles as one block.
+  void samples(std::uint64_t code, std::size_t begin, std::size_t end) {
     cursor = db.voxelFrom(code, cursor);
     const int v1 = db.voxelFrom(code + (std::uint64_t{1} << (3 * levels)), cursor);
     const int first = cursor < db.voxelCount() ? db.voxelStart(cursor) : db.size();
@@ -71,7 +76,8 @@ struct Traversal {
     b.first = first;
     b.last = last;
     b.triBegin = static_cast<int>(data.blockTriangles.size());
-    for (std::size_t t = begin; t < end; ++t) data.blockTriangles.push_back(data.active[t]);
+    data.blockTriangles.insert(data.blockTriangles.end(), data.active.begin() + static_cast<std::ptrdiff_t>(begin),
+                               data.active.begin() + static_cast<std::ptrdiff_t>(end));
     b.triEnd = static_cast<int>(data.blockTriangles.size());
     data.blocks.push_back(b);
   }
@@ -83,6 +89,8 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
                             const CandidateRequest& request, CandidateResult& result, CandidateQueryData& data) {
   result.clear();
   data.triangles.clear();
+  data.bounds.clear();
+  data.planes.clear();
   data.active.clear();
   data.blocks.clear();
   data.blockTriangles.clear();
@@ -130,6 +138,27 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
       T.obstacle = static_cast<int>(o);
       T.triangle = static_cast<int>(t);
       data.triangles.push_back(T);
+      CandidateQueryData::NodeBound B;
+      for (int a = 0; a < 3; ++a) {
+        B.lo[a] = T.lo[a];
+        B.hi[a] = T.hi[a];
+        B.n[a] = T.n[a];
+      }
+      B.na = T.n.dot(T.a);
+      B.nAbsSum = T.nAbsSum;
+      data.bounds.push_back(B);
+      CandidateQueryData::Plane P;
+      for (int a = 0; a < 3; ++a) {
+        P.n[a] = T.n[a];
+        P.ea[a] = T.ea[a];
+        P.eb[a] = T.eb[a];
+        P.ec[a] = T.ec[a];
+      }
+      P.na = T.n.dot(T.a);
+      P.ka = T.ea.dot(T.a);
+      P.kb = T.eb.dot(T.b);
+      P.kc = T.ec.dot(T.c);
+      data.planes.push_back(P);
     }
   }
   result.trianglesConsidered = static_cast<int>(data.triangles.size());
@@ -137,48 +166,115 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
   const octomap::OcTree& tree = db.octree();
   const octomap::OcTreeNode* root = tree.getRoot();
   if (!root) return;
-  for (std::size_t t = 0; t < data.triangles.size(); ++t) data.active.push_back(static_cast<int>(t));
+  // Per-depth lists, each at most all the triangles: room for the whole descent.
+  const std::size_t nt = data.triangles.size();
+  data.active.resize(nt * (kTreeDepth + 2));
+  for (std::size_t t = 0; t < nt; ++t) data.active[t] = static_cast<int>(t);
   const unsigned levels = static_cast<unsigned>(std::min(8, std::max(0, request.blockLevels)));
   Traversal tr{tree, db, eps, db.resolution(), data, result, levels, 0};
-  const unsigned k0[3] = {0, 0, 0};
-  tr.visit(root, 0, k0, 0, data.active.size());
+  // Start at the deepest level where the samples' bounds span at most 2 nodes per axis: the
+  // nodes above are huge (the root is kilometres wide) and would keep every triangle.
+  octomap::OcTreeKey kLo, kHi;
+  if (!tree.coordToKeyChecked(
+          octomap::point3d(static_cast<float>(db.bounds().min().x()), static_cast<float>(db.bounds().min().y()),
+                           static_cast<float>(db.bounds().min().z())),
+          kLo) ||
+      !tree.coordToKeyChecked(
+          octomap::point3d(static_cast<float>(db.bounds().max().x()), static_cast<float>(db.bounds().max().y()),
+                           static_cast<float>(db.bounds().max().z())),
+          kHi)) {
+    const unsigned k0[3] = {0, 0, 0};
+    tr.visit(root, 0, k0, 0, 0, nt);
+    return;
+  }
+  unsigned depth = kTreeDepth - levels;
+  auto spans = [&](unsigned d) {
+    const unsigned shift = kTreeDepth - d;
+    for (int a = 0; a < 3; ++a)
+      if ((static_cast<unsigned>(kHi[a]) >> shift) - (static_cast<unsigned>(kLo[a]) >> shift) > 1) return false;
+    return true;
+  };
+  while (depth > 0 && !spans(depth)) --depth;
+  if (depth == 0) {  // octomap's search reads depth 0 as "the leaves"
+    const unsigned k0[3] = {0, 0, 0};
+    tr.visit(root, 0, k0, 0, 0, nt);
+    return;
+  }
+  // float rounding of coordToKey may miss a sample by a voxel: widen the range by one key.
+  const unsigned shift = kTreeDepth - depth;
+  struct Start {
+    std::uint64_t code;
+    unsigned k[3];
+    const octomap::OcTreeNode* node;
+  };
+  Start starts[27];
+  int ns = 0;
+  unsigned lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = (std::max(1u, static_cast<unsigned>(kLo[a])) - 1) >> shift;
+    hi[a] = (std::min(65534u, static_cast<unsigned>(kHi[a])) + 1) >> shift;
+  }
+  for (unsigned x = lo[0]; x <= hi[0]; ++x)
+    for (unsigned y = lo[1]; y <= hi[1]; ++y)
+      for (unsigned z = lo[2]; z <= hi[2]; ++z) {
+        Start st;
+        st.k[0] = x << shift;
+        st.k[1] = y << shift;
+        st.k[2] = z << shift;
+        const octomap::OcTreeKey key(static_cast<octomap::key_type>(st.k[0]), static_cast<octomap::key_type>(st.k[1]),
+                                     static_cast<octomap::key_type>(st.k[2]));
+        st.node = tree.search(key, depth);
+        if (!st.node) continue;
+        st.code = mortonCode(key);
+        starts[ns++] = st;
+      }
+  std::sort(starts, starts + ns, [](const Start& a, const Start& b) { return a.code < b.code; });
+  for (int i = 0; i < ns; ++i) tr.visit(starts[i].node, depth, starts[i].k, starts[i].code, 0, nt);
 }
 
-bool evaluateCandidate(const LimbSampleDatabase& db, const Scene& scene, const Iso3& X_WL, double epsilon,
-                       const CandidateQueryData& data, int block, int sample, Candidate& out) {
-  const CandidateQueryData::Block& B = data.blocks[static_cast<std::size_t>(block)];
-  const Vec3 p = db.position(sample);
-  const double eps = std::max(0.0, epsilon);
-  double best = eps * eps;
-  int bestT = -1;
-  Vec3 bestPoint = Vec3::Zero();
-  for (int t = B.triBegin; t < B.triEnd; ++t) {
-    const int ti = data.blockTriangles[static_cast<std::size_t>(t)];
-    const CandidateQueryData::Triangle& T = data.triangles[static_cast<std::size_t>(ti)];
+namespace {
+
+inline double dot3(const double* u, const Vec3& p) { return u[0] * p.x() + u[1] * p.y() + u[2] * p.z(); }
+
+// Nearest of the triangles tris[0, count) to p within sqrt(best): updates best (squared
+// distance), bestT and bestPoint (L). @return whether one was found.
+inline bool nearestTriangle(const CandidateQueryData& data, const int* tris, int count, const Vec3& p, double& best,
+                            int& bestT, Vec3& bestPoint) {
+  const CandidateQueryData::Plane* planes = data.planes.data();
+  bool found = false;
+  for (int t = 0; t < count; ++t) {
+    const int ti = tris[t];
+    const CandidateQueryData::Plane& P = planes[ti];
     // The plane distance bounds the triangle distance from below; a point projecting inside
     // the triangle is at exactly that distance (the common case, no closest-point search).
-    const double dp = T.n.dot(p - T.a);
+    const double dp = dot3(P.n, p) - P.na;
     if (dp * dp > best) continue;
     // Signed distances to the edges' lines in the plane (unit inward edge normals): all >= 0
     // inside; otherwise the largest violation adds to a lower bound of the distance.
-    const double sa = T.ea.dot(p - T.a), sb = T.eb.dot(p - T.b), sc = T.ec.dot(p - T.c);
+    const double sa = dot3(P.ea, p) - P.ka, sb = dot3(P.eb, p) - P.kb, sc = dot3(P.ec, p) - P.kc;
+    const double out = std::min(std::min(sa, sb), std::min(sc, 0.0));
+    if (dp * dp + out * out > best) continue;
     Vec3 x;
-    if (sa >= 0 && sb >= 0 && sc >= 0) {
-      x = p - dp * T.n;
+    if (out >= 0) {
+      x = p - dp * Vec3(P.n[0], P.n[1], P.n[2]);
     } else {
-      const double out = std::min(std::min(sa, sb), sc);
-      if (dp * dp + out * out > best) continue;
+      const CandidateQueryData::Triangle& T = data.triangles[static_cast<std::size_t>(ti)];
       x = closestPointOnTriangle(p, T.a, T.b, T.c);
     }
     const double d2 = (x - p).squaredNorm();
     // Triangles are in scene order: on a tie the first (lowest obstacle, triangle) wins.
-    if (d2 < best || (d2 == best && bestT < 0)) {
+    if (d2 < best || (d2 == best && !found && bestT < 0)) {
       best = d2;
       bestT = ti;
       bestPoint = x;
+      found = true;
     }
   }
-  if (bestT < 0) return false;
+  return found;
+}
+
+void fillCandidate(const Scene& scene, const Iso3& X_WL, const CandidateQueryData& data, int sample, double best,
+                   int bestT, const Vec3& bestPoint, Candidate& out) {
   const CandidateQueryData::Triangle& T = data.triangles[static_cast<std::size_t>(bestT)];
   out.sample = sample;
   out.distance = std::sqrt(best);
@@ -187,6 +283,21 @@ bool evaluateCandidate(const LimbSampleDatabase& db, const Scene& scene, const I
   out.triangle = T.triangle;
   out.normal =
       scene.obstacle(static_cast<std::size_t>(T.obstacle)).worldNormals()[static_cast<std::size_t>(T.triangle)];
+}
+
+}  // namespace
+
+bool evaluateCandidate(const LimbSampleDatabase& db, const Scene& scene, const Iso3& X_WL, double epsilon,
+                       const CandidateQueryData& data, int block, int sample, Candidate& out) {
+  const CandidateQueryData::Block& B = data.blocks[static_cast<std::size_t>(block)];
+  const double eps = std::max(0.0, epsilon);
+  double best = eps * eps;
+  int bestT = -1;
+  Vec3 bestPoint;
+  if (!nearestTriangle(data, data.blockTriangles.data() + B.triBegin, B.triEnd - B.triBegin, db.position(sample), best,
+                       bestT, bestPoint))
+    return false;
+  fillCandidate(scene, X_WL, data, sample, best, bestT, bestPoint, out);
   return true;
 }
 
@@ -195,14 +306,22 @@ void findCandidates(const LimbSampleDatabase& db, const Scene& scene, const Iso3
   collectCandidateBlocks(db, scene, X_WL, request, result, data);
   // Children are visited 0..7 and samples are stored in that (Morton) order: blocks, hence
   // the candidates, come out sorted by sample index.
+  const double eps = std::max(0.0, request.epsilon);
   Candidate c;
   for (std::size_t b = 0; b < data.blocks.size(); ++b) {
     const CandidateQueryData::Block& B = data.blocks[b];
+    const int nt = B.triEnd - B.triBegin;
     result.samplesTested += B.last - B.first;
-    result.triangleTests += (B.last - B.first) * (B.triEnd - B.triBegin);
+    result.triangleTests += (B.last - B.first) * nt;
+    result.exactTests += (B.last - B.first) * nt;
+    const int* tris = data.blockTriangles.data() + B.triBegin;
     for (int i = B.first; i < B.last; ++i) {
-      if (evaluateCandidate(db, scene, X_WL, request.epsilon, data, static_cast<int>(b), i, c))
-        result.candidates.push_back(c);
+      double best = eps * eps;
+      int bestT = -1;
+      Vec3 bestPoint;
+      if (!nearestTriangle(data, tris, nt, db.position(i), best, bestT, bestPoint)) continue;
+      fillCandidate(scene, X_WL, data, i, best, bestT, bestPoint, c);
+      result.candidates.push_back(c);
     }
   }
 }

@@ -72,6 +72,7 @@ void BM_Retrieval(benchmark::State& state) {
   state.counters["samples_tested"] = r.samplesTested;
   state.counters["nodes"] = r.nodesVisited;
   state.counters["tests"] = r.triangleTests;
+  state.counters["exact_tests"] = r.exactTests;
   state.counters["triangles"] = r.trianglesConsidered;
 }
 

@@ -44,9 +44,10 @@ struct CandidateResult {
   int nodesVisited = 0;               ///< octree nodes traversed
   int samplesTested = 0;              ///< samples whose exact distance was computed
   int triangleTests = 0;              ///< node-triangle and sample-triangle tests
+  int exactTests = 0;                 ///< of which sample-triangle tests
   void clear() {
     candidates.clear();
-    trianglesConsidered = nodesVisited = samplesTested = triangleTests = 0;
+    trianglesConsidered = nodesVisited = samplesTested = triangleTests = exactTests = 0;
   }
 };
 
@@ -61,6 +62,18 @@ struct CandidateQueryData {
     int obstacle, triangle;
   };
   std::vector<Triangle> triangles;
+  /// The node test's data of triangles[i], packed for the traversal: AABB, unit normal n,
+  /// n.a and |n|_1 (all in L).
+  struct NodeBound {
+    double lo[3], hi[3], n[3], na, nAbsSum;
+  };
+  std::vector<NodeBound> bounds;
+  /// The exact test's data of triangles[i]: unit normal n and inward unit edge normals
+  /// ea, eb, ec with their offsets (n.a, ea.a, eb.b, ec.c), in L.
+  struct Plane {
+    double n[3], na, ea[3], ka, eb[3], kb, ec[3], kc;
+  };
+  std::vector<Plane> planes;
   std::vector<int> active;  // per-depth lists of triangle indices, concatenated
   /// A block: samples [first, last) of one octree node and the triangles that may be within
   /// epsilon of it, blockTriangles[triBegin, triEnd).
