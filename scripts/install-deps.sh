@@ -10,11 +10,11 @@ PACKAGES=(
   libassimp-dev libqhull-dev coinor-libclp-dev libyaml-cpp-dev nlohmann-json3-dev
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libboost-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  clang-format
+  clang-format libjs-three
 )
 # Optional extras (viewer test in a real browser); installed when ACYCLIC_WITH_BROWSER=1.
 if [[ "${ACYCLIC_WITH_BROWSER:-0}" == "1" ]]; then
-  PACKAGES+=(chromium libjs-three imagemagick)
+  PACKAGES+=(chromium imagemagick)
 fi
 
 SUDO=""

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "acyclic/core/error.hpp"
+#include "acyclic/io/html_viewer.hpp"
 #include "acyclic/io/plan_io.hpp"
 #include "acyclic/io/problem_io.hpp"
 #include "acyclic/planner/planner.hpp"
@@ -25,6 +26,8 @@ void registerPlan(CLI::App& app, Runner& run) {
   sub->add_option("PROBLEM", problemFile, "problem file (YAML); default: the shipped hrp2_stairs.yaml");
   sub->add_option("-o,--output", output, "plan file to write (default: <problem name>.plan.json, not overwritten)");
   sub->add_flag("--force", force, "overwrite the default output file when it exists");
+  static std::string html;
+  sub->add_option("--html", html, "also write the plan as a self-contained HTML viewer page (see 'acyclic view')");
   auto* seedOpt = sub->add_option("--seed", seed, "seed (overrides the problem's parameters.seed)");
   auto* timeOpt =
       sub->add_option("--time-limit", timeLimit, "whole planning time limit in s (overrides parameters.time_limit)")
@@ -80,6 +83,10 @@ void registerPlan(CLI::App& app, Runner& run) {
       if (!plan.states.empty()) {
         writePlan(plan, problem.robot->model, out);
         std::printf("  plan written to %s\n", out.c_str());
+        if (!html.empty()) {
+          writePlanHtml(problem, plan, html);
+          std::printf("  viewer written to %s (open it in a browser)\n", html.c_str());
+        }
       }
       return r.solved() ? 0 : 1;
     };
