@@ -76,9 +76,30 @@ struct Traversal {
     b.first = first;
     b.last = last;
     b.triBegin = static_cast<int>(data.blockTriangles.size());
-    data.blockTriangles.insert(data.blockTriangles.end(), data.active.begin() + static_cast<std::ptrdiff_t>(begin),
-                               data.active.begin() + static_cast<std::ptrdiff_t>(end));
+    // The node's triangles again against the box of the block's own samples (usually much
+    // smaller than the node): the same conservative test, fewer exact tests.
+    Vec3 lo = db.position(first), hi = lo;
+    for (int i = first + 1; i < last; ++i) {
+      const Vec3 p = db.position(i);
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    const Vec3 c = 0.5 * (lo + hi), hb = 0.5 * (hi - lo);
+    const double m = eps + kSlack;
+    const double lo0 = lo.x() - m, lo1 = lo.y() - m, lo2 = lo.z() - m;
+    const double hi0 = hi.x() + m, hi1 = hi.y() + m, hi2 = hi.z() + m;
+    const CandidateQueryData::NodeBound* bounds = data.bounds.data();
+    for (std::size_t t = begin; t < end; ++t) {
+      const int ti = data.active[t];
+      const CandidateQueryData::NodeBound& B = bounds[ti];
+      const double s = B.n[0] * c.x() + B.n[1] * c.y() + B.n[2] * c.z() - B.na;
+      const double r = std::abs(B.n[0]) * hb.x() + std::abs(B.n[1]) * hb.y() + std::abs(B.n[2]) * hb.z();
+      const bool keep = (B.lo[0] <= hi0) & (B.lo[1] <= hi1) & (B.lo[2] <= hi2) & (B.hi[0] >= lo0) & (B.hi[1] >= lo1) &
+                        (B.hi[2] >= lo2) & (std::abs(s) <= r + m);
+      if (keep) data.blockTriangles.push_back(ti);
+    }
     b.triEnd = static_cast<int>(data.blockTriangles.size());
+    if (b.triEnd == b.triBegin) return;
     data.blocks.push_back(b);
   }
 };

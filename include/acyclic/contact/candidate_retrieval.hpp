@@ -5,7 +5,7 @@
 /// surface usable by the limb, each with the nearest surface point, its triangle and normal.
 ///
 /// Method: the scene's usable triangles near the database's bounds are moved into the
-/// limb-root frame L; the octree is traversed from its root, keeping at each node only the
+/// limb-root frame L; the octree is traversed from the level of the database's bounds, keeping at each node only the
 /// triangles whose AABB and plane slab meet the node's box inflated by epsilon (a conservative
 /// test); one level above the leaves the exact point-triangle distance of the node's samples
 /// (contiguous, the database stores them in Morton order) to the remaining triangles decides. The result is therefore
