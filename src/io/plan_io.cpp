@@ -1,6 +1,7 @@
 #include "acyclic/io/plan_io.hpp"
 
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "acyclic/core/error.hpp"
@@ -149,8 +150,10 @@ std::string planToJson(const Plan& plan, const RobotModel& model) {
     js["root"] = root(s.root);
     js["q"] = configuration(s.q, model);
     js["com"] = vec(s.com);
-    js["b0"] = s.b0;
-    js["robustness"] = s.robustness;
+    // +inf (LP unbounded: the contacts can take any internal force, e.g. a hand pushing
+    // against a rail while the feet push back) is written as null: JSON has no infinity.
+    js["b0"] = std::isfinite(s.b0) ? Json(s.b0) : Json(nullptr);
+    js["robustness"] = std::isfinite(s.robustness) ? Json(s.robustness) : Json(nullptr);
     Json inContact = Json::array();
     Json patches = Json::object();
     for (const PlanContact& c : s.contacts) {
@@ -219,8 +222,8 @@ Plan readPlanFromString(const std::string& text, const std::string& name, const 
     st.root = readRoot(s["root"]);
     st.q = readConfiguration(s["q"], model);
     st.com = s["com"].vec3();
-    st.b0 = s["b0"].number();
-    st.robustness = s["robustness"].number();
+    st.b0 = s.has("b0") ? s["b0"].number() : std::numeric_limits<double>::infinity();
+    st.robustness = s.has("robustness") ? s["robustness"].number() : std::numeric_limits<double>::infinity();
     s["contact_patches"].eachKey([&](const std::string& limb, const Reader& c) {
       PlanContact pc;
       pc.limb = limb;

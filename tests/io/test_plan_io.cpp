@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "acyclic/core/error.hpp"
 #include "acyclic/io/plan_io.hpp"
@@ -53,4 +55,17 @@ TEST(PlanIo, BadPlansNameTheField) {
   bad = text;
   bad.replace(bad.find("\"robot\": \"hyq\""), 14, "\"robot\": \"hrp2\"");
   EXPECT_NE(err(bad).find("plan is for robot 'hrp2'"), std::string::npos) << err(bad);
+}
+
+TEST(PlanIo, UnboundedRobustnessRoundTripsAsNull) {
+  test::HyqPlanFixture f;
+  const RobotModel& m = f.problem.robot->model;
+  f.plan.states[0].b0 = std::numeric_limits<double>::infinity();
+  f.plan.states[0].robustness = std::numeric_limits<double>::infinity();
+  const std::string text = planToJson(f.plan, m);
+  EXPECT_NE(text.find("\"b0\": null"), std::string::npos);
+  const Plan back = readPlanFromString(text, "mem.json", m);
+  EXPECT_TRUE(std::isinf(back.states[0].b0) && back.states[0].b0 > 0);
+  EXPECT_TRUE(std::isinf(back.states[0].robustness));
+  EXPECT_EQ(planToJson(back, m), text);
 }

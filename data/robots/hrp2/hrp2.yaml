@@ -24,21 +24,23 @@ limbs:
     contact_type: surface
     sole_size: [0.18, 0.10]
     heuristic: manipulability
+  # Hands: point contacts at the palm point of hpp-rbprm's HRP-2 (FACTS 2.6: (0, 0, -0.1075) in the
+  # wrist frame). rbprm models them as 0.048 m square surfaces, which can never rest on a 2 cm
+  # handrail (all four corners would need support); a point contact with friction can, and is
+  # conservative for a grasp (it pushes only).
   - name: rarm
     root_joint: RARM_JOINT0
     effector_frame: RARM_LINK5
     effector_offset: [0, 0, -0.1075]
     contact_normal: [0, 0, 1]
-    contact_type: surface
-    sole_size: [0.048, 0.048]
+    contact_type: point
     heuristic: efort
   - name: larm
     root_joint: LARM_JOINT0
     effector_frame: LARM_LINK5
     effector_offset: [0, 0, -0.1075]
     contact_normal: [0, 0, 1]
-    contact_type: surface
-    sole_size: [0.048, 0.048]
+    contact_type: point
     heuristic: efort
 # W0 of the paper: torso, head and upper legs (bounding boxes of their collision geometry in the
 # default posture, in the root frame).
