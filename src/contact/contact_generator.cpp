@@ -114,13 +114,8 @@ ContactGenerator::ContactGenerator(const RobotDescription& d, const Scene& scene
     LimbVector ref;
     s_->chains.back().get(d.defaultConfiguration(), ref);
     heuristics_.push_back(makeHeuristic(limb.heuristic, ref, d.file, "limbs[" + std::to_string(k) + "].heuristic"));
-    std::vector<int> bodies, lifted;
-    for (int j = 1; j < model.njoints(); ++j) {
-      if (model.isAncestor(limb.rootJoint, j)) bodies.push_back(j);
-      if (model.isAncestor(limb.joints.back(), j)) lifted.push_back(j);
-    }
-    s_->limbGeoms.push_back(d.collision.geometriesOfJoints(bodies));
-    s_->liftGeoms.push_back(d.collision.geometriesOfJoints(lifted));
+    s_->limbGeoms.push_back(d.collision.geometriesOfJoints(model.subtree(limb.rootJoint)));
+    s_->liftGeoms.push_back(d.collision.geometriesOfJoints(model.subtree(limb.joints.back())));
     std::vector<int> fixed;
     for (int g : s_->limbGeoms.back()) {
       if (!std::binary_search(s_->liftGeoms.back().begin(), s_->liftGeoms.back().end(), g)) fixed.push_back(g);

@@ -110,10 +110,7 @@ ContactSequencePlanner::ContactSequencePlanner(const RobotDescription& d, const 
       generator_->setHeuristic(
           static_cast<int>(k),
           std::make_unique<ExcludingHeuristic>(makeHeuristic(heuristic, ref, "", "heuristics"), &s_->excluded.back()));
-    std::vector<int> bodies;
-    for (int j = 1; j < model.njoints(); ++j)
-      if (model.isAncestor(limb.rootJoint, j)) bodies.push_back(j);
-    s_->limbGeoms.push_back(d.collision.geometriesOfJoints(bodies));
+    s_->limbGeoms.push_back(d.collision.geometriesOfJoints(model.subtree(limb.rootJoint)));
     for (int g : s_->limbGeoms.back()) s_->geomLimb[static_cast<std::size_t>(g)] = static_cast<int>(k);
     s_->effectorGeoms.push_back(d.collision.geometriesOfFrame(limb.effectorFrame));
     std::vector<int> order;

@@ -115,11 +115,8 @@ LimbSampleDatabase LimbSampleDatabase::build(const RobotDescription& d, int limb
   RobotData data(model);
   RobotCollisionData cdata(d.collision);
   VecX q = d.defaultConfiguration();
-  std::vector<int> bodies;
-  for (int j = 1; j < model.njoints(); ++j) {
-    if (model.isAncestor(limb.rootJoint, j)) bodies.push_back(j);
-  }
-  const std::vector<int> geometries = d.collision.geometriesOfJoints(bodies);
+  // Every body below the limb's root joint moves with the limb (grippers, toes, ...).
+  const std::vector<int> geometries = d.collision.geometriesOfJoints(model.subtree(limb.rootJoint));
   SelfCollisionRequest sreq;
   sreq.geometries = &geometries;
   SelfCollisionResult sres;

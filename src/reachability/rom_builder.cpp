@@ -57,11 +57,7 @@ RomBuildResult buildRom(const RobotDescription& d, int limbIndex, const RomParam
   RobotCollisionData cdata(d.collision);
   VecX q = d.defaultConfiguration();
   // Every body below the limb's root joint moves with the limb (grippers, toes, ...).
-  std::vector<int> bodies;
-  for (int j = 1; j < model.njoints(); ++j) {
-    if (model.isAncestor(limb.rootJoint, j)) bodies.push_back(j);
-  }
-  const std::vector<int> geometries = d.collision.geometriesOfJoints(bodies);
+  const std::vector<int> geometries = d.collision.geometriesOfJoints(model.subtree(limb.rootJoint));
   SelfCollisionRequest sreq;
   sreq.geometries = &geometries;
   SelfCollisionResult sres;

@@ -367,6 +367,13 @@ bool RobotModel::isAncestor(int ancestor, int j) const {
   return false;
 }
 
+std::vector<int> RobotModel::subtree(int joint) const {
+  std::vector<int> out;
+  for (int j = 1; j < njoints(); ++j)
+    if (isAncestor(joint, j)) out.push_back(j);
+  return out;
+}
+
 std::string RobotModel::qName(int i) const {
   static const char* root[] = {"root_x", "root_y", "root_z", "root_qx", "root_qy", "root_qz", "root_qw"};
   if (floatingBase_ && i < 7) return root[i];

@@ -114,6 +114,9 @@ class RobotModel {
   bool hasFrame(const std::string& name) const { return frameIndex_.count(name) > 0; }
   /// True when joint `ancestor` is `j` or lies on the path from the root to `j`.
   bool isAncestor(int ancestor, int j) const;
+  /// The moving joints (bodies) of the subtree rooted at `joint`, itself included, in model
+  /// order: everything that moves with a limb whose root joint is `joint` (grippers, toes...).
+  std::vector<int> subtree(int joint) const;
 
   /// Sum of all link masses.
   double totalMass() const { return totalMass_; }
