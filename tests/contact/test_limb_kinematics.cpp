@@ -2,9 +2,14 @@
 // converges to reachable targets for HRP-2 and HyQ legs, never leaves the joint limits).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
 #include "acyclic/contact/limb_kinematics.hpp"
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/se3.hpp"
+#include "acyclic/reachability/rom_builder.hpp"
 #include "acyclic/robot/kinematics.hpp"
 #include "contact/contact_test_utils.hpp"
 
@@ -93,6 +98,89 @@ double ikSuccessRate(const RobotDescription& d, const std::string& limbName, int
   return static_cast<double>(ok) / trials;
 }
 
+// Position-only IK towards random points inside the limb's shipped ROM (the convex hull of its
+// reachable contact points, data/robots/<robot>/roms/<limb>.obj, limb-root frame), drawn
+// uniformly by rejection in the hull's bounding box (fixed seed). The hull of a leg's workspace
+// also holds unreachable points (the workspace is not convex: e.g. near the hip, inside the
+// knee's minimum reach), so a target counts as reachable when a database sample's contact point
+// lies within kReachEvidence of it. Warm starts: the joints of the sample nearest to the target
+// (as the planner starts the IK from a candidate sample) and, for comparison, the default posture.
+// Every returned configuration must be within the joint limits, reachable target or not.
+struct RomIkRates {
+  int targets = 0, hullPoints = 0;
+  double fromSample = 0;   // over the reachable targets
+  double fromDefault = 0;  // over the reachable targets
+  double allHull = 0;      // from the nearest sample, over every hull point drawn
+};
+
+constexpr double kReachEvidence = 0.01;  // m
+
+RomIkRates romTargetRates(const RobotDescription& d, const std::string& robot, const std::string& limbName,
+                          int targets) {
+  const Limb& limb = d.limb(limbName);
+  const ConvexPolytope rom =
+      loadRomMesh(std::string(ACYCLIC_DATA_DIR) + "/robots/" + robot + "/roms/" + limbName + ".obj");
+  EXPECT_GE(rom.faceCount(), 4);
+  const LimbSampleDatabase& db = test::database(d, limbName);
+  LimbChain chain(d.model, limb);
+  RobotData data(d.model);
+  const VecX q0 = d.defaultConfiguration();
+  forwardKinematics(d.model, data, q0);
+  chain.setBase(data.X_WJ[static_cast<std::size_t>(chain.parentJoint())]);
+  const Iso3 X_WL = chain.X_WL();
+  LimbVector qDefault;
+  chain.get(q0, qDefault);
+  Vec3 lo = rom.mesh.vertices[0], hi = lo;
+  for (const Vec3& v : rom.mesh.vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  // One IK solve; checks the limits and, when converged, the reached position.
+  auto solve = [&](const IkTarget& target, LimbVector q, int k) {
+    IkResult r;
+    const bool converged = solveIk(chain, target, IkParameters(), q, r);
+    EXPECT_TRUE(chain.withinLimits(q, 0.0)) << limbName << " target " << k;
+    if (converged) {
+      chain.update(q);
+      EXPECT_LE((chain.X_WC().translation() - target.position).norm(), 1e-4) << limbName << " target " << k;
+    }
+    return converged;
+  };
+  Rng rng(7);
+  RomIkRates rates;
+  int okSample = 0, okDefault = 0, okHull = 0;
+  while (rates.targets < targets && rates.hullPoints < 50 * targets) {
+    Vec3 pL;
+    do {
+      for (int a = 0; a < 3; ++a) pL[a] = rng.uniform(lo[a], hi[a]);
+    } while (!rom.contains(pL, 0.0));
+    ++rates.hullPoints;
+    int nearest = 0;
+    double d2 = 1e300;
+    for (int i = 0; i < db.size(); ++i) {
+      const double e2 = (db.position(i) - pL).squaredNorm();
+      if (e2 < d2) {
+        d2 = e2;
+        nearest = i;
+      }
+    }
+    IkTarget target;  // Kind::Position
+    target.position = X_WL * pL;
+    LimbVector q;
+    db.joints(nearest, q);
+    const bool fromSample = solve(target, q, rates.hullPoints);
+    okHull += fromSample ? 1 : 0;
+    if (std::sqrt(d2) > kReachEvidence) continue;
+    ++rates.targets;
+    okSample += fromSample ? 1 : 0;
+    okDefault += solve(target, qDefault, rates.hullPoints) ? 1 : 0;
+  }
+  rates.fromSample = static_cast<double>(okSample) / std::max(1, rates.targets);
+  rates.fromDefault = static_cast<double>(okDefault) / std::max(1, rates.targets);
+  rates.allHull = static_cast<double>(okHull) / std::max(1, rates.hullPoints);
+  return rates;
+}
+
 }  // namespace
 
 TEST(LimbChain, MatchesWholeBodyKinematicsHrp2) {
@@ -127,6 +215,34 @@ TEST(InverseKinematics, ConvergesForHyqLegs) {
     const double rate = ikSuccessRate(test::hyq(), l, 200);
     RecordProperty(std::string("success_") + l, std::to_string(rate));
     EXPECT_GE(rate, 0.95) << l;
+  }
+}
+
+// The variant: random position targets inside the ROM hull (fixed seed), >= 95 %
+// success for HRP-2 and HyQ legs on the reachable ones, never a configuration outside the
+// limits. The other two rates are recorded, not asserted: pure IK from the default posture
+// (one warm start cannot cross a leg's workspace) and every hull point (the unreachable
+// ones included).
+TEST(InverseKinematics, ConvergesToRandomRomTargetsForHrp2AndHyqLegs) {
+  struct Case {
+    const RobotDescription* d;
+    const char* robot;
+    const char* limb;
+  };
+  const Case cases[] = {{&test::hrp2(), "hrp2", "rleg"}, {&test::hrp2(), "hrp2", "lleg"}, {&test::hyq(), "hyq", "lf"},
+                        {&test::hyq(), "hyq", "rf"},     {&test::hyq(), "hyq", "lh"},     {&test::hyq(), "hyq", "rh"}};
+  for (const Case& c : cases) {
+    const RomIkRates r = romTargetRates(*c.d, c.robot, c.limb, 200);
+    const std::string name = std::string(c.robot) + "_" + c.limb;
+    RecordProperty("sample_start_" + name, std::to_string(r.fromSample));
+    RecordProperty("default_start_" + name, std::to_string(r.fromDefault));
+    RecordProperty("all_hull_points_" + name, std::to_string(r.allHull));
+    std::printf(
+        "ROM targets %s %s: %d reachable of %d hull points; converged %.3f from the nearest sample, %.3f "
+        "from the default posture; %.3f of all hull points\n",
+        c.robot, c.limb, r.targets, r.hullPoints, r.fromSample, r.fromDefault, r.allHull);
+    EXPECT_EQ(r.targets, 200) << name;
+    EXPECT_GE(r.fromSample, 0.95) << name;
   }
 }
 
