@@ -20,5 +20,6 @@ void registerVerify(CLI::App& app, Runner& run);
 void registerPlan(CLI::App& app, Runner& run);
 void registerBench(CLI::App& app, Runner& run);
 void registerView(CLI::App& app, Runner& run);
+void registerCalibrate(CLI::App& app, Runner& run);
 
 }  // namespace acyclic::cli

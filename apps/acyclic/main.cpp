@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   cli::registerPlan(app, run);
   cli::registerBench(app, run);
   cli::registerView(app, run);
+  cli::registerCalibrate(app, run);
 
   try {
     app.parse(argc, argv);
