@@ -1,5 +1,6 @@
 #include "acyclic/core/files.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -25,21 +26,68 @@ std::string readFile(const std::string& path) {
   return ss.str();
 }
 
+namespace {
+
+// Writes all of `contents` to `fd` and syncs it; false with errno set on failure.
+bool writeAll(int fd, const std::string& contents) {
+  const char* p = contents.data();
+  std::size_t left = contents.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  return ::fsync(fd) == 0;
+}
+
+[[noreturn]] void writeFailed(const std::string& path, int err) {
+  throw Error(path + ": cannot write: " + std::strerror(err));
+}
+
+}  // namespace
+
 void writeFileAtomic(const std::string& path, const std::string& contents) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw Error(path + ": cannot write: " + std::strerror(errno));
-  const bool ok = std::fwrite(contents.data(), 1, contents.size(), f) == contents.size() && std::fflush(f) == 0 &&
-                  ::fsync(fileno(f)) == 0;
-  const int err = errno;
-  if (std::fclose(f) != 0 || !ok) {
-    std::remove(tmp.c_str());
-    throw Error(path + ": cannot write: " + std::strerror(ok ? errno : err));
+  // First choice: an unnamed file in the target's folder (O_TMPFILE), given the temporary
+  // name only once complete: a run killed while writing leaves no file at all. Where the file
+  // system has no O_TMPFILE (or /proc is missing), a named temporary file, removed on failure.
+  std::string dir = fs::path(path).parent_path().string();
+  if (dir.empty()) dir = ".";
+  int fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
+  if (fd >= 0) {
+    if (!writeAll(fd, contents)) {
+      const int e = errno;
+      ::close(fd);
+      writeFailed(path, e);
+    }
+    const std::string self = "/proc/self/fd/" + std::to_string(fd);
+    int linked = ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, tmp.c_str(), AT_SYMLINK_FOLLOW);
+    if (linked != 0 && errno == EEXIST) {  // left by a killed run that had the same pid
+      ::unlink(tmp.c_str());
+      linked = ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, tmp.c_str(), AT_SYMLINK_FOLLOW);
+    }
+    ::close(fd);
+    if (linked != 0) fd = -1;  // no /proc: fall back to the named temporary file
+  }
+  if (fd < 0) {
+    fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (fd < 0) writeFailed(path, errno);
+    const bool ok = writeAll(fd, contents);
+    const int e = errno;
+    if (::close(fd) != 0 || !ok) {
+      const int err = ok ? errno : e;
+      ::unlink(tmp.c_str());
+      writeFailed(path, err);
+    }
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const int e = errno;
-    std::remove(tmp.c_str());
-    throw Error(path + ": cannot write: " + std::strerror(e));
+    ::unlink(tmp.c_str());
+    writeFailed(path, e);
   }
 }
 

@@ -10,7 +10,9 @@ namespace acyclic {
 /// Reads a whole file. @throws InputError naming the file if it cannot be read.
 std::string readFile(const std::string& path);
 
-/// Writes `contents` to `path` through `path.tmp.<pid>` and rename(2).
+/// Writes `contents` to `path` through `path.tmp.<pid>` and rename(2); the data goes first to
+/// an unnamed O_TMPFILE file (named only once complete) where the file system allows, so a
+/// run killed mid-write leaves neither a truncated output nor a truncated temporary file.
 /// @throws Error naming the file on any failure (the previous file is left untouched).
 void writeFileAtomic(const std::string& path, const std::string& contents);
 
