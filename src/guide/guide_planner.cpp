@@ -16,6 +16,8 @@
 #include <ompl/util/Console.h>
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <mutex>
 
 #include "acyclic/core/error.hpp"
@@ -382,15 +384,39 @@ GuideResult GuidePlanner::plan(const RootConfiguration& start, const RootConfigu
   m.planner->setProblemDefinition(pdef);
   m.planner->setup();
   const ob::PlannerStatus st = m.planner->solve(ob::timedPlannerTerminationCondition(parameters_.timeLimit));
+  std::string closest;  // where the search got stuck: the start tree's state nearest the goal
   {
     ob::PlannerData data(m.si);
     m.planner->getPlannerData(data);
     res.treeStates = static_cast<int>(data.numVertices());
+    if (st != ob::PlannerStatus::EXACT_SOLUTION) {
+      RootConfiguration q;
+      q.extraJoints.resize(m.extra);
+      double best = std::numeric_limits<double>::infinity();
+      Vec3 at = start.position;
+      for (unsigned i = 0; i < data.numVertices(); ++i) {
+        const ob::PlannerDataVertex& v = data.getVertex(i);
+        if (v.getTag() != 1) continue;  // RRTConnect tags its start tree 1, its goal tree 2
+        toRoot(v.getState(), q);
+        const double d = (q.position - goal.position).norm();
+        if (d < best) {
+          best = d;
+          at = q.position;
+        }
+      }
+      if (std::isfinite(best)) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf,
+                      "; closest root to the goal reached from the start: (%.3f, %.3f, %.3f), %.3f m away", at.x(),
+                      at.y(), at.z(), best);
+        closest = buf;
+      }
+    }
   }
   if (st != ob::PlannerStatus::EXACT_SOLUTION) {
     m.planner->clear();
     return finish(GuideStatus::Timeout, "no guide path found within " + std::to_string(parameters_.timeLimit) + " s (" +
-                                            std::to_string(res.treeStates) + " states explored)");
+                                            std::to_string(res.treeStates) + " states explored" + closest + ")");
   }
   auto path = std::static_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
   og::PathGeometric geometric(*path);

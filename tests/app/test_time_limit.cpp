@@ -1,0 +1,73 @@
+// The time limit as a user sees it: a problem whose goal cannot be reached
+// (tests/data/planner/hyq_unreachable.yaml) makes `acyclic plan --time-limit T` exit 1 within
+// T + 10 % of wall-clock time for the whole command (process start, loading, planning), with
+// the diagnostics of where it failed. The bound is the acceptance figure; it is
+// generous against the planner's own checks (the guide stops at its deadline, P2 checks it at
+// every key configuration). A sanitizer build (start-up and loading several times slower) is
+// allowed T + 50 %.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kMargin = 0.5;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr double kMargin = 0.5;
+#else
+constexpr double kMargin = 0.1;
+#endif
+#else
+constexpr double kMargin = 0.1;
+#endif
+
+struct CliRun {
+  int code;
+  std::string out;
+  double seconds;
+};
+
+CliRun plan(const std::string& args) {
+  const std::string cmd = std::string(ACYCLIC_CLI_PATH) + " plan " + args + " 2>&1";
+  const auto t0 = std::chrono::steady_clock::now();
+  std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);
+  std::string out;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p.get())) out += buf;
+  const int status = pclose(p.release());
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return {WEXITSTATUS(status), out, s};
+}
+
+}  // namespace
+
+TEST(TimeLimit, UnreachableGoalStopsAtTheLimitWithDiagnostics) {
+  const auto dir = std::filesystem::temp_directory_path() / "acyclic_test_time_limit";
+  std::filesystem::create_directories(dir);
+  const std::string problem = std::string(ACYCLIC_TEST_DATA_DIR) + "/planner/hyq_unreachable.yaml";
+  const std::string out = (dir / "unreachable.json").string();
+  // Set-up first (ROM and sample caches on first use; not interruptible, see docs/reliability.md).
+  CliRun r = plan(problem + " --time-limit 0.000001 -o " + out);
+  ASSERT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("time_limit"), std::string::npos) << r.out;
+
+  for (double limit : {5.0}) {
+    SCOPED_TRACE(limit);
+    r = plan(problem + " --time-limit " + std::to_string(limit) + " -o " + out);
+    EXPECT_EQ(r.code, 1) << r.out;
+    EXPECT_LE(r.seconds, limit * (1 + kMargin)) << r.out;
+    // Where it failed: the guide (P1) found no path, after how long and how much search.
+    EXPECT_NE(r.out.find("hyq_unreachable: time_limit"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("guide: no guide path found within"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("states explored; closest root to the goal reached from the start"), std::string::npos)
+        << r.out;
+    EXPECT_FALSE(std::filesystem::exists(out)) << "no state planned: no plan file";
+  }
+  std::filesystem::remove_all(dir);
+}
