@@ -1,0 +1,29 @@
+# Paper scenario 6 (Tonneau et al., T-RO 2018, Section VIII): replanning. HRP-2 walks a long
+# course with its feet and right arm (h_w feet, EFORT arm), robustness threshold 2 (r in
+# newtons, docs/problem-format.md). During execution the scene is edited three times and a
+# new plan is computed from the current state each time (`edits`, docs/problem-format.md):
+# a stair is added, the stepping stones are removed, part of the final staircase is deleted.
+# The paper gives no success rate or timing for this scenario (Tables II-IV do not list it).
+name: hrp2_replanning
+robot: ../robots/hrp2/hrp2.yaml
+scene: ../scenes/hrp2_replanning.yaml
+limbs: [rleg, lleg, rarm]
+heuristics: {rleg: manipulability, lleg: manipulability, rarm: efort}
+required_limbs: [rleg, lleg]
+surface_filters:
+  rleg: {max_angle_deg: 30}
+  lleg: {max_angle_deg: 30}
+start:
+  root: {xyz: [0.0, 0.0, 0.6487]}
+goal:
+  root: {xyz: [5.1, -0.15, 1.0987]}     # on the landing (top at 0.45)
+bounds:
+  position: {min: [-0.5, -0.45, 0.55], max: [5.4, 0.45, 1.2]}
+  rpy: {min: [-0.1, -0.1, -0.3], max: [0.1, 0.1, 0.3]}
+parameters:
+  scale: 1.2
+  step: 0.15
+  friction: 0.5
+  robustness: 2
+  samples: 10000
+  seed: 0
