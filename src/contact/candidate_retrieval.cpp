@@ -125,6 +125,9 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
   boxW.setEmpty();
   for (int i = 0; i < 8; ++i) boxW.extend(X_WL * boxL.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)));
   const Iso3 X_LW = X_WL.inverse();
+  const bool coneFilter = request.maxNormalAngle < M_PI;
+  const double minDot = std::cos(request.maxNormalAngle);
+  const Vec3 up = request.normalDirection.normalized();
   for (std::size_t o = 0; o < scene.size(); ++o) {
     const Obstacle& ob = scene.obstacle(o);
     if (!request.filter.accepts(ob) || !ob.bounds().intersects(boxW)) continue;
@@ -137,6 +140,8 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
       const Vec3& c = mesh.vertices[static_cast<std::size_t>(tri[2])];
       const Vec3 lo = a.cwiseMin(b).cwiseMin(c), hi = a.cwiseMax(b).cwiseMax(c);
       if ((lo.array() > boxW.max().array()).any() || (hi.array() < boxW.min().array()).any()) continue;
+      if (coneFilter && !(normals[t].dot(up) >= minDot)) continue;
+      if (request.facingLimbRoot && !(normals[t].dot(X_WL.translation() - a) > 0)) continue;
       CandidateQueryData::Triangle T;
       T.a = X_LW * a;
       T.b = X_LW * b;

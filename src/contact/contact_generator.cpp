@@ -76,7 +76,7 @@ struct ContactGenerator::Scratch {
   RobotCollisionData cdata;
   SceneQueryData sq;
   std::vector<LimbChain> chains;
-  std::vector<std::vector<int>> limbGeoms, liftGeoms, fixedGeoms;
+  std::vector<std::vector<int>> limbGeoms, effectorGeoms, bodyGeoms;
   CandidateResult cand;
   CandidateQueryData cq;
   struct Ranked {
@@ -90,7 +90,7 @@ struct ContactGenerator::Scratch {
   EquilibriumResult eqr;
   VecX q;
   LimbVector ql;
-  RobotSceneRequest rreq;
+  RobotSceneRequest rreq, ereq;
   RobotSceneResult rres;
   SelfCollisionRequest sreq;
   SelfCollisionResult sres;
@@ -115,13 +115,16 @@ ContactGenerator::ContactGenerator(const RobotDescription& d, const Scene& scene
     s_->chains.back().get(d.defaultConfiguration(), ref);
     heuristics_.push_back(makeHeuristic(limb.heuristic, ref, d.file, "limbs[" + std::to_string(k) + "].heuristic"));
     s_->limbGeoms.push_back(d.collision.geometriesOfJoints(model.subtree(limb.rootJoint)));
-    s_->liftGeoms.push_back(d.collision.geometriesOfJoints(model.subtree(limb.joints.back())));
-    std::vector<int> fixed;
+    std::vector<int> effector = d.collision.geometriesOfFrame(limb.effectorFrame);
+    std::sort(effector.begin(), effector.end());
+    std::vector<int> body;
     for (int g : s_->limbGeoms.back()) {
-      if (!std::binary_search(s_->liftGeoms.back().begin(), s_->liftGeoms.back().end(), g)) fixed.push_back(g);
+      if (!std::binary_search(effector.begin(), effector.end(), g)) body.push_back(g);
     }
-    s_->fixedGeoms.push_back(std::move(fixed));
+    s_->effectorGeoms.push_back(std::move(effector));
+    s_->bodyGeoms.push_back(std::move(body));
   }
+  s_->ereq.collision.filter.mask.assign(scene.size(), true);
   s_->npreq.filter.contactOnly = true;
   s_->npreq.maxDistance = p.supportTolerance;
 }
@@ -138,7 +141,6 @@ bool ContactGenerator::accept(int limbIndex, const LimbContact& contact, bool ch
   const RobotModel& model = description_.model;
   const RobotCollisionModel& cm = description_.collision;
   const Vec3 n = contact.normal();
-  const Vec3 pc = contact.position();
   if (checkSupport && contact.type == ContactType::Surface) {
     const double cosMax = std::cos(parameters_.supportAngle);
     for (int c = 0; c < 4; ++c) {
@@ -159,29 +161,24 @@ bool ContactGenerator::accept(int limbIndex, const LimbContact& contact, bool ch
     failure = ContactStatus::Collision;
     return false;
   }
-  if (!s.fixedGeoms[L].empty()) {
-    s.rreq.geometries = &s.fixedGeoms[L];
+  // The contact's collision rule (the same as ContactSequencePlanner's and verifyPlan's): the
+  // effector link's geometries may touch the obstacle that supports the contact and nothing
+  // else; every other geometry of the limb touches nothing.
+  if (!s.bodyGeoms[L].empty()) {
+    s.rreq.geometries = &s.bodyGeoms[L];
     if (collideRobot(scene_, cm, s.cdata, s.rreq, s.rres, s.sq)) {
       failure = ContactStatus::Collision;
       return false;
     }
   }
-  if (!s.liftGeoms[L].empty()) {
-    double lift = 0;
-    for (int g : s.liftGeoms[L]) {
-      const Iso3 X_WG(s.cdata.objects[static_cast<std::size_t>(g)].getTransform().matrix());
-      for (const Vec3& v : cm.geometry(g).mesh.vertices) lift = std::max(lift, (pc - X_WG * v).dot(n));
-    }
-    lift += parameters_.contactTolerance;
-    for (int g : s.liftGeoms[L]) {
-      fcl::CollisionObjectd& o = s.cdata.objects[static_cast<std::size_t>(g)];
-      fcl::Transform3d X = o.getTransform();
-      X.translation() += lift * n;
-      o.setTransform(X);
-      o.computeAABB();
-    }
-    s.rreq.geometries = &s.liftGeoms[L];
-    if (collideRobot(scene_, cm, s.cdata, s.rreq, s.rres, s.sq)) {
+  if (!s.effectorGeoms[L].empty()) {
+    auto& mask = s.ereq.collision.filter.mask;
+    if (mask.size() != scene_.size()) mask.assign(scene_.size(), true);
+    if (contact.obstacle >= 0) mask[static_cast<std::size_t>(contact.obstacle)] = false;
+    s.ereq.geometries = &s.effectorGeoms[L];
+    const bool hit = collideRobot(scene_, cm, s.cdata, s.ereq, s.rres, s.sq);
+    if (contact.obstacle >= 0) mask[static_cast<std::size_t>(contact.obstacle)] = true;
+    if (hit) {
       failure = ContactStatus::Collision;
       return false;
     }
@@ -252,6 +249,10 @@ void ContactGenerator::generate(const ContactRequest& req, ContactResult& result
   const Iso3 X_WL = chain.X_WL();
   CandidateRequest creq;
   creq.epsilon = parameters_.epsilon;
+  if (L < parameters_.surfaceFilters.size()) {
+    creq.normalDirection = parameters_.surfaceFilters[L].up;
+    creq.maxNormalAngle = parameters_.surfaceFilters[L].maxAngle;
+  }
   const Heuristic& h = *heuristics_[L];
   const bool lazy = !h.usesContext();
   auto better = [](const Scratch::Ranked& a, const Scratch::Ranked& b) {

@@ -28,26 +28,6 @@ const char* toString(SequenceStatus s) {
   return "?";
 }
 
-namespace {
-// The limb's heuristic with some samples ranked last (score -inf): GenerateContact then returns
-// the next best candidate after one rejected by the planner's own collision rule.
-class ExcludingHeuristic : public Heuristic {
- public:
-  ExcludingHeuristic(std::unique_ptr<Heuristic> base, const std::vector<char>* excluded)
-      : base_(std::move(base)), excluded_(excluded) {}
-  const char* name() const override { return base_->name(); }
-  double score(const LimbSampleDatabase& db, int sample, const HeuristicContext& context) const override {
-    if ((*excluded_)[static_cast<std::size_t>(sample)]) return -std::numeric_limits<double>::infinity();
-    return base_->score(db, sample, context);
-  }
-  bool usesContext() const override { return base_->usesContext(); }
-
- private:
-  std::unique_ptr<Heuristic> base_;
-  const std::vector<char>* excluded_;
-};
-}  // namespace
-
 struct ContactSequencePlanner::Scratch {
   explicit Scratch(const RobotDescription& d, int generators) : data(d.model), cdata(d.collision), cs(generators) {}
   RobotData data;
@@ -65,8 +45,7 @@ struct ContactSequencePlanner::Scratch {
   std::vector<std::vector<int>> effectorGeoms;  // per limb: geometries of the effector frame's link
   std::vector<int> one;
   RobotSceneRequest ereq;
-  std::vector<char> planned;                // per limb
-  std::vector<std::vector<char>> excluded;  // per limb, per sample: ranked last by the heuristic
+  std::vector<char> planned;  // per limb
   RobotSceneRequest rreq;
   RobotSceneResult rres;
   SelfCollisionRequest sreq;
@@ -95,7 +74,6 @@ ContactSequencePlanner::ContactSequencePlanner(const RobotDescription& d, const 
     s_->planned[static_cast<std::size_t>(k)] = 1;
   }
   s_->geomLimb.assign(static_cast<std::size_t>(d.collision.ngeometries()), -1);
-  s_->excluded.reserve(nl);  // the heuristics point into it
   for (std::size_t k = 0; k < nl; ++k) {
     const Limb& limb = d.limbs[k];
     s_->chains.emplace_back(model, limb);
@@ -105,11 +83,7 @@ ContactSequencePlanner::ContactSequencePlanner(const RobotDescription& d, const 
     const std::string heuristic = k < parameters_.heuristics.size() && !parameters_.heuristics[k].empty()
                                       ? parameters_.heuristics[k]
                                       : limb.heuristic;
-    s_->excluded.emplace_back(databases_[k] ? static_cast<std::size_t>(databases_[k]->size()) : 0u, 0);
-    if (databases_[k])
-      generator_->setHeuristic(
-          static_cast<int>(k),
-          std::make_unique<ExcludingHeuristic>(makeHeuristic(heuristic, ref, "", "heuristics"), &s_->excluded.back()));
+    if (databases_[k]) generator_->setHeuristic(static_cast<int>(k), makeHeuristic(heuristic, ref, "", "heuristics"));
     s_->limbGeoms.push_back(d.collision.geometriesOfJoints(model.subtree(limb.rootJoint)));
     for (int g : s_->limbGeoms.back()) s_->geomLimb[static_cast<std::size_t>(g)] = static_cast<int>(k);
     s_->effectorGeoms.push_back(d.collision.geometriesOfFrame(limb.effectorFrame));
@@ -185,27 +159,10 @@ bool ContactSequencePlanner::contactLimbCollides(const LimbContact& c, const Vec
 }
 
 ContactStatus ContactSequencePlanner::generateContact(const ContactRequest& request, ContactResult& result) {
-  auto& excluded = s_->excluded[static_cast<std::size_t>(request.limb)];
-  std::vector<int> marked;
-  ContactStatus status = ContactStatus::NoCandidates;
-  for (int attempt = 0; attempt <= parameters_.collisionRetries; ++attempt) {
-    {
-      ScopedTimer t(diagnostics_.generateSeconds);
-      generator_->generate(request, result);
-    }
-    status = result.status;
-    if (status != ContactStatus::Success) break;
-    if (!contactLimbCollides(result.contact, result.configuration)) break;
-    // Accepted by the generator, but the limb (below the effector link) touches the scene: rank
-    // that sample last and ask for the next one.
-    status = ContactStatus::Collision;
-    diagnostics_.rejectedContacts.record(ContactStatus::Collision);
-    excluded[static_cast<std::size_t>(result.sample)] = 1;
-    marked.push_back(result.sample);
-  }
-  for (int i : marked) excluded[static_cast<std::size_t>(i)] = 0;
-  result.status = status;
-  return status;
+  // The generator applies the planner's collision rule itself (contact_generator.hpp, test 3).
+  ScopedTimer t(diagnostics_.generateSeconds);
+  generator_->generate(request, result);
+  return result.status;
 }
 
 ContactStatus ContactSequencePlanner::maintainContact(const LimbContact& c, VecX& q) {
@@ -520,7 +477,8 @@ bool ContactSequencePlanner::genFullBody(const State& previous, const RootConfig
   return false;
 }
 
-bool ContactSequencePlanner::intermediateContactState(const State& previous, State& next, int key) {
+bool ContactSequencePlanner::intermediateContactState(const State& previous, State& next, int key,
+                                                      const RootConfiguration* target) {
   Scratch& s = *s_;
   auto finish = [&](State& candidate) {
     bool ok = true;
@@ -553,9 +511,34 @@ bool ContactSequencePlanner::intermediateContactState(const State& previous, Sta
     base.broke = k;
     base.made = -1;
     ContactRequest req;
-    req.configuration = &base.q;
     req.limb = k;
     req.contacts = &base.contacts;
+    if (target && parameters_.repositionTowardTarget) {
+      // Where the limb will need its contact: generated with the root at the target, then kept
+      // at the current root.
+      VecX ahead = base.q;
+      setRoot(description_, *target, ahead);
+      req.configuration = &ahead;
+      req.hasPreviousRoot = true;
+      req.previousRoot = previous.root.position;
+      generateContact(req, s.cres);
+      if (s.cres.status == ContactStatus::Success) {
+        const LimbContact c = s.cres.contact;
+        const bool moved = (c.position() - old.position()).norm() > parameters_.minReposition ||
+                           c.normal().dot(old.normal()) < std::cos(parameters_.contacts.supportAngle);
+        State candidate = base;
+        if (moved && maintainContact(c, candidate.q) == ContactStatus::Success) {
+          candidate.makeContact(c);
+          candidate.made = k;
+          if (finish(candidate)) {
+            next = std::move(candidate);
+            return true;
+          }
+        }
+      }
+      req.hasPreviousRoot = false;
+    }
+    req.configuration = &base.q;
     generateContact(req, s.cres);
     if (s.cres.status == ContactStatus::Success) {
       const LimbContact& c = s.cres.contact;
@@ -602,7 +585,8 @@ SequenceResult ContactSequencePlanner::interpolate(const State& initial, const s
         break;
       }
       State intermediate;
-      if (tries >= parameters_.maxTries || !intermediateContactState(result.states.back(), intermediate, key)) {
+      if (tries >= parameters_.maxTries ||
+          !intermediateContactState(result.states.back(), intermediate, key, &keys[i])) {
         result.status = SequenceStatus::Failed;
         result.diagnostics = diagnostics_;
         result.diagnostics.outcomes = outcomes();

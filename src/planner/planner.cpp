@@ -108,6 +108,7 @@ PlanResult Planner::solve(const Problem& problem) const {
   sp.contacts.epsilon = pp.epsilon;
   sp.contacts.defaultFriction = pp.friction;
   sp.contacts.robustnessThreshold = pp.robustness;
+  sp.contacts.surfaceFilters = reachability.filters;
   const VecX* start = problem.startConfiguration ? &problem.startConfiguration->q : nullptr;
 
   auto finish = [&](PlanStatus status, std::string message) {

@@ -40,6 +40,43 @@ std::vector<Candidate> bruteForce(const LimbSampleDatabase& db, const Scene& sce
   return out;
 }
 
+// The brute force under the request's triangle filters (normal cone, facing the limb root): the
+// same scan over a scene made of the usable triangles only, mapped back to the original indices.
+std::vector<Candidate> bruteForceFiltered(const LimbSampleDatabase& db, const Scene& scene, const Iso3& X_WL,
+                                          const CandidateRequest& creq) {
+  Scene usable;
+  std::vector<std::pair<int, std::vector<int>>> source;  // per usable obstacle: original index, triangles
+  for (std::size_t o = 0; o < scene.size(); ++o) {
+    const Obstacle& ob = scene.obstacle(o);
+    if (!ob.contact()) continue;
+    TriangleMesh mesh;
+    std::vector<int> kept;
+    const TriangleMesh& world = ob.worldMesh();
+    for (std::size_t t = 0; t < world.triangles.size(); ++t) {
+      const Vec3& n = ob.worldNormals()[t];
+      const Vec3& a = world.vertices[static_cast<std::size_t>(world.triangles[t][0])];
+      if (n.dot(creq.normalDirection.normalized()) < std::cos(creq.maxNormalAngle) - 1e-12) continue;
+      if (creq.facingLimbRoot && !(n.dot(X_WL.translation() - a) > 0)) continue;
+      const int base = static_cast<int>(mesh.vertices.size());
+      for (int i = 0; i < 3; ++i)
+        mesh.vertices.push_back(world.vertices[static_cast<std::size_t>(world.triangles[t][i])]);
+      mesh.triangles.emplace_back(base, base + 1, base + 2);
+      kept.push_back(static_cast<int>(t));
+    }
+    if (kept.empty()) continue;
+    usable.add(Obstacle(ob.name(), std::move(mesh)));
+    source.emplace_back(static_cast<int>(o), std::move(kept));
+  }
+  if (usable.empty()) return {};
+  std::vector<Candidate> out = bruteForce(db, usable, X_WL, creq.epsilon);
+  for (Candidate& c : out) {
+    const auto& [o, kept] = source[static_cast<std::size_t>(c.obstacle)];
+    c.triangle = kept[static_cast<std::size_t>(c.triangle)];
+    c.obstacle = o;
+  }
+  return out;
+}
+
 void expectSameSets(const std::vector<Candidate>& a, const std::vector<Candidate>& b) {
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t k = 0; k < a.size(); ++k) {
@@ -75,7 +112,7 @@ TEST(CandidateRetrieval, FindsSamplesNearAReachablePlaneAndNoneOutOfReach) {
     EXPECT_LT((c.normal - Vec3::UnitZ()).norm(), 1e-12);
     EXPECT_NEAR((X_WL * db.position(c.sample) - c.point).norm(), c.distance, 1e-9);
   }
-  expectSameSets(r.candidates, bruteForce(db, near, X_WL, req.epsilon));
+  expectSameSets(r.candidates, bruteForceFiltered(db, near, X_WL, req));
 
   Scene far;
   far.add(Obstacle::box("ground", Vec3(4, 4, 0.1), makeIso(Vec3(0, 0, -1.55))));  // 1.5 m below the soles
@@ -112,7 +149,7 @@ TEST(CandidateRetrieval, OctreeQueryEqualsBruteForceOnStairs) {
       req.epsilon = k % 2 ? 0.05 : 0.02;
       req.blockLevels = k % 4;  // the block size changes the work, never the result
       findCandidates(db, scene, X_WL, req, r, data);
-      expectSameSets(r.candidates, bruteForce(db, scene, X_WL, req.epsilon));
+      expectSameSets(r.candidates, bruteForceFiltered(db, scene, X_WL, req));
       nonEmpty += r.candidates.empty() ? 0 : 1;
     }
   }
@@ -136,10 +173,46 @@ TEST(CandidateRetrieval, OctreeQueryEqualsBruteForceOnRubble) {
                        makeIso(Vec3(rng.uniform(-0.6, 0.6), rng.uniform(-0.6, 0.6), rng.uniform(0.5, 0.7)),
                                Quat(Eigen::AngleAxisd(rng.uniform(-3, 3), Vec3::UnitZ()))));
       const Iso3 X_WL = limbRoot(d, limb, q);
+      // Every other query with the feet's 45 deg cone, every third without the facing rule.
+      req.maxNormalAngle = k % 2 ? 0.785398 : M_PI;
+      req.facingLimbRoot = k % 3 != 0;
       findCandidates(db, scene, X_WL, req, r, data);
-      expectSameSets(r.candidates, bruteForce(db, scene, X_WL, req.epsilon));
+      expectSameSets(r.candidates, bruteForceFiltered(db, scene, X_WL, req));
       nonEmpty += r.candidates.empty() ? 0 : 1;
     }
   }
   EXPECT_GE(nonEmpty, 12);
+}
+
+// The triangle filters: no candidate on a face seen from behind (the floor's underside) or
+// outside the normal cone; without the filters, such candidates exist for the same query.
+TEST(CandidateRetrieval, SkipsTrianglesFacingAwayOrOutsideTheNormalCone) {
+  const RobotDescription& d = test::hyq();
+  Scene scene;
+  scene.add(Obstacle::box("floor", Vec3(3, 3, 0.1), makeIso(Vec3(0, 0, -0.05), Quat::Identity())));
+  scene.add(Obstacle::box("block", Vec3(0.39, 0.39, 0.15), makeIso(Vec3(0.45, 0.25, 0.075), Quat::Identity())));
+  const LimbSampleDatabase& db = test::database(d, "lf");
+  VecX q = d.defaultConfiguration();
+  const Iso3 X_WL = limbRoot(d, "lf", q);
+  CandidateResult r;
+  CandidateQueryData data;
+  CandidateRequest req;
+  req.epsilon = 0.03;
+  req.facingLimbRoot = false;
+  findCandidates(db, scene, X_WL, req, r, data);
+  int underside = 0, sides = 0;
+  for (const Candidate& c : r.candidates) {
+    underside += c.normal.z() < -0.99;
+    sides += std::abs(c.normal.z()) < 0.01;
+  }
+  EXPECT_GT(underside, 0);  // the leg reaches below the 10 cm floor slab
+  EXPECT_GT(sides, 0);      // and the block's side faces
+  req.facingLimbRoot = true;
+  findCandidates(db, scene, X_WL, req, r, data);
+  ASSERT_FALSE(r.candidates.empty());
+  for (const Candidate& c : r.candidates) EXPECT_GT(c.normal.dot(X_WL.translation() - c.point), 0);
+  req.maxNormalAngle = 0.785398;
+  findCandidates(db, scene, X_WL, req, r, data);
+  ASSERT_FALSE(r.candidates.empty());
+  for (const Candidate& c : r.candidates) EXPECT_GE(c.normal.z(), std::cos(0.785398) - 1e-12);
 }

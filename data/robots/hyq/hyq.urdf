@@ -5,8 +5,11 @@
   the "ERD" model, HEAD 39aa943):
   - joint origins, rpy, axes (local z), limits, effort 150, velocity 12, damping 0.1: FACTS 1.2.
   - link masses, COMs and inertias: FACTS 1.4 (total 86.77 kg).
-  - collision geometry: FACTS 1.5 (foot sphere r 0.02175, shank cylinder r 0.02 x 0.346 centred 0.173
-    along the lowerleg x axis); the trunk box and the thigh cylinders are primitives sized here from the
+  - collision geometry: FACTS 1.5 (foot sphere r 0.02175; shank cylinder r 0.02 along the lowerleg x
+    axis), except that the shank cylinder stops where the foot sphere begins (length 0.346 - 0.02175 =
+    0.32425, centred 0.162125) instead of reaching the foot centre: ERD's cylinder overlaps the sphere,
+    so with the shank inclined by more than ~45 deg its rim reaches the ground beside the contact and
+    every such stance would count as a shank collision although only the foot touches; the trunk box and the thigh cylinders are primitives sized here from the
     visual-mesh bounds of FACTS 1.5, kept clear of the legs (trunk 0.90 x 0.30 x 0.20; thigh r 0.04).
   - fixed frames: base_link (dummy root, merged into the trunk), trunk_imu (FACTS 1.2 / 1.4), *_foot.
 -->
@@ -91,8 +94,8 @@
       <inertia ixx="0.00047" ixy="6e-05" ixz="-1e-05" iyy="0.01256" iyz="0" izz="0.01233"/>
     </inertial>
     <collision>
-      <origin xyz="0.173 0 0" rpy="0 1.570796327 0"/>
-      <geometry><cylinder radius="0.02" length="0.346"/></geometry>
+      <origin xyz="0.162125 0 0" rpy="0 1.570796327 0"/>
+      <geometry><cylinder radius="0.02" length="0.32425"/></geometry>
     </collision>
   </link>
   <joint name="lf_foot_joint" type="fixed">
@@ -161,8 +164,8 @@
       <inertia ixx="0.00047" ixy="6e-05" ixz="-1e-05" iyy="0.01256" iyz="0" izz="0.01233"/>
     </inertial>
     <collision>
-      <origin xyz="0.173 0 0" rpy="0 1.570796327 0"/>
-      <geometry><cylinder radius="0.02" length="0.346"/></geometry>
+      <origin xyz="0.162125 0 0" rpy="0 1.570796327 0"/>
+      <geometry><cylinder radius="0.02" length="0.32425"/></geometry>
     </collision>
   </link>
   <joint name="rf_foot_joint" type="fixed">
@@ -231,8 +234,8 @@
       <inertia ixx="0.00047" ixy="-6e-05" ixz="1e-05" iyy="0.01256" iyz="0" izz="0.01233"/>
     </inertial>
     <collision>
-      <origin xyz="0.173 0 0" rpy="0 1.570796327 0"/>
-      <geometry><cylinder radius="0.02" length="0.346"/></geometry>
+      <origin xyz="0.162125 0 0" rpy="0 1.570796327 0"/>
+      <geometry><cylinder radius="0.02" length="0.32425"/></geometry>
     </collision>
   </link>
   <joint name="lh_foot_joint" type="fixed">
@@ -301,8 +304,8 @@
       <inertia ixx="0.00047" ixy="-6e-05" ixz="1e-05" iyy="0.01256" iyz="0" izz="0.01233"/>
     </inertial>
     <collision>
-      <origin xyz="0.173 0 0" rpy="0 1.570796327 0"/>
-      <geometry><cylinder radius="0.02" length="0.346"/></geometry>
+      <origin xyz="0.162125 0 0" rpy="0 1.570796327 0"/>
+      <geometry><cylinder radius="0.02" length="0.32425"/></geometry>
     </collision>
   </link>
   <joint name="rh_foot_joint" type="fixed">

@@ -22,6 +22,14 @@ struct CandidateRequest {
   double epsilon = 0.03;  ///< m: a sample qualifies when its contact point is within epsilon of a surface
   /// Usable obstacles (by default contact surfaces only: Obstacle::contact()).
   ObstacleFilter filter{true, {}};
+  /// Usable triangles: world normal within maxNormalAngle (rad) of normalDirection (the
+  /// problem's per-limb surface filter; the default pi accepts every orientation).
+  Vec3 normalDirection = Vec3::UnitZ();
+  double maxNormalAngle = 3.14159265358979323846;
+  /// Usable triangles face the limb: the limb root (origin of the database frame L) lies on
+  /// the outer side of the triangle's plane. A triangle seen from behind (the underside of a
+  /// floor, the far face of a block) can only be reached through its obstacle.
+  bool facingLimbRoot = true;
   /// The traversal stops this many levels above the leaves: each node reached there is one
   /// block of 8^blockLevels voxels whose samples are tested exactly (fewer node tests, more
   /// sample tests as it grows). The result does not depend on it.

@@ -10,11 +10,9 @@
 ///  2. support (surface contacts): the sole's four corners lie on a usable surface within
 ///     supportTolerance, on triangles whose normal is within supportAngle of the contact normal;
 ///  3. collision: the limb is free of the rest of the robot (self-collision pairs with the limb's
-///     geometries) and of the scene. Contact exception, precisely: the geometries of the
-///     effector's body and of the bodies below it are tested against the scene lifted along
-///     the contact normal n by lift = max(0, max over their vertices v of (p_c - v).n) +
-///     contactTolerance (p_c the contact point), i.e. moved just above the contact plane; the
-///     other limb geometries are tested in place;
+///     geometries) and of the scene, with one exception: the geometries of the effector link
+///     (Limb::effectorFrame) are not tested against the obstacle supporting the contact. The
+///     same rule is applied by ContactSequencePlanner and, independently, by verifyPlan;
 ///  4. equilibrium: the whole robot (COM from forward kinematics of the full configuration,
 ///     total mass) with the other limbs' contacts and the new one is in robust static
 ///     equilibrium, r = k b0 >= robustnessThreshold (equilibrium module, robustEnough).
@@ -32,6 +30,7 @@
 #include "acyclic/contact/limb_sample_database.hpp"
 #include "acyclic/equilibrium/contact_set.hpp"
 #include "acyclic/equilibrium/static_equilibrium.hpp"
+#include "acyclic/reachability/reachability_checker.hpp"
 #include "acyclic/robot/robot_description.hpp"
 #include "acyclic/scene/robot_scene.hpp"
 #include "acyclic/scene/scene.hpp"
@@ -66,11 +65,15 @@ struct ContactGeneratorParameters {
   double maxNormalDeviation = 0.8;
   double supportTolerance = 1e-3;   ///< sole corner to surface distance (m)
   double supportAngle = 0.0872665;  ///< rad (5 deg): corner triangle normal vs contact normal
-  double contactTolerance = 2e-3;   ///< lift of the effector geometries above the contact plane (m)
   double defaultFriction = 0.5;     ///< mu of surfaces without their own
   double robustnessThreshold = 0;   ///< r = k b0 (N) the new state must reach (the problem's threshold)
   int generatorsPerContact = 4;     ///< friction pyramid edges
   EquilibriumBackend backend = EquilibriumBackend::Dense;
+  /// Per limb (index of RobotDescription::limbs): the surfaces it may touch, by normal (the
+  /// problem's `surface_filters`; the same filter the reachability condition uses). Missing
+  /// entries accept every orientation. Independently of it, a limb only touches triangles that
+  /// face its root (CandidateRequest::facingLimbRoot).
+  std::vector<SurfaceFilter> surfaceFilters;
 };
 
 enum class ContactStatus { Success, NoCandidates, Kinematic, Unsupported, Collision, Equilibrium };

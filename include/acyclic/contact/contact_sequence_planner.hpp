@@ -40,6 +40,8 @@ struct SequencePlannerParameters {
   std::vector<int> limbs;
   /// Per robot limb: heuristic name overriding the description's (empty or "": keep).
   std::vector<std::string> heuristics;
+  /// IntermediateContactState looks for a repositioned contact at the key root ahead first.
+  bool repositionTowardTarget = true;
   /// Free-limb fallback: samples closest to the reference posture tried at most.
   int freeLimbSamples = 200;
   /// A repositioned contact must move at least this far (m) or turn by the normal tolerance.
@@ -50,10 +52,6 @@ struct SequencePlannerParameters {
   /// GenFullBody extension: when every contact is maintained but the state is not valid (the
   /// COM left the support), reposition the oldest contact that can be at the new root.
   bool repositionAtNewRoot = true;
-  /// A contact accepted by GenerateContact whose limb touches the scene below the effector link
-  /// (the rule of verifyPlan, stricter than the generator's lifted effector body) is rejected
-  /// and the next candidate asked for, at most this many times per call.
-  int collisionRetries = 8;
 };
 
 enum class SequenceStatus { Success, InvalidStart, Failed, TimeLimit };
@@ -67,7 +65,6 @@ struct SequenceDiagnostics {
   std::string reason;                               ///< one line, e.g. "2 contacts cannot be maintained (rleg, lleg)"
   ContactOutcomeCounts outcomes;                    ///< every generate/maintain call (Table III)
   ContactOutcomeCounts maintainOutcomes;            ///< the MaintainContact calls only
-  ContactOutcomeCounts rejectedContacts;            ///< generated contacts rejected by the planner's collision rule
   int intermediateStates = 0;                       ///< states added by IntermediateContactState
   double generateSeconds = 0, maintainSeconds = 0;  ///< in GenerateContact / MaintainContact (IK, their tests)
   double collisionSeconds = 0, equilibriumSeconds = 0;  ///< whole-state checks
@@ -95,8 +92,12 @@ class ContactSequencePlanner {
   bool initialState(const RootConfiguration& root, const VecX* start, State& state);
   /// Algorithm 2. `keyIndex` only labels diagnostics. @return false when no valid state.
   bool genFullBody(const State& previous, const RootConfiguration& root, State& next, int keyIndex = -1);
-  /// Algorithm 3. @return false when no valid state.
-  bool intermediateContactState(const State& previous, State& next, int keyIndex = -1);
+  /// Algorithm 3. With `target` (the key root the plan is heading for), a repositioned contact is
+  /// first sought where the limb will need it: generated at `target` and kept (IK) at the
+  /// current root, so that the next GenFullBody can maintain it; else generated at the current
+  /// root as published. @return false when no valid state.
+  bool intermediateContactState(const State& previous, State& next, int keyIndex = -1,
+                                const RootConfiguration* target = nullptr);
   /// Algorithm 1 from an initial state along keys (keys[0] is the initial state's root).
   SequenceResult interpolate(const State& initial, const std::vector<RootConfiguration>& keys);
   /// initialState at keys[0] (or `start`), then interpolate.
