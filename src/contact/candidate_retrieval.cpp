@@ -5,6 +5,15 @@
 
 namespace acyclic {
 
+// The vectorised filters are also compiled for x86-64-v3 (AVX2, FMA) and chosen at load time
+// when the CPU has it (GCC function multi-versioning); the results do not depend on it (the
+// float filters only choose between exact double computations, see findCandidates).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define ACYCLIC_VECTOR_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define ACYCLIC_VECTOR_CLONES
+#endif
+
 namespace {
 
 constexpr unsigned kTreeDepth = 16;
@@ -20,13 +29,18 @@ struct Traversal {
   CandidateQueryData& data;
   CandidateResult& result;
   unsigned levels;  // blocks are the nodes `levels` above the leaves
-  int cursor = 0;   // voxel table position: leaves are met in increasing Morton order
+  int cursor = 0;   // cell (or voxel) table position: nodes are met in increasing Morton order
 
   // Keeps the triangles of data.active[begin, end) that may be within eps of the node box
   // (min key k, Morton code `code`); data.active[end, ...) is free scratch.
   void visit(const octomap::OcTreeNode* node, unsigned depth, const unsigned k[3], std::uint64_t code,
              std::size_t begin, std::size_t end) {
     ++result.nodesVisited;
+    const unsigned blockDepth = kTreeDepth - levels;
+    if (levels >= 1 && depth + 1 >= blockDepth) {
+      cells(depth, code, begin, end);
+      return;
+    }
     const double size = res * static_cast<double>(1u << (kTreeDepth - depth));
     const double h = 0.5 * size;
     double c[3];
@@ -50,8 +64,8 @@ struct Traversal {
       out += keep ? 1 : 0;
     }
     if (out == end) return;
-    if (depth == kTreeDepth - levels) {
-      samples(code, end, out);
+    if (depth == blockDepth) {
+      voxel(code, end, out);  // levels == 0
     } else if (tree.nodeHasChildren(node)) {
       const unsigned half = 1u << (kTreeDepth - depth - 1);
       const unsigned shift = 3 * (kTreeDepth - depth - 1);
@@ -63,44 +77,113 @@ struct Traversal {
     }
   }
 
-  // Records the samples below the node of Morton code `code` (contiguous in Morton order)
-  // with the node's triangles as one block.
-  void samples(std::uint64_t code, std::size_t begin, std::size_t end) {
+  // Keeps the triangles in[0, n) that may be within eps of the box [lo, hi] (the node test on
+  // the box of a node's samples instead of its cube) and writes them to out. @return how many.
+  int boxFilter(const double lo[3], const double hi[3], const int* in, std::size_t n, int* out) {
+    result.triangleTests += static_cast<int>(n);
+    const double c0 = 0.5 * (lo[0] + hi[0]), c1 = 0.5 * (lo[1] + hi[1]), c2 = 0.5 * (lo[2] + hi[2]);
+    const double h0 = 0.5 * (hi[0] - lo[0]), h1 = 0.5 * (hi[1] - lo[1]), h2 = 0.5 * (hi[2] - lo[2]);
+    const double m = eps + kSlack;
+    const double lo0 = lo[0] - m, lo1 = lo[1] - m, lo2 = lo[2] - m;
+    const double hi0 = hi[0] + m, hi1 = hi[1] + m, hi2 = hi[2] + m;
+    const CandidateQueryData::NodeBound* bounds = data.bounds.data();
+    int kept = 0;
+    for (std::size_t t = 0; t < n; ++t) {
+      const int ti = in[t];
+      const CandidateQueryData::NodeBound& B = bounds[ti];
+      const double s = B.n[0] * c0 + B.n[1] * c1 + B.n[2] * c2 - B.na;
+      const double r = B.nAbs[0] * h0 + B.nAbs[1] * h1 + B.nAbs[2] * h2;
+      const bool keep = (B.lo[0] <= hi0) & (B.lo[1] <= hi1) & (B.lo[2] <= hi2) & (B.hi[0] >= lo0) & (B.hi[1] >= lo1) &
+                        (B.hi[2] >= lo2) & (std::abs(s) <= r + m);
+      out[kept] = ti;
+      kept += keep ? 1 : 0;
+    }
+    return kept;
+  }
+
+  // Bounds of the samples of cells [c0, c1).
+  void cellBounds(int c0, int c1, double lo[3], double hi[3]) const {
+    const double* box = db.cellBox(c0);
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = box[a];
+      hi[a] = box[3 + a];
+    }
+    for (int c = c0 + 1; c < c1; ++c) {
+      box = db.cellBox(c);
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], box[a]);
+        hi[a] = std::max(hi[a], box[3 + a]);
+      }
+    }
+  }
+
+  // Records the block of cells [c0, c1) with those of the triangles in[0, n) that may be
+  // within eps of its samples' box.
+  void record(int c0, int c1, const int* in, std::size_t n) {
+    double lo[3], hi[3];
+    cellBounds(c0, c1, lo, hi);
+    const std::size_t base = data.blockTriangles.size();
+    data.blockTriangles.resize(base + n);
+    const int kept = boxFilter(lo, hi, in, n, data.blockTriangles.data() + base);
+    data.blockTriangles.resize(base + static_cast<std::size_t>(kept));
+    if (kept == 0) return;
+    data.blocks.push_back({db.cellStart(c0), db.cellStart(c1), static_cast<int>(base), static_cast<int>(base) + kept});
+  }
+
+  // levels >= 1, a node at depth blockDepth - 1 (or blockDepth when the traversal starts
+  // there) with the triangles data.active[begin, end): its cells (level-1 nodes, whose sample
+  // boxes the database keeps) are contiguous in the cell table. The node's triangles are
+  // filtered against the box of its samples (usually much smaller than its cube), then each
+  // block (the cells sharing their code above the block level) against its own samples' box.
+  void cells(unsigned depth, std::uint64_t code, std::size_t begin, std::size_t end) {
+    const std::uint64_t span = std::uint64_t{1} << (3 * (kTreeDepth - depth));  // voxel codes below the node
+    const int c0 = db.cellFrom(code >> 3, cursor);
+    const int c1 = db.cellFrom((code + span) >> 3, c0);
+    cursor = c1;
+    if (c0 >= c1) return;
+    if (depth == kTreeDepth - levels) {  // the node is one block
+      record(c0, c1, data.active.data() + begin, end - begin);
+      return;
+    }
+    double lo[3], hi[3];
+    cellBounds(c0, c1, lo, hi);
+    int* active = data.active.data();
+    const std::size_t n = static_cast<std::size_t>(boxFilter(lo, hi, active + begin, end - begin, active + end));
+    if (n == 0) return;
+    const unsigned shift = 3 * (levels - 1);  // cell code bits below the block level
+    for (int c = c0; c < c1;) {
+      const std::uint64_t prefix = db.cellCode(c) >> shift;
+      int ce = c + 1;
+      while (ce < c1 && (db.cellCode(ce) >> shift) == prefix) ++ce;
+      record(c, ce, active + end, n);
+      c = ce;
+    }
+  }
+
+  // levels == 0: the samples of voxel `code` as one block, with those of the triangles
+  // data.active[begin, end) that may be within eps of their box.
+  void voxel(std::uint64_t code, std::size_t begin, std::size_t end) {
     cursor = db.voxelFrom(code, cursor);
-    const int v1 = db.voxelFrom(code + (std::uint64_t{1} << (3 * levels)), cursor);
+    const int v1 = db.voxelFrom(code + 1, cursor);
     const int first = cursor < db.voxelCount() ? db.voxelStart(cursor) : db.size();
     const int last = v1 < db.voxelCount() ? db.voxelStart(v1) : db.size();
     cursor = v1;
     if (first >= last) return;
-    CandidateQueryData::Block b;
-    b.first = first;
-    b.last = last;
-    b.triBegin = static_cast<int>(data.blockTriangles.size());
-    // The node's triangles again against the box of the block's own samples (usually much
-    // smaller than the node): the same conservative test, fewer exact tests.
-    Vec3 lo = db.position(first), hi = lo;
-    for (int i = first + 1; i < last; ++i) {
-      const Vec3 p = db.position(i);
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
-    const Vec3 c = 0.5 * (lo + hi), hb = 0.5 * (hi - lo);
-    const double m = eps + kSlack;
-    const double lo0 = lo.x() - m, lo1 = lo.y() - m, lo2 = lo.z() - m;
-    const double hi0 = hi.x() + m, hi1 = hi.y() + m, hi2 = hi.z() + m;
-    const CandidateQueryData::NodeBound* bounds = data.bounds.data();
-    for (std::size_t t = begin; t < end; ++t) {
-      const int ti = data.active[t];
-      const CandidateQueryData::NodeBound& B = bounds[ti];
-      const double s = B.n[0] * c.x() + B.n[1] * c.y() + B.n[2] * c.z() - B.na;
-      const double r = std::abs(B.n[0]) * hb.x() + std::abs(B.n[1]) * hb.y() + std::abs(B.n[2]) * hb.z();
-      const bool keep = (B.lo[0] <= hi0) & (B.lo[1] <= hi1) & (B.lo[2] <= hi2) & (B.hi[0] >= lo0) & (B.hi[1] >= lo1) &
-                        (B.hi[2] >= lo2) & (std::abs(s) <= r + m);
-      if (keep) data.blockTriangles.push_back(ti);
-    }
-    b.triEnd = static_cast<int>(data.blockTriangles.size());
-    if (b.triEnd == b.triBegin) return;
-    data.blocks.push_back(b);
+    double lo[3], hi[3];
+    const double* p = db.positions();
+    for (int a = 0; a < 3; ++a) lo[a] = hi[a] = p[3 * first + a];
+    for (int i = first + 1; i < last; ++i)
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], p[3 * i + a]);
+        hi[a] = std::max(hi[a], p[3 * i + a]);
+      }
+    const std::size_t n = end - begin;
+    const std::size_t base = data.blockTriangles.size();
+    data.blockTriangles.resize(base + n);
+    const int kept = boxFilter(lo, hi, data.active.data() + begin, n, data.blockTriangles.data() + base);
+    data.blockTriangles.resize(base + static_cast<std::size_t>(kept));
+    if (kept == 0) return;
+    data.blocks.push_back({first, last, static_cast<int>(base), static_cast<int>(base) + kept});
   }
 };
 
@@ -112,6 +195,7 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
   data.triangles.clear();
   data.bounds.clear();
   data.planes.clear();
+  data.floatPlanes.clear();
   data.active.clear();
   data.blocks.clear();
   data.blockTriangles.clear();
@@ -124,6 +208,7 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
   Eigen::AlignedBox3d boxW;
   boxW.setEmpty();
   for (int i = 0; i < 8; ++i) boxW.extend(X_WL * boxL.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)));
+  double offsets = 0;  // largest plane / edge offset of the kept triangles
   const Iso3 X_LW = X_WL.inverse();
   const bool coneFilter = request.maxNormalAngle < M_PI;
   const double minDot = std::cos(request.maxNormalAngle);
@@ -161,6 +246,7 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
         T.eb = -T.eb;
         T.ec = -T.ec;
       }
+      T.nW = normals[t];
       T.obstacle = static_cast<int>(o);
       T.triangle = static_cast<int>(t);
       data.triangles.push_back(T);
@@ -172,6 +258,7 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
       }
       B.na = T.n.dot(T.a);
       B.nAbsSum = T.nAbsSum;
+      for (int a = 0; a < 3; ++a) B.nAbs[a] = std::abs(T.n[a]);
       data.bounds.push_back(B);
       CandidateQueryData::Plane P;
       for (int a = 0; a < 3; ++a) {
@@ -185,10 +272,22 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
       P.kb = T.eb.dot(T.b);
       P.kc = T.ec.dot(T.c);
       data.planes.push_back(P);
+      CandidateQueryData::FloatPlane F;
+      const double values[16] = {P.n[0],  P.n[1],  P.n[2],  P.na, P.ea[0], P.ea[1], P.ea[2], P.ka,
+                                 P.eb[0], P.eb[1], P.eb[2], P.kb, P.ec[0], P.ec[1], P.ec[2], P.kc};
+      for (int i = 0; i < 16; ++i) F.v[i] = static_cast<float>(values[i]);
+      data.floatPlanes.push_back(F);
+      offsets = std::max({offsets, std::abs(P.na), std::abs(P.ka), std::abs(P.kb), std::abs(P.kc)});
     }
   }
   result.trianglesConsidered = static_cast<int>(data.triangles.size());
   if (data.triangles.empty()) return;
+  // The block filter's float distances n.p - k (|n| = 1) err by less than about 8 float
+  // epsilons (6e-8) times |p|_1 + |k| (rounding of p, n and k, three products and sums, the
+  // subtraction); floatMargin is 8 times that bound, so its decisions are those of exact
+  // arithmetic (docs/contact-generation.md).
+  const Vec3 extent = db.bounds().min().cwiseAbs().cwiseMax(db.bounds().max().cwiseAbs());
+  data.floatMargin = 1e-6 + 4e-6 * (extent.sum() + offsets);
   const octomap::OcTree& tree = db.octree();
   const octomap::OcTreeNode* root = tree.getRoot();
   if (!root) return;
@@ -307,8 +406,7 @@ void fillCandidate(const Scene& scene, const Iso3& X_WL, const CandidateQueryDat
   out.point = X_WL * bestPoint;
   out.obstacle = T.obstacle;
   out.triangle = T.triangle;
-  out.normal =
-      scene.obstacle(static_cast<std::size_t>(T.obstacle)).worldNormals()[static_cast<std::size_t>(T.triangle)];
+  out.normal = T.nW;
 }
 
 }  // namespace
@@ -327,25 +425,119 @@ bool evaluateCandidate(const LimbSampleDatabase& db, const Scene& scene, const I
   return true;
 }
 
+namespace {
+
+// The block filter: for the samples (x, y, z)[0, n) (n a multiple of 8) and the float planes
+// of a block's triangles planes[0, count), per sample the smallest and the second smallest
+// lower bound of the squared distance over the triangles (plane distance squared plus the
+// squared violation of the most violated edge: exact when the point projects inside), the
+// local index of the smallest (as a float: selects of one width, which GCC vectorises) and
+// its smallest edge distance (> 0: projects inside). Branch-free: the selects go to
+// temporaries, then plain stores (conditional stores are not vectorised).
+ACYCLIC_VECTOR_CLONES void blockFilter(const float* __restrict x, const float* __restrict y, const float* __restrict z,
+                                       int n, const CandidateQueryData::FloatPlane* const* planes, int count,
+                                       float* __restrict best, float* __restrict second, float* __restrict inside,
+                                       float* __restrict which) {
+  for (int j = 0; j < n; ++j) {  // n is a multiple of 8
+    best[j] = HUGE_VALF;
+    second[j] = HUGE_VALF;
+    inside[j] = -HUGE_VALF;
+    which[j] = 0;
+  }
+  for (int t = 0; t < count; ++t) {
+    const float* P = planes[t]->v;
+    const float n0 = P[0], n1 = P[1], n2 = P[2], na = P[3];
+    const float a0 = P[4], a1 = P[5], a2 = P[6], ka = P[7];
+    const float b0 = P[8], b1 = P[9], b2 = P[10], kb = P[11];
+    const float c0 = P[12], c1 = P[13], c2 = P[14], kc = P[15];
+    const float tf = static_cast<float>(t);
+    for (int j0 = 0; j0 < n; j0 += 8) {
+      for (int j = j0; j < j0 + 8; ++j) {  // fixed trip count: whole vectors, no epilogue
+        const float px = x[j], py = y[j], pz = z[j];
+        const float dp = n0 * px + n1 * py + n2 * pz - na;
+        const float sa = a0 * px + a1 * py + a2 * pz - ka;
+        const float sb = b0 * px + b1 * py + b2 * pz - kb;
+        const float sc = c0 * px + c1 * py + c2 * pz - kc;
+        const float mab = sb < sa ? sb : sa;
+        const float m = sc < mab ? sc : mab;
+        const float o = 0.5f * (m - std::fabs(m));  // min(m, 0), exactly
+        const float lb = dp * dp + o * o;
+        const float b = best[j], s = second[j], in = inside[j], w = which[j];
+        const bool better = lb < b;
+        const float sl = lb < s ? lb : s;
+        const float ns = better ? b : sl;
+        const float ni = better ? m : in;
+        const float nw = better ? tf : w;
+        const float nb = better ? lb : b;
+        second[j] = ns;
+        inside[j] = ni;
+        which[j] = nw;
+        best[j] = nb;
+      }
+    }
+  }
+}
+
+}  // namespace
+
 void findCandidates(const LimbSampleDatabase& db, const Scene& scene, const Iso3& X_WL, const CandidateRequest& request,
                     CandidateResult& result, CandidateQueryData& data) {
   collectCandidateBlocks(db, scene, X_WL, request, result, data);
   // Children are visited 0..7 and samples are stored in that (Morton) order: blocks, hence
   // the candidates, come out sorted by sample index.
   const double eps = std::max(0.0, request.epsilon);
+  const double eps2 = eps * eps;
+  const double margin = data.floatMargin;
+  const float reject = static_cast<float>((eps + 2 * margin) * (eps + 2 * margin));
+  const double* pos = db.positions();
   Candidate c;
   for (std::size_t b = 0; b < data.blocks.size(); ++b) {
     const CandidateQueryData::Block& B = data.blocks[b];
     const int nt = B.triEnd - B.triBegin;
-    result.samplesTested += B.last - B.first;
-    result.triangleTests += (B.last - B.first) * nt;
-    result.exactTests += (B.last - B.first) * nt;
+    const int n = B.last - B.first;
+    result.samplesTested += n;
+    result.triangleTests += n * nt;
+    result.exactTests += n * nt;
     const int* tris = data.blockTriangles.data() + B.triBegin;
-    for (int i = B.first; i < B.last; ++i) {
-      double best = eps * eps;
+    const int n8 = (n + 7) & ~7;  // the float arrays are padded past the last sample
+    if (static_cast<int>(data.best.size()) < n8) {
+      data.best.resize(static_cast<std::size_t>(n8));
+      data.second.resize(static_cast<std::size_t>(n8));
+      data.bestInside.resize(static_cast<std::size_t>(n8));
+      data.bestTriangle.resize(static_cast<std::size_t>(n8));
+    }
+    if (data.blockPlanes.size() < static_cast<std::size_t>(nt)) data.blockPlanes.resize(static_cast<std::size_t>(nt));
+    for (int t = 0; t < nt; ++t)
+      data.blockPlanes[static_cast<std::size_t>(t)] = &data.floatPlanes[static_cast<std::size_t>(tris[t])];
+    blockFilter(db.xs() + B.first, db.ys() + B.first, db.zs() + B.first, n8, data.blockPlanes.data(), nt,
+                data.best.data(), data.second.data(), data.bestInside.data(), data.bestTriangle.data());
+    for (int j = 0; j < n; ++j) {
+      const std::size_t sj = static_cast<std::size_t>(j);
+      // Farther than eps from every triangle, float rounding included.
+      if (data.best[sj] > reject) continue;
+      const int i = B.first + j;
+      const Vec3 p(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]);
+      double best = eps2;
       int bestT = -1;
       Vec3 bestPoint;
-      if (!nearestTriangle(data, tris, nt, db.position(i), best, bestT, bestPoint)) continue;
+      const double lead = std::sqrt(static_cast<double>(data.best[sj])) + 4 * margin;
+      if (data.bestInside[sj] >= 2 * margin && static_cast<double>(data.second[sj]) > lead * lead) {
+        // The point projects inside its best triangle and every other one is farther by
+        // more than the float error: that triangle is the nearest, at its plane distance,
+        // computed as the exact scan's inside case computes it (same bits).
+        const int ti = tris[static_cast<int>(data.bestTriangle[sj])];
+        const CandidateQueryData::Plane& P = data.planes[static_cast<std::size_t>(ti)];
+        const double dp = dot3(P.n, p) - P.na;
+        if (dp * dp > eps2) continue;
+        const Vec3 x = p - dp * Vec3(P.n[0], P.n[1], P.n[2]);
+        const double d2 = (x - p).squaredNorm();
+        if (d2 > eps2) continue;
+        best = d2;
+        bestT = ti;
+        bestPoint = x;
+      } else if (!nearestTriangle(data, tris, nt, p, best, bestT, bestPoint)) {
+        continue;  // the exact scan of the block's triangles
+      }
       fillCandidate(scene, X_WL, data, i, best, bestT, bestPoint, c);
       result.candidates.push_back(c);
     }

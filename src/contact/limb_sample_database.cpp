@@ -222,6 +222,41 @@ void LimbSampleDatabase::index() {
   octree_->updateInnerOccupancy();
   voxelKeys_.shrink_to_fit();
   voxelStart_.shrink_to_fit();
+  // Float copies of the positions and the cells (level-1 nodes) with their samples' bounds,
+  // for candidate retrieval.
+  const std::size_t padded = static_cast<std::size_t>(n) + kFloatPadding;
+  xs_.assign(padded, 0.0f);
+  ys_.assign(padded, 0.0f);
+  zs_.assign(padded, 0.0f);
+  for (int i = 0; i < n; ++i) {
+    const double* x = &pos_[3 * static_cast<std::size_t>(i)];
+    xs_[static_cast<std::size_t>(i)] = static_cast<float>(x[0]);
+    ys_[static_cast<std::size_t>(i)] = static_cast<float>(x[1]);
+    zs_[static_cast<std::size_t>(i)] = static_cast<float>(x[2]);
+  }
+  cellCodes_.clear();
+  cellStart_.clear();
+  cellBoxes_.clear();
+  for (std::size_t v = 0; v < voxelKeys_.size(); ++v) {
+    const std::uint64_t c = voxelKeys_[v] >> 3;
+    if (cellCodes_.empty() || cellCodes_.back() != c) {
+      cellCodes_.push_back(c);
+      cellStart_.push_back(voxelStart_[v]);
+    }
+  }
+  cellStart_.push_back(n);
+  for (std::size_t c = 0; c + 1 < cellStart_.size(); ++c) {
+    double box[6] = {HUGE_VAL, HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+    for (int i = cellStart_[c]; i < cellStart_[c + 1]; ++i)
+      for (int a = 0; a < 3; ++a) {
+        box[a] = std::min(box[a], pos_[3 * static_cast<std::size_t>(i) + static_cast<std::size_t>(a)]);
+        box[3 + a] = std::max(box[3 + a], pos_[3 * static_cast<std::size_t>(i) + static_cast<std::size_t>(a)]);
+      }
+    cellBoxes_.insert(cellBoxes_.end(), box, box + 6);
+  }
+  cellCodes_.shrink_to_fit();
+  cellStart_.shrink_to_fit();
+  cellBoxes_.shrink_to_fit();
 }
 
 int LimbSampleDatabase::voxelSamples(const octomap::OcTreeKey& k, int* begin) const {
@@ -248,6 +283,19 @@ int LimbSampleDatabase::voxelFrom(std::uint64_t morton, int from) const {
   hi = std::min(hi, nv);
   return static_cast<int>(std::lower_bound(voxelKeys_.begin() + lo, voxelKeys_.begin() + hi, morton) -
                           voxelKeys_.begin());
+}
+
+int LimbSampleDatabase::cellFrom(std::uint64_t code, int from) const {
+  const int nc = cellCount();
+  int lo = std::max(0, from), step = 1, hi = lo;
+  while (hi < nc && cellCodes_[static_cast<std::size_t>(hi)] < code) {
+    lo = hi + 1;
+    hi += step;
+    step *= 2;
+  }
+  hi = std::min(hi, nc);
+  return static_cast<int>(std::lower_bound(cellCodes_.begin() + lo, cellCodes_.begin() + hi, code) -
+                          cellCodes_.begin());
 }
 
 void LimbSampleDatabase::joints(int i, LimbVector& out) const {
@@ -277,6 +325,9 @@ std::size_t LimbSampleDatabase::memoryBytes() const {
   std::size_t b = sizeof(*this);
   for (const auto* v : {&q_, &pos_, &rot_, &manip_, &jjt_}) b += v->capacity() * sizeof(double);
   b += voxelKeys_.capacity() * sizeof(std::uint64_t) + voxelStart_.capacity() * sizeof(int) + limbName_.capacity();
+  b += (xs_.capacity() + ys_.capacity() + zs_.capacity()) * sizeof(float);
+  b += cellCodes_.capacity() * sizeof(std::uint64_t) + cellStart_.capacity() * sizeof(int) +
+       cellBoxes_.capacity() * sizeof(double);
   if (octree_) b += octree_->memoryUsage();
   return b;
 }

@@ -67,13 +67,14 @@ struct CandidateQueryData {
     double nAbsSum;   // abs(n_x) + abs(n_y) + abs(n_z)
     Vec3 lo, hi;      // AABB in L
     Vec3 ea, eb, ec;  // inward edge normals n x (b - a), n x (c - b), n x (a - c): inside test
+    Vec3 nW;          // the scene's outward normal of the triangle (W)
     int obstacle, triangle;
   };
   std::vector<Triangle> triangles;
   /// The node test's data of triangles[i], packed for the traversal: AABB, unit normal n,
-  /// n.a and |n|_1 (all in L).
+  /// n.a, |n|_1 and |n| per axis (all in L).
   struct NodeBound {
-    double lo[3], hi[3], n[3], na, nAbsSum;
+    double lo[3], hi[3], n[3], na, nAbsSum, nAbs[3];
   };
   std::vector<NodeBound> bounds;
   /// The exact test's data of triangles[i]: unit normal n and inward unit edge normals
@@ -82,6 +83,16 @@ struct CandidateQueryData {
     double n[3], na, ea[3], ka, eb[3], kb, ec[3], kc;
   };
   std::vector<Plane> planes;
+  /// planes[i] in float (n, n.a, ea, ka, eb, kb, ec, kc): the vectorised block filter.
+  struct FloatPlane {
+    float v[16];
+  };
+  std::vector<FloatPlane> floatPlanes;
+  /// Bound of the float rounding error of the block filter's distances (m), set per query.
+  double floatMargin = 0;
+  /// Per-sample scratch of the block filter (a block's samples, padded).
+  std::vector<float> best, second, bestInside, bestTriangle;
+  std::vector<const FloatPlane*> blockPlanes;
   std::vector<int> active;  // per-depth lists of triangle indices, concatenated
   /// A block: samples [first, last) of one octree node and the triangles that may be within
   /// epsilon of it, blockTriangles[triBegin, triEnd).

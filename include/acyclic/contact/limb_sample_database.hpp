@@ -100,6 +100,27 @@ class LimbSampleDatabase {
   /// Axis-aligned bounds of the sample positions in L.
   const Eigen::AlignedBox3d& bounds() const { return bounds_; }
 
+  /// Contact points of all samples, x y z per sample (3 size() doubles, L).
+  const double* positions() const { return pos_.data(); }
+  /// The same points as float coordinate arrays (structure of arrays, L), each followed by
+  /// kFloatPadding zeros so that vectorised loops may read a whole lane group past any sample.
+  static constexpr int kFloatPadding = 16;
+  const float* xs() const { return xs_.data(); }
+  const float* ys() const { return ys_.data(); }
+  const float* zs() const { return zs_.data(); }
+
+  /// Cells: the occupied octree nodes one level above the leaves (2 x 2 x 2 voxels), in Morton
+  /// order. Cell c holds samples [cellStart(c), cellStart(c + 1)); cellCode(c) is the Morton
+  /// code of its voxels >> 3; cellBox(c) the bounds of its samples' contact points (lo x y z,
+  /// hi x y z, L). Derived from the positions at build and load, like the octree.
+  int cellCount() const { return static_cast<int>(cellCodes_.size()); }
+  std::uint64_t cellCode(int c) const { return cellCodes_[static_cast<std::size_t>(c)]; }
+  int cellStart(int c) const { return cellStart_[static_cast<std::size_t>(c)]; }
+  const double* cellBox(int c) const { return &cellBoxes_[6 * static_cast<std::size_t>(c)]; }
+  /// Index of the first cell whose code is >= code, searching from cell `from` on (cellCount()
+  /// if none).
+  int cellFrom(std::uint64_t code, int from) const;
+
   /// Bytes held (sample arrays, voxel table, octree nodes): the figure of the 5 MB budget.
   std::size_t memoryBytes() const;
 
@@ -120,6 +141,10 @@ class LimbSampleDatabase {
   std::unique_ptr<octomap::OcTree> octree_;
   std::vector<std::uint64_t> voxelKeys_;  // Morton codes of the occupied voxels, increasing
   std::vector<int> voxelStart_;           // size voxels + 1
+  std::vector<float> xs_, ys_, zs_;       // positions as floats, N + kFloatPadding each
+  std::vector<std::uint64_t> cellCodes_;  // level-1 nodes holding samples: Morton code >> 3, increasing
+  std::vector<int> cellStart_;            // size cells + 1
+  std::vector<double> cellBoxes_;         // 6 per cell
   Eigen::AlignedBox3d bounds_;
 };
 
