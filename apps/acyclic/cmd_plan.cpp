@@ -18,6 +18,11 @@ namespace acyclic::cli {
 
 void registerPlan(CLI::App& app, Runner& run) {
   auto* sub = app.add_subcommand("plan", "Plan a contact sequence (P1 guide, then P2 contacts) and write it as JSON");
+  sub->footer(
+      "A problem with scene edits (`edits:`, docs/problem-format.md) runs the whole story: the first plan, then for "
+      "each edit in order the edit applied at the state it names and a new plan from that state, written beside the "
+      "first: plan.json, plan.edit1.json, plan.edit2.json, ... (the name of -o or <problem name>.plan.json with "
+      ".editN before .json). 'acyclic verify PROBLEM plan.editN.json' checks each against the scene with edits 1..N.");
   static std::string problemFile, output;
   static bool force = false;
   static std::uint64_t seed = 0;
@@ -51,6 +56,10 @@ void registerPlan(CLI::App& app, Runner& run) {
         if (std::filesystem::exists(out, ec) && !force)
           throw InputError(out, "output",
                            "exists; pass --force to overwrite it or -o to choose another file (nothing planned)");
+        for (std::size_t i = 1; i <= problem.edits.size(); ++i)
+          if (std::filesystem::exists(editPlanPath(out, static_cast<int>(i)), ec) && !force)
+            throw InputError(editPlanPath(out, static_cast<int>(i)), "output",
+                             "exists; pass --force to overwrite it or -o to choose another file (nothing planned)");
       }
       const PlanResult r = Planner().solve(problem);
       const Plan& plan = r.plan;
@@ -88,6 +97,7 @@ void registerPlan(CLI::App& app, Runner& run) {
           std::printf("  viewer written to %s (open it in a browser)\n", html.c_str());
         }
       }
+      if (!problem.edits.empty()) return runEdits(problem, r, out, html);
       return r.solved() ? 0 : 1;
     };
   });

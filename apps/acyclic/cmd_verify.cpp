@@ -3,6 +3,7 @@
 // its state index), 2 on bad input (unreadable files, a plan for another robot).
 #include <cstdio>
 
+#include "acyclic/core/error.hpp"
 #include "acyclic/io/plan_io.hpp"
 #include "acyclic/io/problem_io.hpp"
 #include "acyclic/planner/verify.hpp"
@@ -25,10 +26,26 @@ void registerVerify(CLI::App& app, Runner& run) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   sub->add_flag("-q,--quiet", quiet, "Print nothing; the exit code tells");
-  sub->callback([&run]() {
-    run = []() {
+  static int editCount = 0;
+  auto* editsOpt = sub->add_option("--edits", editCount,
+                                   "apply the problem's first N scene edits before checking (default: the plan's "
+                                   "counters.scene_edits, 0 when absent)");
+  sub->callback([&run, editsOpt]() {
+    run = [editsOpt]() {
       const Problem problem = loadProblem(problemFile);
       const Plan plan = readPlan(planFile, problem.robot->model);
+      // A plan of the edit story (acyclic plan of a problem with `edits`) is checked against
+      // the scene with its edits applied: counters.scene_edits = N, or --edits N.
+      int edits = editsOpt->count() ? editCount : 0;
+      if (!editsOpt->count())
+        if (const auto it = plan.counters.find("scene_edits"); it != plan.counters.end())
+          edits = static_cast<int>(it->second);
+      if (edits < 0 || edits > static_cast<int>(problem.edits.size()))
+        throw InputError(planFile, "counters.scene_edits",
+                         "the plan was made after " + std::to_string(edits) + " scene edits, the problem has " +
+                             std::to_string(problem.edits.size()));
+      for (int i = 0; i < edits; ++i) applyEdits(*problem.scene, problem.edits[static_cast<std::size_t>(i)].operations);
+      if (edits > 0 && !quiet) std::printf("scene with edits 1..%d of the problem applied\n", edits);
       const VerifyReport report = verifyPlan(problem, plan, options);
       if (!quiet) {
         for (const Violation& v : report.violations) {

@@ -23,3 +23,16 @@ void registerView(CLI::App& app, Runner& run);
 void registerCalibrate(CLI::App& app, Runner& run);
 
 }  // namespace acyclic::cli
+
+namespace acyclic {
+struct Problem;
+struct PlanResult;
+namespace cli {
+/// The plan file of edit `n` (1-based) beside `planPath`: "x.json" -> "x.editN.json".
+std::string editPlanPath(const std::string& planPath, int n);
+/// `acyclic plan` of a problem with scene edits, after the first plan `first` was written to
+/// `planPath`: each edit applied at its state and a replan from it (planner/replanning.hpp),
+/// every plan written. @return 0 when every plan is solved, 1 otherwise.
+int runEdits(Problem& problem, const PlanResult& first, const std::string& planPath, const std::string& html);
+}  // namespace cli
+}  // namespace acyclic

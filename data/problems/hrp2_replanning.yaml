@@ -27,3 +27,19 @@ parameters:
   robustness: 2
   samples: 10000
   seed: 0
+# The story (acyclic plan runs it all and writes plan.json, plan.edit1.json, ...): each edit is
+# applied when the current plan reaches the first state whose root x >= `at.x`, and a new plan
+# is computed from that state; the executed prefix is kept.
+edits:
+  - name: stair_added                   # a 15 cm stair appears on the way, x in [1.6, 1.9]
+    at: {x: 0.6}
+    add:
+      - name: new_stair
+        box: {size: [0.3, 1.0, 0.15]}
+        pose: {xyz: [1.75, 0, 0.075]}
+  - name: stones_removed                # the stepping stones are taken away
+    at: {x: 2.05}
+    remove: [stone1, stone2, stone3]
+  - name: staircase_cut                 # the left half of the first two steps is deleted
+    at: {x: 3.45}
+    remove: [step1_left, step2_left]

@@ -163,9 +163,57 @@ void readParameters(const YamlReader& n, ProblemParameters& p) {
   p.validationResolution = positive(n, "validation_resolution", p.validationResolution);
 }
 
+// `edits`: a list of {name, at: {state: K} | {x: X}, remove: [NAME...], move: [{name, pose}...],
+// add: [OBSTACLE...]}. Every operation is tried on a copy of the scene as it will be at that
+// point, so an unknown or duplicate name is reported here, at its line.
+void readEdits(const YamlReader& list, const std::string& baseDir, Problem& p) {
+  Scene scene = p.scene->clone();
+  int index = 0;
+  for (const YamlReader& item : list.sequence()) {
+    ++index;
+    item.checkKeys({"name", "at", "remove", "move", "add"});
+    ProblemEdit edit;
+    edit.name = item.getString("name", "edit" + std::to_string(index));
+    const YamlReader at = item["at"];
+    at.checkKeys({"state", "x"});
+    if (at.has("state") == at.has("x")) at.fail("give exactly one of 'state' (a state index) or 'x' (a root x)");
+    if (at.has("state")) {
+      edit.atState = at.getInt("state");
+      if (edit.atState < 0) at["state"].fail("expected a state index >= 0");
+    } else {
+      edit.atX = at.getDouble("x");
+    }
+    auto apply = [&scene](const YamlReader& node, const SceneEdit& e) {
+      try {
+        applyEdit(scene, e);
+      } catch (const InputError& err) {
+        node.fail(err.message());
+      }
+    };
+    if (auto r = item.child("remove"))
+      for (const YamlReader& n : r->sequence()) {
+        edit.operations.push_back(SceneEdit::remove(n.asString()));
+        apply(n, edit.operations.back());
+      }
+    if (auto m = item.child("move"))
+      for (const YamlReader& n : m->sequence()) {
+        n.checkKeys({"name", "pose"});
+        edit.operations.push_back(SceneEdit::move(n.getString("name"), n["pose"].asPose()));
+        apply(n, edit.operations.back());
+      }
+    if (auto a = item.child("add"))
+      for (const YamlReader& n : a->sequence()) {
+        edit.operations.push_back(SceneEdit::add(readObstacle(n, baseDir)));
+        apply(n, edit.operations.back());
+      }
+    if (edit.operations.empty()) item.fail("an edit needs at least one of remove, move, add");
+    p.edits.push_back(std::move(edit));
+  }
+}
+
 Problem parse(const YamlReader& top, const std::string& file) {
   top.checkKeys({"name", "robot", "scene", "obstacles", "limbs", "start", "goal", "bounds", "parameters", "heuristics",
-                 "required_limbs", "surface_filters"});
+                 "required_limbs", "surface_filters", "edits"});
   Problem p;
   p.file = file;
   p.name = top.getString("name", std::filesystem::path(file).stem().string());
@@ -272,6 +320,7 @@ Problem parse(const YamlReader& top, const std::string& file) {
   p.goal = readRoot(goal, robot, nullptr);
   checkInBounds(start, p.start, p);
   checkInBounds(goal, p.goal, p);
+  if (auto e = top.child("edits")) readEdits(*e, std::filesystem::path(file).parent_path().string(), p);
   return p;
 }
 

@@ -15,6 +15,7 @@
 #include "acyclic/reachability/root_configuration.hpp"
 #include "acyclic/robot/robot_description.hpp"
 #include "acyclic/scene/scene.hpp"
+#include "acyclic/scene/scene_edit.hpp"
 
 namespace acyclic {
 
@@ -38,6 +39,17 @@ struct ProblemParameters {
   bool simplifyGuide = false;      ///< OMPL path shortening that keeps every state valid
   /// Guide motion validation: states every this much weighted distance along each edge.
   double validationResolution = GuideParameters{}.validationResolution;
+};
+
+/// One scene edit event of the problem file (`edits`, docs/problem-format.md): when the plan
+/// being executed reaches state `atState` (or the first state whose root x is >= `atX`), the
+/// operations are applied to the scene and a new plan is computed from that state
+/// (planner/replanning.hpp).
+struct ProblemEdit {
+  std::string name;                   ///< label (default "edit<i>", 1-based)
+  int atState = -1;                   ///< state index of the current plan, or -1 ...
+  double atX = 0;                     ///< ... the first state whose root x >= atX (when atState < 0)
+  std::vector<SceneEdit> operations;  ///< removals, then moves, then additions
 };
 
 /// A start given as a full configuration (instead of a root placement only).
@@ -64,6 +76,8 @@ struct Problem {
   std::map<std::string, SurfaceFilter> surfaceFilters;  ///< per limb name: usable surfaces
 
   ProblemParameters parameters;
+  /// Scene edits during execution, in order (empty: plan once). `scene` is the scene before any.
+  std::vector<ProblemEdit> edits;
 
   /// The reachability request of this problem (scale, required limbs, per-limb filters),
   /// indexed like the robot's limbs.

@@ -1,0 +1,65 @@
+#pragma once
+/// @file
+/// Replanning from a state of an existing plan after scene edits (paper Section VIII,
+/// scenario 6: "during execution ... a new plan is computed from the current state").
+///
+/// A Replanner loads the limb volumes W^k and the sample databases once (ROM and sample
+/// caches, as Planner::solve) and keeps them for every replan of the session: they depend on
+/// the robot only, not on the scene, so an edit never invalidates them. The scene is the
+/// problem's (`problem.scene`), edited in place by the caller (scene_edit.hpp; its broad phase
+/// is updated incrementally); every replan builds its own reachability checker and contact
+/// planner over the scene as it is then.
+///
+/// replan(current, k):
+///  1. keeps states 0..k of `current` unchanged (the executed prefix, copied as they are);
+///  2. rebuilds state k as a P2 state: its contacts (obstacles looked up by name in the edited
+///     scene), the FIFO queues replayed from the prefix's broke/made fields (the initial
+///     queue in limb order), and checks it is still valid in the edited scene (collision,
+///     equilibrium with the problem's threshold): otherwise `invalid_start`;
+///  3. plans a new guide (P1) from state k's root to the goal, then continues the contact
+///     sequence (Algorithm 1, ContactSequencePlanner::interpolate) from state k along it; when
+///     P2 fails another guide is planned (seeds guideSeed(seed, attempt)), at most max_replans
+///     times and within time_limit, as Planner::solve does;
+///  4. the plan's states are the prefix then the new states; its guide is the old guide up to
+///     state k followed by the new one, so verifyPlan checks the whole plan as usual (against
+///     the edited scene); counters `replanned_from_state` (k) and the new part's outcome
+///     counts; timings of the replan only.
+/// Deterministic: same problem, plan, state and seed → the same plan (apart from timings).
+#include <memory>
+
+#include "acyclic/planner/plan.hpp"
+#include "acyclic/planner/planner.hpp"
+#include "acyclic/planner/problem.hpp"
+
+namespace acyclic {
+
+/// The state index of `current` at which `edit` applies: edit.atState, or the first state whose
+/// root x is >= edit.atX. @return -1 when the plan has no such state.
+int editState(const ProblemEdit& edit, const Plan& current);
+
+class Replanner {
+ public:
+  /// Loads the volumes and databases of `problem`'s robot and limbs (the problem must outlive
+  /// the replanner; its scene may be edited between calls).
+  explicit Replanner(const Problem& problem, PlannerOptions options = {});
+  ~Replanner();
+  Replanner(const Replanner&) = delete;
+  Replanner& operator=(const Replanner&) = delete;
+
+  /// Replans from state `state` of `current` to the problem's goal in the scene as it is now.
+  /// Planning failures are statuses (invalid_start when state k is no longer valid or one of its
+  /// contacts lost its obstacle). @throws InputError when `state` is not a state of `current` or
+  /// the plan is for another robot.
+  PlanResult replan(const Plan& current, int state) const;
+
+  /// Seconds spent loading the volumes and databases (once, in the constructor).
+  double setupSeconds() const;
+
+ private:
+  struct Data;
+  const Problem& problem_;
+  PlannerOptions options_;
+  std::unique_ptr<Data> d_;
+};
+
+}  // namespace acyclic

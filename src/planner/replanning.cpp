@@ -1,0 +1,346 @@
+#include "acyclic/planner/replanning.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+#include "acyclic/contact/contact_sequence_planner.hpp"
+#include "acyclic/contact/limb_sample_database.hpp"
+#include "acyclic/core/error.hpp"
+#include "acyclic/core/log.hpp"
+#include "acyclic/core/stopwatch.hpp"
+#include "acyclic/guide/guide_planner.hpp"
+#include "acyclic/reachability/reachability_checker.hpp"
+#include "acyclic/scene/scene_query.hpp"
+
+namespace acyclic {
+
+int editState(const ProblemEdit& edit, const Plan& current) {
+  const int n = static_cast<int>(current.states.size());
+  if (edit.atState >= 0) return edit.atState < n ? edit.atState : -1;
+  for (int i = 0; i < n; ++i)
+    if (current.states[static_cast<std::size_t>(i)].root.position.x() >= edit.atX) return i;
+  return -1;
+}
+
+struct Replanner::Data {
+  ReachabilityVolumes volumes;
+  std::vector<LimbSampleDatabase> storage;
+  std::vector<const LimbSampleDatabase*> databases;
+  double setupSeconds = 0;
+};
+
+namespace {
+
+// Weighted arc length of the point of `path` nearest to r (the path sampled every 1e-3).
+double nearestArc(const RootPath& path, const RootConfiguration& r) {
+  const double length = path.length();
+  const int n = std::max(1, static_cast<int>(std::ceil(length / 1e-3)));
+  double best = std::numeric_limits<double>::infinity(), where = 0;
+  for (int i = 0; i <= n; ++i) {
+    const double s = length * i / n;
+    const double d = rootDistance(path.at(s), r);
+    if (d < best) {
+      best = d;
+      where = s;
+    }
+  }
+  return where;
+}
+
+PlanState toPlanState(const RobotDescription& d, const Scene& scene, const State& s) {
+  PlanState p;
+  p.root = s.root;
+  p.q = s.q;
+  p.com = s.com;
+  p.b0 = s.b0;
+  p.robustness = s.robustness;
+  for (const LimbContact& c : s.contacts) {
+    PlanContact pc;
+    pc.limb = d.limbs[static_cast<std::size_t>(c.limb)].name;
+    pc.placement = c.X_WC;
+    pc.normal = c.normal();
+    pc.friction = c.mu;
+    pc.obstacle = c.obstacle >= 0 ? scene.obstacle(static_cast<std::size_t>(c.obstacle)).name() : std::string();
+    p.contacts.push_back(pc);
+  }
+  if (s.broke >= 0) p.broke = d.limbs[static_cast<std::size_t>(s.broke)].name;
+  if (s.made >= 0) p.made = d.limbs[static_cast<std::size_t>(s.made)].name;
+  return p;
+}
+
+int limbOf(const RobotDescription& d, const std::string& name) {
+  for (std::size_t k = 0; k < d.limbs.size(); ++k)
+    if (d.limbs[k].name == name) return static_cast<int>(k);
+  return -1;
+}
+
+// State k of the plan as a P2 state in the scene as it is now. @return "" or why it cannot be.
+std::string rebuildState(const Problem& problem, const Plan& plan, int k, State& st) {
+  const RobotDescription& d = *problem.robot;
+  const Scene& scene = *problem.scene;
+  const PlanState& ps = plan.states[static_cast<std::size_t>(k)];
+  // The FIFO queues, replayed as State::breakContact / makeContact would have changed them: the
+  // initial state's contacts in limb order, then every broke / made of the prefix.
+  std::deque<int> freeQ, contactQ;
+  auto drop = [](std::deque<int>& q, int l) { q.erase(std::remove(q.begin(), q.end(), l), q.end()); };
+  for (int l : problem.limbs) {
+    bool inContact = false;
+    for (const PlanContact& c : plan.states.front().contacts) inContact |= limbOf(d, c.limb) == l;
+    (inContact ? contactQ : freeQ).push_back(l);
+  }
+  for (int i = 1; i <= k; ++i) {
+    const PlanState& s = plan.states[static_cast<std::size_t>(i)];
+    if (const int l = s.broke.empty() ? -1 : limbOf(d, s.broke); l >= 0) {
+      drop(contactQ, l);
+      drop(freeQ, l);
+      freeQ.push_back(l);
+    }
+    if (const int l = s.made.empty() ? -1 : limbOf(d, s.made); l >= 0) {
+      drop(contactQ, l);
+      drop(freeQ, l);
+      contactQ.push_back(l);
+    }
+  }
+  st = State();
+  st.root = ps.root;
+  st.q = ps.q;
+  st.com = ps.com;
+  st.b0 = ps.b0;
+  st.robustness = ps.robustness;
+  std::vector<LimbContact> contacts;
+  for (const PlanContact& pc : ps.contacts) {
+    const int l = limbOf(d, pc.limb);
+    if (l < 0) return "state " + std::to_string(k) + ": unknown limb '" + pc.limb + "'";
+    const Limb& limb = d.limbs[static_cast<std::size_t>(l)];
+    LimbContact c;
+    c.limb = l;
+    c.type = limb.contactType;
+    c.X_WC = pc.placement;
+    c.halfSize =
+        limb.contactType == ContactType::Surface ? Eigen::Vector2d(0.5 * limb.soleSize) : Eigen::Vector2d::Zero();
+    c.mu = pc.friction;
+    c.obstacle = scene.find(pc.obstacle);
+    if (c.obstacle < 0)
+      return "state " + std::to_string(k) + ": the " + pc.limb + " contact is on obstacle '" + pc.obstacle +
+             "', which the scene no longer has";
+    NearestPointRequest req;
+    req.maxDistance = 2e-3;
+    req.filter.mask.assign(scene.size(), false);
+    req.filter.mask[static_cast<std::size_t>(c.obstacle)] = true;
+    NearestPointResult res;
+    SceneQueryData sq;
+    if (!nearestSurfacePoint(scene, c.position(), req, res, sq))
+      return "state " + std::to_string(k) + ": the " + pc.limb + " contact is no longer on obstacle '" + pc.obstacle +
+             "' (moved)";
+    c.triangle = res.triangle;
+    contacts.push_back(c);
+  }
+  // Queues consistent with the state's contacts (a plan edited by hand may disagree).
+  for (const LimbContact& c : contacts)
+    if (std::find(contactQ.begin(), contactQ.end(), c.limb) == contactQ.end()) {
+      drop(freeQ, c.limb);
+      contactQ.push_back(c.limb);
+    }
+  for (int l : std::deque<int>(contactQ)) {
+    bool has = false;
+    for (const LimbContact& c : contacts) has |= c.limb == l;
+    if (!has) {
+      drop(contactQ, l);
+      freeQ.push_back(l);
+    }
+  }
+  st.freeLimbs = freeQ;
+  for (int l : contactQ)
+    for (const LimbContact& c : contacts)
+      if (c.limb == l) st.makeContact(c);  // contacts sorted by limb, queue order kept
+  st.broke = st.made = -1;
+  return "";
+}
+
+}  // namespace
+
+Replanner::Replanner(const Problem& problem, PlannerOptions options)
+    : problem_(problem), options_(std::move(options)), d_(std::make_unique<Data>()) {
+  if (!problem.robot || !problem.scene) throw InputError(problem.file, "robot", "the problem has no robot or scene");
+  Stopwatch setup;
+  const RobotDescription& robot = *problem.robot;
+  d_->volumes = loadOrBuildVolumes(robot, options_.rom, options_.romCacheDir);
+  d_->storage.resize(robot.limbs.size());
+  d_->databases.assign(robot.limbs.size(), nullptr);
+  SampleDatabaseParameters dp;
+  dp.samples = problem.parameters.samples;
+  dp.seed = options_.databaseSeed;
+  dp.resolution = problem.parameters.octreeResolution;
+  dp.progress = options_.progress;
+  for (int k : problem.limbs) {
+    const auto L = static_cast<std::size_t>(k);
+    d_->storage[L] = loadOrBuildSampleDatabase(robot, k, dp, options_.sampleCacheDir);
+    d_->databases[L] = &d_->storage[L];
+  }
+  d_->setupSeconds = setup.seconds();
+}
+
+Replanner::~Replanner() = default;
+
+double Replanner::setupSeconds() const { return d_->setupSeconds; }
+
+PlanResult Replanner::replan(const Plan& current, int k) const {
+  Stopwatch total;
+  const Problem& problem = problem_;
+  const RobotDescription& robot = *problem.robot;
+  const Scene& scene = *problem.scene;
+  const ProblemParameters& pp = problem.parameters;
+  if (!current.robot.empty() && current.robot != robot.model.name())
+    throw InputError(current.problemFile, "robot",
+                     "plan is for robot '" + current.robot + "', not " + robot.model.name());
+  if (k < 0 || k >= static_cast<int>(current.states.size()))
+    throw InputError("", "state",
+                     "state " + std::to_string(k) + " is not a state of the plan (it has " +
+                         std::to_string(current.states.size()) + ")");
+  PlanResult result;
+  Plan& plan = result.plan;
+  plan.problem = problem.name;
+  plan.problemFile = problem.file;
+  plan.robot = robot.model.name();
+  plan.seed = pp.seed;
+  plan.states.assign(current.states.begin(), current.states.begin() + k + 1);
+  // The old guide up to state k, and its key configurations before it.
+  RootPath prefix;
+  std::vector<RootConfiguration> prefixKeys;
+  const RootConfiguration& rootK = current.states[static_cast<std::size_t>(k)].root;
+  if (!current.guide.empty()) {
+    const double arcK = nearestArc(current.guide, rootK);
+    const auto& w = current.guide.waypoints;
+    prefix.waypoints.push_back(w.front());
+    double acc = 0;
+    for (std::size_t i = 1; i < w.size(); ++i) {
+      acc += rootDistance(w[i - 1], w[i]);
+      if (acc >= arcK - 1e-9) break;
+      prefix.waypoints.push_back(w[i]);
+    }
+    for (const RootConfiguration& key : current.keyConfigurations)
+      if (nearestArc(current.guide, key) < arcK - 1e-9) prefixKeys.push_back(key);
+  }
+  plan.guide = prefix;
+  plan.keyConfigurations = prefixKeys;
+  double guideSeconds = 0, contactSeconds = 0;
+  SequenceDiagnostics p2;
+  auto finish = [&](PlanStatus status, std::string message) {
+    result.status = status;
+    result.message = std::move(message);
+    plan.status = toString(status);
+    result.diagnostics.outcomes = p2.outcomes;
+    plan.timings["setup"] = 0;  // done once by the Replanner (setupSeconds())
+    plan.timings["guide"] = guideSeconds;
+    plan.timings["contacts"] = contactSeconds;
+    plan.timings["generate"] = p2.generateSeconds;
+    plan.timings["maintain"] = p2.maintainSeconds;
+    plan.timings["collision"] = p2.collisionSeconds;
+    plan.timings["equilibrium"] = p2.equilibriumSeconds;
+    plan.timings["total"] = total.seconds();
+    int changes = 0;
+    for (std::size_t i = static_cast<std::size_t>(k) + 1; i < plan.states.size(); ++i)
+      changes += !plan.states[i].broke.empty() + !plan.states[i].made.empty();
+    plan.counters["replanned_from_state"] = k;
+    plan.counters["guides"] = result.diagnostics.guides;
+    plan.counters["states"] = static_cast<double>(plan.states.size());
+    plan.counters["contact_changes"] = changes;  // of the new part
+    plan.counters["key_configurations"] = static_cast<double>(plan.keyConfigurations.size());
+    plan.counters["intermediate_states"] = p2.intermediateStates;
+    const ContactOutcomeCounts& o = p2.outcomes;
+    plan.counters["outcome_success"] = static_cast<double>(o.success);
+    plan.counters["outcome_no_candidates"] = static_cast<double>(o.noCandidates);
+    plan.counters["outcome_kinematic"] = static_cast<double>(o.kinematic);
+    plan.counters["outcome_unsupported"] = static_cast<double>(o.unsupported);
+    plan.counters["outcome_collision"] = static_cast<double>(o.collision);
+    plan.counters["outcome_equilibrium"] = static_cast<double>(o.equilibrium);
+    return result;
+  };
+
+  State initial;
+  if (std::string why = rebuildState(problem, current, k, initial); !why.empty())
+    return finish(PlanStatus::InvalidStart, "invalid start: " + why);
+
+  const ReachabilityRequest reachability = problem.reachabilityRequest();
+  SequencePlannerParameters sp;
+  sp.maxTries = pp.maxTries;
+  sp.limbs = problem.limbs;
+  sp.heuristics = problem.heuristics;
+  sp.contacts.epsilon = pp.epsilon;
+  sp.contacts.defaultFriction = pp.friction;
+  sp.contacts.robustnessThreshold = pp.robustness;
+  {
+    ContactSequencePlanner check(robot, scene, d_->databases, sp);
+    State s = initial;
+    if (!check.validState(s))
+      return finish(PlanStatus::InvalidStart, "invalid start: state " + std::to_string(k) +
+                                                  " is not valid in the edited scene: " + check.diagnostics().reason);
+  }
+
+  const int attempts = std::max(0, pp.maxReplans) + 1;
+  for (int attempt = 0; attempt < attempts; ++attempt) {
+    const double remaining = pp.timeLimit - total.seconds();
+    if (remaining <= 0)
+      return finish(PlanStatus::TimeLimit, "time limit of " + std::to_string(pp.timeLimit) + " s reached");
+    ReachabilityChecker checker(d_->volumes, scene);
+    GuideParameters gp = problem.guideParameters();
+    gp.seed = guideSeed(pp.seed, attempt);
+    gp.timeLimit = std::min(pp.guideTimeLimit, remaining);
+    Stopwatch gw;
+    GuidePlanner guide(reachabilityValidity(checker, reachability), gp, static_cast<int>(robot.extraRootJoints.size()));
+    const GuideResult g = guide.plan(initial.root, problem.goal);
+    guideSeconds += gw.seconds();
+    ++result.diagnostics.guides;
+    if (g.status == GuideStatus::InvalidStart)
+      return finish(PlanStatus::InvalidStart, "invalid start: state " + std::to_string(k) + ": " + g.message);
+    if (g.status == GuideStatus::InvalidGoal) return finish(PlanStatus::InvalidGoal, "invalid goal: " + g.message);
+    if (!g.solved()) {
+      if (total.seconds() >= pp.timeLimit) return finish(PlanStatus::TimeLimit, "guide: " + g.message);
+      result.diagnostics.reason = g.message;
+      if (g.status == GuideStatus::Timeout) return finish(PlanStatus::GuideFailed, "guide failed: " + g.message);
+      continue;
+    }
+    SequencePlannerParameters local = sp;
+    local.timeLimit = std::max(0.0, remaining - gw.seconds());
+    Stopwatch cw;
+    ContactSequencePlanner sequence(robot, scene, d_->databases, local);
+    std::vector<RootConfiguration> keys = g.keyConfigurations;
+    keys.front() = initial.root;  // the guide starts there; keep state k's root exactly
+    const SequenceResult s = sequence.interpolate(initial, keys);
+    contactSeconds += cw.seconds();
+    p2.outcomes += s.diagnostics.outcomes;
+    p2.generateSeconds += s.diagnostics.generateSeconds;
+    p2.maintainSeconds += s.diagnostics.maintainSeconds;
+    p2.collisionSeconds += s.diagnostics.collisionSeconds;
+    p2.equilibriumSeconds += s.diagnostics.equilibriumSeconds;
+    p2.intermediateStates += s.diagnostics.intermediateStates;
+    plan.states.resize(static_cast<std::size_t>(k) + 1);
+    for (std::size_t i = 1; i < s.states.size(); ++i) plan.states.push_back(toPlanState(robot, scene, s.states[i]));
+    plan.guide = prefix;
+    for (const RootConfiguration& w : g.path.waypoints) plan.guide.waypoints.push_back(w);
+    plan.keyConfigurations = prefixKeys;
+    for (const RootConfiguration& key : keys) plan.keyConfigurations.push_back(key);
+    result.diagnostics.keyConfiguration = s.diagnostics.keyConfiguration;
+    result.diagnostics.limb =
+        s.diagnostics.limb >= 0 ? robot.limbs[static_cast<std::size_t>(s.diagnostics.limb)].name : std::string();
+    result.diagnostics.reason = s.diagnostics.reason;
+    if (s.success()) {
+      result.diagnostics.reason.clear();
+      return finish(PlanStatus::Solved, "solved");
+    }
+    if (s.status == SequenceStatus::TimeLimit)
+      return finish(PlanStatus::TimeLimit,
+                    "time limit reached at key configuration " + std::to_string(s.diagnostics.keyConfiguration));
+    ACYCLIC_INFO("replan from state " << k << ", guide " << attempt << ": contact planning failed at key configuration "
+                                      << s.diagnostics.keyConfiguration << ": " << s.diagnostics.reason);
+  }
+  return finish(PlanStatus::ContactPlanningFailed,
+                "contact planning failed at key configuration " + std::to_string(result.diagnostics.keyConfiguration) +
+                    " of guide " + std::to_string(result.diagnostics.guides) + " of the replan from state " +
+                    std::to_string(k) +
+                    (result.diagnostics.limb.empty() ? std::string() : " (limb " + result.diagnostics.limb + ")") +
+                    ": " + result.diagnostics.reason);
+}
+
+}  // namespace acyclic
