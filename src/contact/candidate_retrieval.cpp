@@ -101,27 +101,9 @@ struct Traversal {
     return kept;
   }
 
-  // Bounds of the samples of cells [c0, c1).
-  void cellBounds(int c0, int c1, double lo[3], double hi[3]) const {
-    const double* box = db.cellBox(c0);
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = box[a];
-      hi[a] = box[3 + a];
-    }
-    for (int c = c0 + 1; c < c1; ++c) {
-      box = db.cellBox(c);
-      for (int a = 0; a < 3; ++a) {
-        lo[a] = std::min(lo[a], box[a]);
-        hi[a] = std::max(hi[a], box[3 + a]);
-      }
-    }
-  }
-
-  // Records the block of cells [c0, c1) with those of the triangles in[0, n) that may be
-  // within eps of its samples' box.
-  void record(int c0, int c1, const int* in, std::size_t n) {
-    double lo[3], hi[3];
-    cellBounds(c0, c1, lo, hi);
+  // Records the block of cells [c0, c1), whose samples' box is [lo, hi], with those of the
+  // triangles in[0, n) that may be within eps of that box.
+  void record(int c0, int c1, const double lo[3], const double hi[3], const int* in, std::size_t n) {
     const std::size_t base = data.blockTriangles.size();
     data.blockTriangles.resize(base + n);
     const int kept = boxFilter(lo, hi, in, n, data.blockTriangles.data() + base);
@@ -141,23 +123,49 @@ struct Traversal {
     const int c1 = db.cellFrom((code + span) >> 3, c0);
     cursor = c1;
     if (c0 >= c1) return;
-    if (depth == kTreeDepth - levels) {  // the node is one block
-      record(c0, c1, data.active.data() + begin, end - begin);
+    // The node's blocks (at most 8) and their boxes.
+    struct Group {
+      int c0, c1;
+      double lo[3], hi[3];
+    } groups[8];
+    int ng = 0;
+    const unsigned shift = 3 * (levels - 1);  // cell code bits below the block level
+    for (int c = c0; c < c1; ++ng) {
+      Group& g = groups[ng];
+      const std::uint64_t prefix = db.cellCode(c) >> shift;
+      const double* box = db.cellBox(c);
+      for (int a = 0; a < 3; ++a) {
+        g.lo[a] = box[a];
+        g.hi[a] = box[3 + a];
+      }
+      g.c0 = c;
+      for (++c; c < c1 && (db.cellCode(c) >> shift) == prefix; ++c) {
+        box = db.cellBox(c);
+        for (int a = 0; a < 3; ++a) {
+          g.lo[a] = box[a] < g.lo[a] ? box[a] : g.lo[a];
+          g.hi[a] = box[3 + a] > g.hi[a] ? box[3 + a] : g.hi[a];
+        }
+      }
+      g.c1 = c;
+    }
+    if (ng == 1) {  // one block (or the node is the block): no separate node test
+      record(groups[0].c0, groups[0].c1, groups[0].lo, groups[0].hi, data.active.data() + begin, end - begin);
       return;
     }
     double lo[3], hi[3];
-    cellBounds(c0, c1, lo, hi);
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = groups[0].lo[a];
+      hi[a] = groups[0].hi[a];
+    }
+    for (int i = 1; i < ng; ++i)
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], groups[i].lo[a]);
+        hi[a] = std::max(hi[a], groups[i].hi[a]);
+      }
     int* active = data.active.data();
     const std::size_t n = static_cast<std::size_t>(boxFilter(lo, hi, active + begin, end - begin, active + end));
     if (n == 0) return;
-    const unsigned shift = 3 * (levels - 1);  // cell code bits below the block level
-    for (int c = c0; c < c1;) {
-      const std::uint64_t prefix = db.cellCode(c) >> shift;
-      int ce = c + 1;
-      while (ce < c1 && (db.cellCode(ce) >> shift) == prefix) ++ce;
-      record(c, ce, active + end, n);
-      c = ce;
-    }
+    for (int i = 0; i < ng; ++i) record(groups[i].c0, groups[i].c1, groups[i].lo, groups[i].hi, active + end, n);
   }
 
   // levels == 0: the samples of voxel `code` as one block, with those of the triangles

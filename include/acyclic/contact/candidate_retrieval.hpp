@@ -32,8 +32,9 @@ struct CandidateRequest {
   bool facingLimbRoot = true;
   /// The traversal stops this many levels above the leaves: each node reached there is one
   /// block of 8^blockLevels voxels whose samples are tested exactly (fewer node tests, more
-  /// sample tests as it grows). The result does not depend on it.
-  int blockLevels = 1;
+  /// sample tests as it grows; 2, blocks of 4 x 4 x 4 voxels, needs the fewest instructions
+  /// on the benchmark scenes). The result does not depend on it.
+  int blockLevels = 2;
 };
 
 /// One candidate sample (world frame).
