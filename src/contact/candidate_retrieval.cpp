@@ -498,7 +498,6 @@ void findCandidates(const LimbSampleDatabase& db, const Scene& scene, const Iso3
   const double margin = data.floatMargin;
   const float reject = static_cast<float>((eps + 2 * margin) * (eps + 2 * margin));
   const double* pos = db.positions();
-  Candidate c;
   for (std::size_t b = 0; b < data.blocks.size(); ++b) {
     const CandidateQueryData::Block& B = data.blocks[b];
     const int nt = B.triEnd - B.triBegin;
@@ -546,8 +545,8 @@ void findCandidates(const LimbSampleDatabase& db, const Scene& scene, const Iso3
       } else if (!nearestTriangle(data, tris, nt, p, best, bestT, bestPoint)) {
         continue;  // the exact scan of the block's triangles
       }
-      fillCandidate(scene, X_WL, data, i, best, bestT, bestPoint, c);
-      result.candidates.push_back(c);
+      result.candidates.emplace_back();
+      fillCandidate(scene, X_WL, data, i, best, bestT, bestPoint, result.candidates.back());
     }
   }
 }
