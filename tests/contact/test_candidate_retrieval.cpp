@@ -216,3 +216,47 @@ TEST(CandidateRetrieval, SkipsTrianglesFacingAwayOrOutsideTheNormalCone) {
   ASSERT_FALSE(r.candidates.empty());
   for (const Candidate& c : r.candidates) EXPECT_GE(c.normal.z(), std::cos(0.785398) - 1e-12);
 }
+
+// The float block filter only chooses between exact computations: on a fine random terrain
+// (2.5 cm triangles, thousands of shared edges and near ties between neighbours) and a
+// cylinder's narrow facets, the result still equals the brute-force scan, for every block size.
+TEST(CandidateRetrieval, OctreeQueryEqualsBruteForceOnAFineTerrain) {
+  TriangleMesh terrain;
+  const int n = 48;
+  const double step = 0.025;
+  Rng rng(31);
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j)
+      terrain.vertices.emplace_back(-0.6 + step * i, -0.6 + step * j, rng.uniform(-0.02, 0.02));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const int a = i * (n + 1) + j, b = a + (n + 1);
+      terrain.triangles.emplace_back(a, b, b + 1);  // counter-clockwise from above: normals up
+      terrain.triangles.emplace_back(a, b + 1, a + 1);
+    }
+  Scene scene;
+  scene.add(Obstacle("terrain", terrain));
+  scene.add(Obstacle::cylinder("post", 0.05, 0.4, makeIso(Vec3(0.25, -0.1, 0.2), Quat::Identity())));
+  CandidateResult r;
+  CandidateQueryData data;
+  CandidateRequest req;
+  int nonEmpty = 0;
+  Rng poses(5);
+  for (const auto& [d, limb] : {std::pair{&test::hyq(), "lf"}, std::pair{&test::hrp2(), "rleg"}}) {
+    const LimbSampleDatabase& db = test::database(*d, limb);
+    for (int k = 0; k < 6; ++k) {
+      VecX q = d->defaultConfiguration();
+      const double h = d == &test::hyq() ? 0.55 : 0.65;
+      setRootPlacement(d->model, q,
+                       makeIso(Vec3(poses.uniform(-0.3, 0.3), poses.uniform(-0.3, 0.3), h + poses.uniform(0, 0.1)),
+                               Quat(Eigen::AngleAxisd(poses.uniform(-3, 3), Vec3::UnitZ()))));
+      const Iso3 X_WL = limbRoot(*d, limb, q);
+      req.epsilon = k % 2 ? 0.03 : 0.01;
+      req.blockLevels = 1 + k % 3;
+      findCandidates(db, scene, X_WL, req, r, data);
+      expectSameSets(r.candidates, bruteForceFiltered(db, scene, X_WL, req));
+      nonEmpty += r.candidates.size() > 50 ? 1 : 0;
+    }
+  }
+  EXPECT_GE(nonEmpty, 8);
+}
