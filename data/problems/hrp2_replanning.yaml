@@ -31,12 +31,12 @@ parameters:
 # applied when the current plan reaches the first state whose root x >= `at.x`, and a new plan
 # is computed from that state; the executed prefix is kept.
 edits:
-  - name: stair_added                   # a 15 cm stair appears on the way, x in [1.6, 1.9]
+  - name: stair_added                   # a 10 cm stair appears on the way, x in [1.5, 2.0]
     at: {x: 0.6}
     add:
       - name: new_stair
-        box: {size: [0.3, 1.0, 0.15]}
-        pose: {xyz: [1.75, 0, 0.075]}
+        box: {size: [0.5, 1.0, 0.10]}
+        pose: {xyz: [1.75, 0, 0.05]}
   - name: stones_removed                # the stepping stones are taken away
     at: {x: 2.05}
     remove: [stone1, stone2, stone3]

@@ -32,21 +32,31 @@ struct Replanner::Data {
 
 namespace {
 
-// Weighted arc length of the point of `path` nearest to r (the path sampled every 1e-3).
-double nearestArc(const RootPath& path, const RootConfiguration& r) {
-  const double length = path.length();
-  const int n = std::max(1, static_cast<int>(std::ceil(length / 1e-3)));
-  double best = std::numeric_limits<double>::infinity(), where = 0;
-  for (int i = 0; i <= n; ++i) {
-    const double s = length * i / n;
-    const double d = rootDistance(path.at(s), r);
-    if (d < best) {
-      best = d;
-      where = s;
+// The path sampled every 1e-3 of weighted arc length, to find the arc of the point nearest to
+// a root configuration.
+struct SampledPath {
+  std::vector<double> arc;
+  std::vector<RootConfiguration> at;
+  explicit SampledPath(const RootPath& path) {
+    const double length = path.length();
+    const int n = std::max(1, static_cast<int>(std::ceil(length / 1e-3)));
+    for (int i = 0; i <= n; ++i) {
+      arc.push_back(length * i / n);
+      at.push_back(path.at(arc.back()));
     }
   }
-  return where;
-}
+  double nearestArc(const RootConfiguration& r) const {
+    double best = std::numeric_limits<double>::infinity(), where = 0;
+    for (std::size_t i = 0; i < at.size(); ++i) {
+      const double d = rootDistance(at[i], r);
+      if (d < best) {
+        best = d;
+        where = arc[i];
+      }
+    }
+    return where;
+  }
+};
 
 PlanState toPlanState(const RobotDescription& d, const Scene& scene, const State& s) {
   PlanState p;
@@ -210,7 +220,8 @@ PlanResult Replanner::replan(const Plan& current, int k) const {
   std::vector<RootConfiguration> prefixKeys;
   const RootConfiguration& rootK = current.states[static_cast<std::size_t>(k)].root;
   if (!current.guide.empty()) {
-    const double arcK = nearestArc(current.guide, rootK);
+    const SampledPath sampled(current.guide);
+    const double arcK = sampled.nearestArc(rootK);
     const auto& w = current.guide.waypoints;
     prefix.waypoints.push_back(w.front());
     double acc = 0;
@@ -220,7 +231,7 @@ PlanResult Replanner::replan(const Plan& current, int k) const {
       prefix.waypoints.push_back(w[i]);
     }
     for (const RootConfiguration& key : current.keyConfigurations)
-      if (nearestArc(current.guide, key) < arcK - 1e-9) prefixKeys.push_back(key);
+      if (sampled.nearestArc(key) < arcK - 1e-9) prefixKeys.push_back(key);
   }
   plan.guide = prefix;
   plan.keyConfigurations = prefixKeys;
