@@ -54,10 +54,23 @@ void YamlReader::checkKeys(std::initializer_list<const char*> allowed) const {
   checkKeys(std::vector<std::string>(allowed.begin(), allowed.end()));
 }
 
+namespace {
+// A map key as text; a list or map used as a key (`{[a, b]: 1}`) is bad input, not a crash.
+std::string keyText(const YamlReader& map, const YAML::Node& key) {
+  if (!key.IsScalar())
+    map.fail(std::string("expected field names, got ") +
+             (key.IsSequence() ? "a list"
+              : key.IsMap()    ? "a map"
+                               : "an empty key") +
+             " as a key");
+  return key.Scalar();
+}
+}  // namespace
+
 void YamlReader::checkKeys(const std::vector<std::string>& allowed) const {
   expectMap();
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = keyText(*this, kv.first);
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
@@ -70,7 +83,7 @@ void YamlReader::checkKeys(const std::vector<std::string>& allowed) const {
 std::vector<std::string> YamlReader::keys() const {
   expectMap();
   std::vector<std::string> out;
-  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  for (const auto& kv : node_) out.push_back(keyText(*this, kv.first));
   return out;
 }
 

@@ -64,3 +64,15 @@ TEST(YamlReader, PoseWithQuaternionIsNormalisedAndChecked) {
   EXPECT_NE(errorOf([&] { r["far"].asPose(); }).find("norm is 2"), std::string::npos);
   EXPECT_NE(errorOf([&] { r["both"].asPose(); }).find("either rpy or quaternion"), std::string::npos);
 }
+
+TEST(YamlReader, NonScalarKeysAreInputErrors) {
+  // Found by fuzz/fuzz_problem: a list or a null as a map key used to escape as a yaml-cpp
+  // conversion error (the CLI's "internal error", exit 3).
+  for (const char* text : {"{[a, b]: 1}\n", "root: {[z: y, 0]: 1}\n", "~: 1\n"}) {
+    SCOPED_TRACE(text);
+    const auto r = YamlReader::fromString(text, "p.yaml");
+    const YamlReader n = r.has("root") ? r["root"] : r;
+    EXPECT_NE(errorOf([&] { n.checkKeys({"xyz"}); }).find("as a key"), std::string::npos);
+    EXPECT_NE(errorOf([&] { n.keys(); }).find("as a key"), std::string::npos);
+  }
+}
