@@ -33,7 +33,7 @@ void registerVerify(CLI::App& app, Runner& run) {
   sub->callback([&run, editsOpt]() {
     run = [editsOpt]() {
       const Problem problem = loadProblem(problemFile);
-      const Plan plan = readPlan(planFile, problem.robot->model);
+      const Plan plan = readPlan(planFile, problem);
       // A plan of the edit story (acyclic plan of a problem with `edits`) is checked against
       // the scene with its edits applied: counters.scene_edits = N, or --edits N.
       int edits = editsOpt->count() ? editCount : 0;

@@ -31,7 +31,7 @@ void registerView(CLI::App& app, Runner& run) {
   sub->callback([&run]() {
     run = []() {
       const Problem problem = loadProblem(problemFile);
-      const Plan plan = readPlan(planFile, problem.robot->model);
+      const Plan plan = readPlan(planFile, problem);
       options.frictionCones = !noCones;
       options.guide = !noGuide;
       ReachabilityVolumes rv;

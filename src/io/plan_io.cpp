@@ -59,8 +59,16 @@ class Reader {
     return Reader(*it, file_, p);
   }
   bool has(const std::string& key) const { return j_.is_object() && j_.contains(key) && !j_.at(key).is_null(); }
-  Reader at(std::size_t i) const { return Reader(j_.at(i), file_, path_ + "[" + std::to_string(i) + "]"); }
-  std::size_t size() const { return j_.size(); }
+  Reader at(std::size_t i) const {
+    if (!j_.is_array()) fail("expected an array");
+    if (i >= j_.size()) fail("expected at least " + std::to_string(i + 1) + " elements");
+    return Reader(j_[i], file_, path_ + "[" + std::to_string(i) + "]");
+  }
+  /// Elements of an array (fails unless it is one).
+  std::size_t arraySize() const {
+    if (!j_.is_array()) fail("expected an array");
+    return j_.size();
+  }
   bool isArray() const { return j_.is_array(); }
   const Json& json() const { return j_; }
   double number() const {
@@ -210,13 +218,15 @@ Plan readPlanFromString(const std::string& text, const std::string& name, const 
   p.robot = r["robot"].string();
   if (p.robot != model.name() && p.robot != "")
     r["robot"].fail("plan is for robot '" + p.robot + "', the problem's robot is '" + model.name() + "'");
-  const double seed = r["seed"].number();
-  if (seed < 0) r["seed"].fail("expected a seed >= 0");
-  p.seed = static_cast<std::uint64_t>(seed);
+  // The seed is a 64-bit integer, written exactly: read it as one (through a double, a seed
+  // above 2^53 would change and one above 2^64 would not convert).
+  const Json& seed = r["seed"].json();
+  if (!seed.is_number_unsigned()) r["seed"].fail("expected an integer seed >= 0");
+  p.seed = seed.get<std::uint64_t>();
   p.status = r["status"].string();
   const Reader states = r["states"];
   if (!states.isArray()) states.fail("expected an array of states");
-  for (std::size_t i = 0; i < states.size(); ++i) {
+  for (std::size_t i = 0; i < states.arraySize(); ++i) {
     const Reader s = states.at(i);
     PlanState st;
     st.root = readRoot(s["root"]);
@@ -242,9 +252,9 @@ Plan readPlanFromString(const std::string& text, const std::string& name, const 
   if (r.has("guide")) {
     const Reader g = r["guide"];
     const Reader w = g["waypoints"];
-    for (std::size_t i = 0; i < w.size(); ++i) p.guide.waypoints.push_back(readRoot(w.at(i)));
+    for (std::size_t i = 0; i < w.arraySize(); ++i) p.guide.waypoints.push_back(readRoot(w.at(i)));
     const Reader k = g["key_configurations"];
-    for (std::size_t i = 0; i < k.size(); ++i) p.keyConfigurations.push_back(readRoot(k.at(i)));
+    for (std::size_t i = 0; i < k.arraySize(); ++i) p.keyConfigurations.push_back(readRoot(k.at(i)));
   }
   if (r.has("counters"))
     r["counters"].eachKey([&](const std::string& k, const Reader& v) { p.counters[k] = v.number(); });
@@ -254,6 +264,25 @@ Plan readPlanFromString(const std::string& text, const std::string& name, const 
 
 Plan readPlan(const std::string& path, const RobotModel& model) {
   return readPlanFromString(readFile(path), path, model);
+}
+
+Plan readPlan(const std::string& path, const Problem& problem) {
+  if (!problem.robot) throw InputError(problem.file, "robot", "the problem has no robot");
+  const Plan plan = readPlan(path, problem.robot->model);
+  const auto n = static_cast<Eigen::Index>(problem.robot->extraRootJoints.size());
+  auto check = [&](const RootConfiguration& r, const std::string& field) {
+    if (r.extraJoints.size() != n)
+      throw InputError(path, field + ".extra_joints",
+                       "expected " + std::to_string(n) + " values (the extra root joints of robot " +
+                           problem.robot->name + "), got " + std::to_string(r.extraJoints.size()));
+  };
+  for (std::size_t i = 0; i < plan.states.size(); ++i)
+    check(plan.states[i].root, "states[" + std::to_string(i) + "].root");
+  for (std::size_t i = 0; i < plan.guide.waypoints.size(); ++i)
+    check(plan.guide.waypoints[i], "guide.waypoints[" + std::to_string(i) + "]");
+  for (std::size_t i = 0; i < plan.keyConfigurations.size(); ++i)
+    check(plan.keyConfigurations[i], "guide.key_configurations[" + std::to_string(i) + "]");
+  return plan;
 }
 
 }  // namespace acyclic

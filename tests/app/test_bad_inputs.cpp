@@ -1,6 +1,7 @@
 // The bad-input corpus of tests/data/bad (cases.txt): every malformed or inconsistent input
 // gets exit code 2 and exactly one line on stderr naming the file and the problem; a start in
-// collision is a planning failure (exit 1) that says why.
+// collision is a planning failure (exit 1) that says why; `verify` of a plan that does not
+// match its problem (another robot, missing joints, wrong extra root joints) is bad input too.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -77,7 +78,8 @@ TEST(BadInputs, CorpusGivesOneLineErrorsAndExitCode2) {
       EXPECT_EQ(r.err.rfind("acyclic: error: ", 0), 0u) << r.err;
       EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
       EXPECT_TRUE(r.err.find(".yaml") != std::string::npos || r.err.find(".urdf") != std::string::npos ||
-                  r.err.find(".stl") != std::string::npos || r.err.find(".obj") != std::string::npos)
+                  r.err.find(".stl") != std::string::npos || r.err.find(".obj") != std::string::npos ||
+                  r.err.find(".json") != std::string::npos)
           << "the message names no file: " << r.err;
       EXPECT_FALSE(std::filesystem::exists(planOut)) << "bad input must not write a plan";
     } else {

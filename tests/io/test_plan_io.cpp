@@ -55,6 +55,26 @@ TEST(PlanIo, BadPlansNameTheField) {
   bad = text;
   bad.replace(bad.find("\"robot\": \"hyq\""), 14, "\"robot\": \"hrp2\"");
   EXPECT_NE(err(bad).find("plan is for robot 'hrp2'"), std::string::npos) << err(bad);
+  // Inputs that used to escape as JSON type errors or undefined behaviour (issue 9, fuzz/).
+  bad = text;
+  bad.replace(bad.find("\"seed\": 1"), 9, "\"seed\": 1e30");
+  EXPECT_NE(err(bad).find("seed: expected an integer seed >= 0"), std::string::npos) << err(bad);
+  bad = text;
+  bad.replace(bad.find("\"seed\": 1"), 9, "\"seed\": -1");
+  EXPECT_NE(err(bad).find("seed: expected an integer seed >= 0"), std::string::npos) << err(bad);
+  bad = text;
+  bad.replace(bad.find("\"waypoints\": ["), 14, "\"waypoints\": {\"a\": 1}, \"x\": [");
+  EXPECT_NE(err(bad).find("guide.waypoints: expected an array"), std::string::npos) << err(bad);
+  bad = text;
+  bad.replace(bad.find("\"waypoints\": ["), 14, "\"waypoints\": 5, \"x\": [");
+  EXPECT_NE(err(bad).find("guide.waypoints: expected an array"), std::string::npos) << err(bad);
+}
+
+TEST(PlanIo, SeedsRoundTripExactly) {
+  test::HyqPlanFixture f;
+  const RobotModel& m = f.problem.robot->model;
+  f.plan.seed = (1ULL << 60) + 1;  // not a double
+  EXPECT_EQ(readPlanFromString(planToJson(f.plan, m), "p.json", m).seed, (1ULL << 60) + 1);
 }
 
 TEST(PlanIo, UnboundedRobustnessRoundTripsAsNull) {

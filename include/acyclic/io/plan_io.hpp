@@ -5,6 +5,7 @@
 #include <string>
 
 #include "acyclic/planner/plan.hpp"
+#include "acyclic/planner/problem.hpp"
 #include "acyclic/robot/robot_model.hpp"
 
 namespace acyclic {
@@ -21,5 +22,9 @@ void writePlan(const Plan& plan, const RobotModel& model, const std::string& pat
 /// joints, non-finite numbers, a configuration missing a joint.
 Plan readPlan(const std::string& path, const RobotModel& model);
 Plan readPlanFromString(const std::string& text, const std::string& name, const RobotModel& model);
+/// readPlan against `problem`'s robot, also checking that every root (states, guide, key
+/// configurations) has as many extra root joint values as the robot has extra root joints.
+/// @throws InputError naming the file and field when the plan does not fit the problem.
+Plan readPlan(const std::string& path, const Problem& problem);
 
 }  // namespace acyclic
