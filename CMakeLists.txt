@@ -13,6 +13,7 @@ endif()
 option(ACYCLIC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ACYCLIC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(ACYCLIC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ACYCLIC_FUZZ "Build the libFuzzer targets of fuzz/ (clang; implies ACYCLIC_SANITIZE)" OFF)
 set(ACYCLIC_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
     "Folder with the shared reference data (equilibrium cases); tests needing it are skipped when absent")
 
@@ -21,10 +22,27 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
 
+if(ACYCLIC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ACYCLIC_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  set(ACYCLIC_SANITIZE ON)
+  # Coverage instrumentation for libFuzzer in every library; only the fuzz/ programs link the
+  # fuzzer's main. The same build runs the whole test suite under the sanitizers.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 if(ACYCLIC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # LeakSanitizer suppressions of third-party leaks, linked into every executable (acyclic_executable_defaults).
+  add_library(acyclic_sanitizer_defaults OBJECT cmake/sanitizer_defaults.cpp)
 endif()
+# Executables (CLI, tests, benchmarks, fuzzers) call this.
+function(acyclic_executable_defaults target)
+  if(TARGET acyclic_sanitizer_defaults)
+    target_link_libraries(${target} PRIVATE acyclic_sanitizer_defaults)
+  endif()
+endfunction()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(acyclicDependencies)
@@ -35,6 +53,11 @@ add_subdirectory(apps/acyclic)
 if(ACYCLIC_BUILD_TESTS OR ACYCLIC_BUILD_BENCHMARKS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(ACYCLIC_FUZZ)
+  enable_testing()
+  add_subdirectory(fuzz)
 endif()
 
 include(acyclicInstall)

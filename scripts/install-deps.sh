@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs exactly the Debian 12 packages acyclic needs to build, test and view plans.
+# Installs exactly the Debian 12 packages acyclic needs to build, test and view plans
+# (clang + libclang-rt-14-dev: the sanitizer and libFuzzer build of scripts/run-tests.sh).
 # Idempotent: packages already present are left alone; apt-get update runs only when a
 # package is missing. Must run as root (or with sudo available).
 set -euo pipefail
@@ -11,6 +12,7 @@ PACKAGES=(
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libboost-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   clang-format libjs-three
+  clang libclang-rt-14-dev
 )
 # Optional extras (viewer test in a real browser); installed when ACYCLIC_WITH_BROWSER=1.
 if [[ "${ACYCLIC_WITH_BROWSER:-0}" == "1" ]]; then

@@ -30,6 +30,7 @@ if(ACYCLIC_BUILD_TESTS)
     endif()
     target_link_libraries(test_${module} PRIVATE ${lib} GTest::gtest_main GTest::gmock
                           nlohmann_json::nlohmann_json yaml-cpp fcl)
+    acyclic_executable_defaults(test_${module})
     # Test names are prefixed by the module (ctest -R "^robot\\." runs one module).
     gtest_discover_tests(test_${module} TEST_PREFIX "${module}." PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
   endforeach()
@@ -50,6 +51,7 @@ if(ACYCLIC_BUILD_BENCHMARKS)
       set(lib acyclic)
     endif()
     target_link_libraries(${name} PRIVATE ${lib} benchmark::benchmark nlohmann_json::nlohmann_json fcl)
+    acyclic_executable_defaults(${name})
     # Short runs under ctest (a smoke run that still reports medians); run the binary
     # directly with its defaults for the figures quoted in the README.
     add_test(NAME ${name} COMMAND ${name} --benchmark_min_time=0.05 --benchmark_repetitions=3

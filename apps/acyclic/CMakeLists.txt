@@ -7,3 +7,4 @@ target_compile_definitions(acyclic_cli PRIVATE ACYCLIC_VERSION="${PROJECT_VERSIO
   ACYCLIC_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   ACYCLIC_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/share/acyclic")
 target_link_libraries(acyclic_cli PRIVATE acyclic CLI11::CLI11 nlohmann_json::nlohmann_json yaml-cpp)
+acyclic_executable_defaults(acyclic_cli)

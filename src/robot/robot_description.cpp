@@ -132,8 +132,9 @@ VecX readPosture(const RobotModel& model, const YamlReader& r) {
 
 }  // namespace
 
-RobotDescription loadRobotDescription(const std::string& path) {
-  const YamlReader y = YamlReader::fromFile(path);
+namespace {
+
+RobotDescription parse(const YamlReader& y, const std::string& path) {
   y.expectMap();
   y.checkKeys({"name", "urdf", "srdf", "package_dirs", "floating_base", "extra_root_joints", "limbs", "trunk_volume",
                "reference_postures", "default_posture"});
@@ -225,6 +226,14 @@ RobotDescription loadRobotDescription(const std::string& path) {
     }
   }
   return d;
+}
+
+}  // namespace
+
+RobotDescription loadRobotDescription(const std::string& path) { return parse(YamlReader::fromFile(path), path); }
+
+RobotDescription loadRobotDescriptionFromString(const std::string& text, const std::string& name) {
+  return parse(YamlReader::fromString(text, name), name);
 }
 
 }  // namespace acyclic

@@ -51,5 +51,8 @@ struct RobotDescription {
 /// @throws InputError naming the YAML file, the dotted field and what was expected (unknown
 /// key, unknown joint/frame in a limb, bad quaternion or out-of-limits value in a posture, ...).
 RobotDescription loadRobotDescription(const std::string& path);
+/// Parses robot description YAML text; `name` stands for the file in messages and relative
+/// paths (URDF, SRDF, package folders, ROMs) are resolved against `name`'s folder.
+RobotDescription loadRobotDescriptionFromString(const std::string& text, const std::string& name);
 
 }  // namespace acyclic
