@@ -51,9 +51,11 @@ void registerBench(CLI::App& app, Runner& run) {
       int solved = 0;
       std::map<std::string, int> statuses;
       const Planner planner;
+      // One set-up (limb volumes, sample databases) for every run: it depends on the robot only.
+      const std::shared_ptr<const PlannerSetup> setup = planner.prepare(problem);
       for (int i = 0; i < runs; ++i) {
         problem.parameters.seed = seed + static_cast<std::uint64_t>(i);
-        const PlanResult r = planner.solve(problem);
+        const PlanResult r = planner.solve(problem, *setup);
         ++statuses[toString(r.status)];
         outcomes += r.diagnostics.outcomes;
         if (!r.solved()) continue;

@@ -90,10 +90,15 @@ ContactSequencePlanner::ContactSequencePlanner(const RobotDescription& d, const 
     std::vector<int> order;
     if (const LimbSampleDatabase* db = databases_[k]) {
       std::vector<double> dist(static_cast<std::size_t>(db->size()));
-      LimbVector qs;
+      // Fallback order of a free limb: its effector highest first along the vertical of the
+      // reference posture (a raised foot or hand clears the surfaces it could hit).
+      RobotData rd(model);
+      forwardKinematics(model, rd, d.defaultConfiguration());
+      LimbChain& ch = s_->chains.back();
+      ch.setBase(rd.X_WJ[static_cast<std::size_t>(ch.parentJoint())]);
+      const Vec3 upL = ch.X_WL().linear().transpose() * Vec3::UnitZ();
       for (int i = 0; i < db->size(); ++i) {
-        db->joints(i, qs);
-        dist[static_cast<std::size_t>(i)] = (qs - ref).squaredNorm();
+        dist[static_cast<std::size_t>(i)] = -upL.dot(db->position(i));
       }
       order.resize(dist.size());
       std::iota(order.begin(), order.end(), 0);
@@ -200,6 +205,20 @@ bool ContactSequencePlanner::freeLimbFree(int limb, VecX& q) {
   LimbChain& chain = s_->chains[L];
   LimbVector keep;
   chain.get(q, keep);
+  {
+    // The limb's own posture with its effector raised (a limb that just left its contact).
+    forwardKinematics(description_.model, s_->data, q);
+    chain.setBase(s_->data.X_WJ[static_cast<std::size_t>(chain.parentJoint())]);
+    chain.update(keep);
+    IkTarget target;
+    target.position = chain.X_WC().translation() + parameters_.freeLimbLift * Vec3::UnitZ();
+    LimbVector ql = keep;
+    IkResult ik;
+    if (solveIk(chain, target, parameters_.contacts.ik, ql, ik) && chain.withinLimits(ql)) {
+      chain.set(ql, q);
+      if (!limbCollides(limb, q)) return true;
+    }
+  }
   chain.set(s_->reference[L], q);
   if (!limbCollides(limb, q)) return true;
   if (const LimbSampleDatabase* db = databases_[L]) {
@@ -225,11 +244,9 @@ bool ContactSequencePlanner::validState(State& state) {
     ScopedTimer t(diagnostics_.collisionSeconds);
     forwardKinematics(model, s.data, state.q);
     s.cdata.update(model, description_.collision, s.data);
-    // Contact limbs were tested by GenerateContact / MaintainContact with the contact exception;
-    // the trunk and the free limbs are tested here in place.
     // Every geometry in place, except the effector link's geometries of a contact limb, which
-    // are tested against every obstacle but the supporting one (the rule of verifyPlan; the
-    // contact generator's own exception, lifting the effector body, is more permissive).
+    // are tested against every obstacle but the supporting one (the rule of the contact
+    // generator and of verifyPlan).
     s.body.clear();
     for (std::size_t g = 0; g < s.geomLimb.size(); ++g) {
       const int k = s.geomLimb[g];
@@ -426,6 +443,23 @@ bool ContactSequencePlanner::genFullBody(const State& previous, const RootConfig
     candidate.q = s.cres.configuration;
     candidate.makeContact(s.cres.contact);
     candidate.made = k;
+    if (k == broken) {
+      // The broken limb found (nearly) the contact it had: typically MaintainContact's IK, warm
+      // started from the previous posture, missed a placement that the generator reaches from
+      // a sample. Keep the old contact exactly from the new posture (the contact is then
+      // maintained, nothing broken or made), or drop a candidate too close to count as a move.
+      const LimbContact& old = *previous.contact(k);
+      const LimbContact& c = s.cres.contact;
+      if ((c.position() - old.position()).norm() <= parameters_.minReposition &&
+          c.normal().dot(old.normal()) >= std::cos(parameters_.contacts.supportAngle)) {
+        candidate.breakContact(k);
+        if (maintainContact(old, candidate.q) != ContactStatus::Success) continue;
+        candidate.makeContact(old);
+        candidate.contactLimbs = previous.contactLimbs;  // the queue as if it had been maintained
+        candidate.freeLimbs = previous.freeLimbs;
+        candidate.broke = candidate.made = -1;
+      }
+    }
     bool ok = true;
     for (int f : std::deque<int>(candidate.freeLimbs)) ok = ok && freeLimbFree(f, candidate.q);
     if (ok && validState(candidate)) {

@@ -67,9 +67,64 @@ PlanState toPlanState(const RobotDescription& d, const Scene& scene, const State
 
 }  // namespace
 
+bool PlannerSetup::fits(const Problem& problem) const {
+  if (problem.robot.get() != robot || problem.parameters.samples != samples ||
+      problem.parameters.octreeResolution != octreeResolution)
+    return false;
+  for (int k : problem.limbs)
+    if (k < 0 || k >= static_cast<int>(databases.size()) || !databases[static_cast<std::size_t>(k)]) return false;
+  return true;
+}
+
+std::shared_ptr<const PlannerSetup> Planner::prepare(const Problem& problem) const {
+  if (!problem.robot) throw InputError(problem.file, "robot", "the problem has no robot");
+  Stopwatch clock;
+  const RobotDescription& robot = *problem.robot;
+  auto setup = std::make_shared<PlannerSetup>();
+  setup->robot = &robot;
+  setup->limbs = problem.limbs;
+  setup->samples = problem.parameters.samples;
+  setup->octreeResolution = problem.parameters.octreeResolution;
+  setup->volumes = loadOrBuildVolumes(robot, options_.rom, options_.romCacheDir);
+  setup->storage.resize(robot.limbs.size());
+  setup->databases.assign(robot.limbs.size(), nullptr);
+  SampleDatabaseParameters dp;
+  dp.samples = problem.parameters.samples;
+  dp.seed = options_.databaseSeed;
+  dp.resolution = problem.parameters.octreeResolution;
+  dp.progress = options_.progress;
+  for (int k : problem.limbs) {
+    if (k < 0 || k >= static_cast<int>(robot.limbs.size()))
+      throw InputError(problem.file, "limbs", "no limb " + std::to_string(k));
+    const auto L = static_cast<std::size_t>(k);
+    setup->storage[L] = loadOrBuildSampleDatabase(robot, k, dp, options_.sampleCacheDir);
+    setup->databases[L] = &setup->storage[L];
+  }
+  setup->seconds = clock.seconds();
+  return setup;
+}
+
 PlanResult Planner::solve(const Problem& problem) const {
-  Stopwatch total;
+  const std::shared_ptr<const PlannerSetup> setup = prepare(problem);
+  return solve(problem, *setup, setup->seconds);
+}
+
+PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup) const {
+  return solve(problem, setup, 0.0);
+}
+
+PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, double setupSeconds) const {
+  // The time limit counts the set-up when solve did it (setupSeconds already spent).
+  Stopwatch clock;
+  struct Elapsed {
+    const Stopwatch& clock;
+    double before;
+    double seconds() const { return before + clock.seconds(); }
+  } total{clock, setupSeconds};
   if (!problem.robot || !problem.scene) throw InputError(problem.file, "robot", "the problem has no robot or scene");
+  if (!setup.fits(problem))
+    throw InputError(problem.file, "setup",
+                     "the planner set-up was prepared for another robot, limbs or sample parameters");
   const RobotDescription& robot = *problem.robot;
   const Scene& scene = *problem.scene;
   const ProblemParameters& pp = problem.parameters;
@@ -79,25 +134,10 @@ PlanResult Planner::solve(const Problem& problem) const {
   plan.problemFile = problem.file;
   plan.robot = robot.model.name();
   plan.seed = pp.seed;
-  double setupSeconds = 0, guideSeconds = 0, contactSeconds = 0;
+  double guideSeconds = 0, contactSeconds = 0;
   SequenceDiagnostics p2;  // accumulated over the attempts
-
-  // Set-up: limb volumes (ROM cache) and sample databases (sample cache).
-  Stopwatch setup;
-  const ReachabilityVolumes volumes = loadOrBuildVolumes(robot, options_.rom, options_.romCacheDir);
-  std::vector<LimbSampleDatabase> storage(robot.limbs.size());
-  std::vector<const LimbSampleDatabase*> databases(robot.limbs.size(), nullptr);
-  SampleDatabaseParameters dp;
-  dp.samples = pp.samples;
-  dp.seed = options_.databaseSeed;
-  dp.resolution = pp.octreeResolution;
-  dp.progress = options_.progress;
-  for (int k : problem.limbs) {
-    const auto L = static_cast<std::size_t>(k);
-    storage[L] = loadOrBuildSampleDatabase(robot, k, dp, options_.sampleCacheDir);
-    databases[L] = &storage[L];
-  }
-  setupSeconds = setup.seconds();
+  const ReachabilityVolumes& volumes = setup.volumes;
+  const std::vector<const LimbSampleDatabase*>& databases = setup.databases;
 
   const ReachabilityRequest reachability = problem.reachabilityRequest();
   const GuideParameters baseGuide = problem.guideParameters();

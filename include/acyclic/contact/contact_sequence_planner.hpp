@@ -42,7 +42,10 @@ struct SequencePlannerParameters {
   std::vector<std::string> heuristics;
   /// IntermediateContactState looks for a repositioned contact at the key root ahead first.
   bool repositionTowardTarget = true;
-  /// Free-limb fallback: samples closest to the reference posture tried at most.
+  /// A free limb in collision is first raised: its effector moved up by this much (m, IK from
+  /// its posture), then set to the reference posture, then to samples, highest effector first.
+  double freeLimbLift = 0.08;
+  /// Free-limb fallback: samples tried at most.
   int freeLimbSamples = 200;
   /// A repositioned contact must move at least this far (m) or turn by the normal tolerance.
   double minReposition = 0.01;

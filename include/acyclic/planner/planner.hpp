@@ -6,12 +6,14 @@
 /// guide is discarded and a new one planned with a derived seed, at most max_replans times and
 /// within the time limit.
 ///
-/// Set-up per solve: the limb volumes W^k (reachability/rom_builder.hpp, ROM cache) and the limb
-/// sample databases (contact/limb_sample_database.hpp, sample cache). Deterministic: the same
+/// Set-up per solve (or once, Planner::prepare): the limb volumes W^k (reachability/rom_builder.hpp,
+/// ROM cache) and the limb sample databases (contact/limb_sample_database.hpp, sample cache). Deterministic: the same
 /// problem and seed give the same Plan, apart from Plan::timings (and apart from runs stopped by
 /// the time limit).
 #include <cstdint>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "acyclic/contact/contact_generator.hpp"
 #include "acyclic/planner/plan.hpp"
@@ -50,15 +52,39 @@ struct PlannerOptions {
   bool progress = false;           ///< progress of database builds on a terminal
 };
 
+/// What a solve needs besides the scene and that depends on the robot only: the limb volumes W^k
+/// and the sample databases of the problem's limbs (Planner::prepare). Immutable once built, so
+/// one set-up serves every solve of the same robot, limbs and sample parameters, on any thread
+/// (acyclic bench: N runs, one set-up).
+struct PlannerSetup {
+  ReachabilityVolumes volumes;
+  std::vector<LimbSampleDatabase> storage;           ///< indexed like the robot's limbs (unused limbs empty)
+  std::vector<const LimbSampleDatabase*> databases;  ///< into storage; null for limbs not planned
+  const RobotDescription* robot = nullptr;           ///< the description it was built for
+  std::vector<int> limbs;                            ///< the limbs with a database
+  int samples = 0;
+  double octreeResolution = 0;
+  double seconds = 0;  ///< time spent loading or building
+  /// True when `problem` can use this set-up: same robot description object, its limbs among
+  /// those prepared, same sample count and octree resolution.
+  bool fits(const Problem& problem) const;
+};
+
 class Planner {
  public:
   explicit Planner(PlannerOptions options = {}) : options_(std::move(options)) {}
   /// Plans `problem`. Planning failures are statuses; bad input (inconsistent problem built in
   /// code) throws InputError.
   PlanResult solve(const Problem& problem) const;
+  /// The set-up of `problem` (ROM and sample caches, as solve).
+  std::shared_ptr<const PlannerSetup> prepare(const Problem& problem) const;
+  /// Plans `problem` with a set-up from prepare (timings["setup"] = 0). @throws InputError when
+  /// the set-up does not fit the problem (PlannerSetup::fits).
+  PlanResult solve(const Problem& problem, const PlannerSetup& setup) const;
   const PlannerOptions& options() const { return options_; }
 
  private:
+  PlanResult solve(const Problem& problem, const PlannerSetup& setup, double setupSeconds) const;
   PlannerOptions options_;
 };
 
