@@ -27,3 +27,4 @@ parameters:
   robustness: 0
   samples: 10000
   seed: 0
+  max_tries: 8                          # intermediate states per key configuration (default 5): 29/30 seeds instead of 27/30
