@@ -61,7 +61,14 @@ void registerPlan(CLI::App& app, Runner& run) {
             throw InputError(editPlanPath(out, static_cast<int>(i)), "output",
                              "exists; pass --force to overwrite it or -o to choose another file (nothing planned)");
       }
-      const PlanResult r = Planner().solve(problem);
+      // With scene edits, one set-up (ROMs, sample databases) serves the first plan and every replan.
+      std::shared_ptr<const PlannerSetup> setup;
+      if (!problem.edits.empty()) setup = Planner().prepare(problem);
+      PlanResult r = setup ? Planner().solve(problem, *setup) : Planner().solve(problem);
+      if (setup) {
+        r.plan.timings["setup"] = setup->seconds;
+        r.plan.timings["total"] += setup->seconds;
+      }
       const Plan& plan = r.plan;
       int changes = 0;
       for (const PlanState& s : plan.states) changes += !s.broke.empty() + !s.made.empty();
@@ -97,7 +104,7 @@ void registerPlan(CLI::App& app, Runner& run) {
           std::printf("  viewer written to %s (open it in a browser)\n", html.c_str());
         }
       }
-      if (!problem.edits.empty()) return runEdits(problem, r, out, html);
+      if (setup) return runEdits(problem, r, out, html, setup);
       return r.solved() ? 0 : 1;
     };
   });

@@ -20,10 +20,9 @@ std::string editPlanPath(const std::string& planPath, int n) {
   return stem + ".edit" + std::to_string(n) + ".json";
 }
 
-int runEdits(Problem& problem, const PlanResult& first, const std::string& planPath, const std::string& html) {
-  PlannerOptions options;
-  options.progress = true;
-  const Replanner replanner(problem, options);
+int runEdits(Problem& problem, const PlanResult& first, const std::string& planPath, const std::string& html,
+             std::shared_ptr<const PlannerSetup> setup) {
+  const Replanner replanner(problem, std::move(setup));
   Plan current = first.plan;
   bool allSolved = first.solved();
   for (std::size_t i = 0; i < problem.edits.size(); ++i) {
@@ -54,8 +53,8 @@ int runEdits(Problem& problem, const PlanResult& first, const std::string& planP
       const auto it = plan.timings.find(key);
       return it == plan.timings.end() ? 0.0 : 1e3 * it->second;
     };
-    std::printf("  time [ms]: total %.1f = guide %.1f + contacts %.1f (set-up reused: %.1f once)\n", t("total"),
-                t("guide"), t("contacts"), 1e3 * replanner.setupSeconds());
+    std::printf("  time [ms]: total %.1f = guide %.1f + contacts %.1f (the first plan's set-up reused)\n", t("total"),
+                t("guide"), t("contacts"));
     const ContactOutcomeCounts& o = r.diagnostics.outcomes;
     std::printf(
         "  contact outcomes: %ld success, %ld kinematic, %ld collision, %ld equilibrium, %ld unsupported, %ld no "

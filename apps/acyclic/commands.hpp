@@ -3,6 +3,7 @@
 // returns the exit code: 0 success, 1 planning failure, 2 bad input.
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <memory>
 #include <string>
 
 namespace acyclic::cli {
@@ -27,12 +28,15 @@ void registerCalibrate(CLI::App& app, Runner& run);
 namespace acyclic {
 struct Problem;
 struct PlanResult;
+struct PlannerSetup;
 namespace cli {
 /// The plan file of edit `n` (1-based) beside `planPath`: "x.json" -> "x.editN.json".
 std::string editPlanPath(const std::string& planPath, int n);
 /// `acyclic plan` of a problem with scene edits, after the first plan `first` was written to
 /// `planPath`: each edit applied at its state and a replan from it (planner/replanning.hpp),
-/// every plan written. @return 0 when every plan is solved, 1 otherwise.
-int runEdits(Problem& problem, const PlanResult& first, const std::string& planPath, const std::string& html);
+/// every plan written, with the set-up `setup` the first plan was solved with.
+/// @return 0 when every plan is solved, 1 otherwise.
+int runEdits(Problem& problem, const PlanResult& first, const std::string& planPath, const std::string& html,
+             std::shared_ptr<const PlannerSetup> setup);
 }  // namespace cli
 }  // namespace acyclic

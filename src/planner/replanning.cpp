@@ -24,10 +24,7 @@ int editState(const ProblemEdit& edit, const Plan& current) {
 }
 
 struct Replanner::Data {
-  ReachabilityVolumes volumes;
-  std::vector<LimbSampleDatabase> storage;
-  std::vector<const LimbSampleDatabase*> databases;
-  double setupSeconds = 0;
+  std::shared_ptr<const PlannerSetup> setup;
 };
 
 namespace {
@@ -171,29 +168,21 @@ std::string rebuildState(const Problem& problem, const Plan& plan, int k, State&
 }  // namespace
 
 Replanner::Replanner(const Problem& problem, PlannerOptions options)
+    : Replanner(problem, Planner(options).prepare(problem), options) {}
+
+Replanner::Replanner(const Problem& problem, std::shared_ptr<const PlannerSetup> setup, PlannerOptions options)
     : problem_(problem), options_(std::move(options)), d_(std::make_unique<Data>()) {
   if (!problem.robot || !problem.scene) throw InputError(problem.file, "robot", "the problem has no robot or scene");
-  Stopwatch setup;
-  const RobotDescription& robot = *problem.robot;
-  d_->volumes = loadOrBuildVolumes(robot, options_.rom, options_.romCacheDir);
-  d_->storage.resize(robot.limbs.size());
-  d_->databases.assign(robot.limbs.size(), nullptr);
-  SampleDatabaseParameters dp;
-  dp.samples = problem.parameters.samples;
-  dp.seed = options_.databaseSeed;
-  dp.resolution = problem.parameters.octreeResolution;
-  dp.progress = options_.progress;
-  for (int k : problem.limbs) {
-    const auto L = static_cast<std::size_t>(k);
-    d_->storage[L] = loadOrBuildSampleDatabase(robot, k, dp, options_.sampleCacheDir);
-    d_->databases[L] = &d_->storage[L];
-  }
-  d_->setupSeconds = setup.seconds();
+  if (!setup || !setup->fits(problem))
+    throw InputError(problem.file, "setup", "the planner set-up does not fit the problem (robot, limbs, samples)");
+  d_->setup = std::move(setup);
 }
 
 Replanner::~Replanner() = default;
 
-double Replanner::setupSeconds() const { return d_->setupSeconds; }
+double Replanner::setupSeconds() const { return d_->setup->seconds; }
+
+const PlannerSetup& Replanner::setup() const { return *d_->setup; }
 
 PlanResult Replanner::replan(const Plan& current, int k) const {
   Stopwatch total;
@@ -282,7 +271,7 @@ PlanResult Replanner::replan(const Plan& current, int k) const {
   sp.contacts.defaultFriction = pp.friction;
   sp.contacts.robustnessThreshold = pp.robustness;
   {
-    ContactSequencePlanner check(robot, scene, d_->databases, sp);
+    ContactSequencePlanner check(robot, scene, d_->setup->databases, sp);
     State s = initial;
     if (!check.validState(s))
       return finish(PlanStatus::InvalidStart, "invalid start: state " + std::to_string(k) +
@@ -294,7 +283,7 @@ PlanResult Replanner::replan(const Plan& current, int k) const {
     const double remaining = pp.timeLimit - total.seconds();
     if (remaining <= 0)
       return finish(PlanStatus::TimeLimit, "time limit of " + std::to_string(pp.timeLimit) + " s reached");
-    ReachabilityChecker checker(d_->volumes, scene);
+    ReachabilityChecker checker(d_->setup->volumes, scene);
     GuideParameters gp = problem.guideParameters();
     gp.seed = guideSeed(pp.seed, attempt);
     gp.timeLimit = std::min(pp.guideTimeLimit, remaining);
@@ -315,7 +304,7 @@ PlanResult Replanner::replan(const Plan& current, int k) const {
     SequencePlannerParameters local = sp;
     local.timeLimit = std::max(0.0, remaining - gw.seconds());
     Stopwatch cw;
-    ContactSequencePlanner sequence(robot, scene, d_->databases, local);
+    ContactSequencePlanner sequence(robot, scene, d_->setup->databases, local);
     std::vector<RootConfiguration> keys = g.keyConfigurations;
     keys.front() = initial.root;  // the guide starts there; keep state k's root exactly
     const SequenceResult s = sequence.interpolate(initial, keys);

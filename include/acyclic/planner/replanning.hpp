@@ -3,9 +3,10 @@
 /// Replanning from a state of an existing plan after scene edits (paper Section VIII,
 /// scenario 6: "during execution ... a new plan is computed from the current state").
 ///
-/// A Replanner loads the limb volumes W^k and the sample databases once (ROM and sample
-/// caches, as Planner::solve) and keeps them for every replan of the session: they depend on
-/// the robot only, not on the scene, so an edit never invalidates them. The scene is the
+/// A Replanner holds a PlannerSetup (planner.hpp: the limb volumes W^k and the sample
+/// databases, loaded once by Planner::prepare) and uses it for every replan of the session:
+/// they depend on the robot only, not on the scene, so an edit never invalidates them; the
+/// first plan can use the same set-up (Planner::solve(problem, setup)). The scene is the
 /// problem's (`problem.scene`), edited in place by the caller (scene_edit.hpp; its broad phase
 /// is updated incrementally); every replan builds its own reachability checker and contact
 /// planner over the scene as it is then.
@@ -39,9 +40,12 @@ int editState(const ProblemEdit& edit, const Plan& current);
 
 class Replanner {
  public:
-  /// Loads the volumes and databases of `problem`'s robot and limbs (the problem must outlive
-  /// the replanner; its scene may be edited between calls).
+  /// Prepares the set-up of `problem` (Planner(options).prepare). The problem must outlive the
+  /// replanner; its scene may be edited between calls.
   explicit Replanner(const Problem& problem, PlannerOptions options = {});
+  /// Uses an existing set-up (e.g. the one the first plan was solved with).
+  /// @throws InputError when it does not fit the problem (PlannerSetup::fits).
+  Replanner(const Problem& problem, std::shared_ptr<const PlannerSetup> setup, PlannerOptions options = {});
   ~Replanner();
   Replanner(const Replanner&) = delete;
   Replanner& operator=(const Replanner&) = delete;
@@ -52,8 +56,9 @@ class Replanner {
   /// the plan is for another robot.
   PlanResult replan(const Plan& current, int state) const;
 
-  /// Seconds spent loading the volumes and databases (once, in the constructor).
+  /// Seconds the set-up took to load or build (once).
   double setupSeconds() const;
+  const PlannerSetup& setup() const;
 
  private:
   struct Data;
