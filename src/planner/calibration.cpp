@@ -36,19 +36,11 @@ CalibrationResult calibrate(const Problem& problem, const CalibrationOptions& op
   const ProblemParameters& pp = problem.parameters;
 
   // The planner's set-up: limb volumes and sample databases (caches).
-  const ReachabilityVolumes volumes = loadOrBuildVolumes(robot, options.planner.rom, options.planner.romCacheDir);
-  std::vector<LimbSampleDatabase> storage(robot.limbs.size());
-  std::vector<const LimbSampleDatabase*> databases(robot.limbs.size(), nullptr);
-  SampleDatabaseParameters dp;
-  dp.samples = pp.samples;
-  dp.seed = options.planner.databaseSeed;
-  dp.resolution = pp.octreeResolution;
-  dp.progress = options.progress;
-  for (int k : problem.limbs) {
-    const auto L = static_cast<std::size_t>(k);
-    storage[L] = loadOrBuildSampleDatabase(robot, k, dp, options.planner.sampleCacheDir);
-    databases[L] = &storage[L];
-  }
+  PlannerOptions po = options.planner;
+  po.progress = po.progress || options.progress;
+  const std::shared_ptr<const PlannerSetup> setup = Planner(po).prepare(problem);
+  const ReachabilityVolumes& volumes = setup->volumes;
+  const std::vector<const LimbSampleDatabase*>& databases = setup->databases;
   ContactGeneratorParameters cp;
   cp.epsilon = pp.epsilon;
   cp.defaultFriction = pp.friction;
