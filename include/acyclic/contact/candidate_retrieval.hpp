@@ -5,11 +5,13 @@
 /// surface usable by the limb, each with the nearest surface point, its triangle and normal.
 ///
 /// Method: the scene's usable triangles near the database's bounds are moved into the
-/// limb-root frame L; the octree is traversed from the level of the database's bounds, keeping at each node only the
-/// triangles whose AABB and plane slab meet the node's box inflated by epsilon (a conservative
-/// test); one level above the leaves the exact point-triangle distance of the node's samples
-/// (contiguous, the database stores them in Morton order) to the remaining triangles decides. The result is therefore
-/// the same set as a scan of all samples (tested), without visiting the samples of voxels far from the scene.
+/// limb-root frame L; the octree is traversed from the level of the database's bounds, keeping
+/// at each node only the triangles whose AABB and plane slab meet the node's box inflated by
+/// epsilon (a conservative test; near the blocks, the box of the node's samples); per block of
+/// contiguous samples (Morton order), a vectorised float filter bounds each sample's distance to
+/// the block's triangles and only chooses which exact double computation decides
+/// (docs/contact-generation.md). The result equals a scan of all samples with the scene's
+/// nearest-point query (within 1e-9 m, tested), without visiting the samples far from the scene.
 #include <vector>
 
 #include "acyclic/contact/limb_sample_database.hpp"
