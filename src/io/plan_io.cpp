@@ -206,7 +206,7 @@ Plan readPlanFromString(const std::string& text, const std::string& name, const 
   Json j;
   try {
     j = Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // parse_error, and out_of_range for a number such as 1e400
     throw InputError(name, "", std::string("malformed JSON: ") + e.what());
   }
   const Reader r(j, name, "");

@@ -60,6 +60,9 @@ TEST(PlanIo, BadPlansNameTheField) {
   bad.replace(bad.find("\"seed\": 1"), 9, "\"seed\": 1e30");
   EXPECT_NE(err(bad).find("seed: expected an integer seed >= 0"), std::string::npos) << err(bad);
   bad = text;
+  bad.replace(bad.find("\"seed\": 1"), 9, "\"seed\": 0.1E74533");  // out of range: not a parse_error
+  EXPECT_NE(err(bad).find("p.json: malformed JSON"), std::string::npos) << err(bad);
+  bad = text;
   bad.replace(bad.find("\"seed\": 1"), 9, "\"seed\": -1");
   EXPECT_NE(err(bad).find("seed: expected an integer seed >= 0"), std::string::npos) << err(bad);
   bad = text;
