@@ -28,7 +28,9 @@ if(ACYCLIC_FUZZ)
   endif()
   set(ACYCLIC_SANITIZE ON)
   # Coverage instrumentation for libFuzzer in every library; only the fuzz/ programs link the
-  # fuzzer's main. The same build runs the whole test suite under the sanitizers.
+  # fuzzer's main. scripts/run-tests.sh runs the unit tests under the sanitizers in a gcc build
+  # instead: clang 14's static ASan runtime aborts at start-up ("CHECK failed: tsd_key_inited",
+  # inside dlsym) for some of the test programs with Debian 12's glibc.
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 if(ACYCLIC_SANITIZE)
