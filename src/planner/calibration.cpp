@@ -41,10 +41,7 @@ CalibrationResult calibrate(const Problem& problem, const CalibrationOptions& op
   const std::shared_ptr<const PlannerSetup> setup = Planner(po).prepare(problem);
   const ReachabilityVolumes& volumes = setup->volumes;
   const std::vector<const LimbSampleDatabase*>& databases = setup->databases;
-  ContactGeneratorParameters cp;
-  cp.epsilon = pp.epsilon;
-  cp.defaultFriction = pp.friction;
-  cp.robustnessThreshold = pp.robustness;
+  const ContactGeneratorParameters cp = problem.contactParameters();
   ContactGenerator generator(robot, scene, databases, cp);
   for (int k : problem.limbs) {
     const auto L = static_cast<std::size_t>(k);

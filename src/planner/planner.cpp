@@ -141,14 +141,7 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
 
   const ReachabilityRequest reachability = problem.reachabilityRequest();
   const GuideParameters baseGuide = problem.guideParameters();
-  SequencePlannerParameters sp;
-  sp.maxTries = pp.maxTries;
-  sp.limbs = problem.limbs;
-  sp.heuristics = problem.heuristics;
-  sp.contacts.epsilon = pp.epsilon;
-  sp.contacts.defaultFriction = pp.friction;
-  sp.contacts.robustnessThreshold = pp.robustness;
-  sp.contacts.surfaceFilters = reachability.filters;
+  const SequencePlannerParameters sp = problem.sequenceParameters();
   const VecX* start = problem.startConfiguration ? &problem.startConfiguration->q : nullptr;
 
   auto finish = [&](PlanStatus status, std::string message) {

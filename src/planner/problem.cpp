@@ -26,4 +26,22 @@ GuideParameters Problem::guideParameters() const {
   return g;
 }
 
+ContactGeneratorParameters Problem::contactParameters() const {
+  ContactGeneratorParameters c;
+  c.epsilon = parameters.epsilon;
+  c.defaultFriction = parameters.friction;
+  c.robustnessThreshold = parameters.robustness;
+  c.surfaceFilters = reachabilityRequest().filters;
+  return c;
+}
+
+SequencePlannerParameters Problem::sequenceParameters() const {
+  SequencePlannerParameters sp;
+  sp.maxTries = parameters.maxTries;
+  sp.limbs = limbs;
+  sp.heuristics = heuristics;
+  sp.contacts = contactParameters();
+  return sp;
+}
+
 }  // namespace acyclic

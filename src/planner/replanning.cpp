@@ -263,13 +263,7 @@ PlanResult Replanner::replan(const Plan& current, int k) const {
     return finish(PlanStatus::InvalidStart, "invalid start: " + why);
 
   const ReachabilityRequest reachability = problem.reachabilityRequest();
-  SequencePlannerParameters sp;
-  sp.maxTries = pp.maxTries;
-  sp.limbs = problem.limbs;
-  sp.heuristics = problem.heuristics;
-  sp.contacts.epsilon = pp.epsilon;
-  sp.contacts.defaultFriction = pp.friction;
-  sp.contacts.robustnessThreshold = pp.robustness;
+  const SequencePlannerParameters sp = problem.sequenceParameters();
   {
     ContactSequencePlanner check(robot, scene, d_->setup->databases, sp);
     State s = initial;

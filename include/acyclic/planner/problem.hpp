@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "acyclic/contact/contact_sequence_planner.hpp"
 #include "acyclic/guide/guide_planner.hpp"
 #include "acyclic/reachability/reachability_checker.hpp"
 #include "acyclic/reachability/root_configuration.hpp"
@@ -84,6 +85,12 @@ struct Problem {
   ReachabilityRequest reachabilityRequest() const;
   /// The guide parameters of this problem (bounds, time limit, seed, step, ...).
   GuideParameters guideParameters() const;
+  /// The contact generator's parameters of this problem (epsilon, friction, robustness
+  /// threshold, per-limb surface filters): one definition for the planner, the replanner and
+  /// the calibration.
+  ContactGeneratorParameters contactParameters() const;
+  /// P2's parameters of this problem (MAX_TRIES, limbs, heuristics, contactParameters()).
+  SequencePlannerParameters sequenceParameters() const;
 };
 
 }  // namespace acyclic
