@@ -51,7 +51,7 @@ Problem hyqFlat(double distance, std::uint64_t seed) {
   p.rpyUpper = Vec3(0.1, 0.1, 0.2);
   p.surfaceFilters = {};
   p.parameters.scale = 1.0;
-  p.parameters.step = 0.06;  // HyQ steps are shorter than HRP-2's 15 cm: with 0.15 the hind shanks reach the floor
+  p.parameters.step = 0.15;  // the paper's 15 cm between postures
   p.parameters.samples = 3000;
   p.parameters.seed = seed;
   p.parameters.timeLimit = 60;
