@@ -70,6 +70,6 @@ endif()
 # quoted in docs/planner.md).
 if(ACYCLIC_BUILD_BENCHMARKS)
   add_test(NAME bench_plan_hrp2_stairs
-           COMMAND $<TARGET_FILE:acyclic_cli> bench ${PROJECT_SOURCE_DIR}/data/problems/hrp2_stairs.yaml --runs 5)
+           COMMAND $<TARGET_FILE:acyclic_cli> bench ${PROJECT_SOURCE_DIR}/data/problems/hrp2_stairs.yaml --runs 5 --verify)
   set_tests_properties(bench_plan_hrp2_stairs PROPERTIES LABELS bench TIMEOUT 300)
 endif()

@@ -1,8 +1,10 @@
-// `acyclic bench PROBLEM.yaml --runs N [--seed S] [-o RESULT.json]`: plans the problem N times
+// `acyclic bench PROBLEM.yaml --runs N [--seed S] [--verify] [-o RESULT.json]`: plans the problem N times
 // with seeds S, S+1, ... and reports the success rate, min / avg / max of the paper's Table IV
 // columns (guide, equilibrium, collision, IK = MaintainContact + GenerateContact, total =
 // guide + P2, per step = total / states) and the Table III outcome shares, as a Markdown table
-// on stdout and, with -o, as JSON. Exit 0 when every run solved, 1 otherwise, 2 bad input.
+// on stdout and, with -o, as JSON. --verify re-checks every solved plan (planner/verify.hpp, after a
+// round trip through the plan format) and counts the invalid ones. Exit 0 when every run solved
+// (and, with --verify, every plan is valid), 1 otherwise, 2 bad input.
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -12,8 +14,10 @@
 #include <vector>
 
 #include "acyclic/core/files.hpp"
+#include "acyclic/io/plan_io.hpp"
 #include "acyclic/io/problem_io.hpp"
 #include "acyclic/planner/planner.hpp"
+#include "acyclic/planner/verify.hpp"
 #include "commands.hpp"
 
 namespace acyclic::cli {
@@ -42,6 +46,10 @@ void registerBench(CLI::App& app, Runner& run) {
   sub->add_option("--runs", runs, "number of runs")->capture_default_str()->check(CLI::PositiveNumber);
   sub->add_option("--seed", seed, "seed of the first run")->capture_default_str();
   sub->add_option("-o,--output", output, "also write the results as JSON to this file");
+  static bool verify = false;
+  sub->add_flag("--verify", verify,
+                "re-check every solved plan as 'acyclic verify' would (after a round trip through the plan file "
+                "format) and count the invalid ones (exit 1 if any)");
   sub->callback([&run]() {
     run = []() {
       Problem problem = loadProblem(problemFile);
@@ -53,6 +61,8 @@ void registerBench(CLI::App& app, Runner& run) {
       const Planner planner;
       // One set-up (limb volumes, sample databases) for every run: it depends on the robot only.
       const std::shared_ptr<const PlannerSetup> setup = planner.prepare(problem);
+      int verified = 0;
+      std::vector<std::uint64_t> invalidSeeds;
       for (int i = 0; i < runs; ++i) {
         problem.parameters.seed = seed + static_cast<std::uint64_t>(i);
         const PlanResult r = planner.solve(problem, *setup);
@@ -60,6 +70,20 @@ void registerBench(CLI::App& app, Runner& run) {
         outcomes += r.diagnostics.outcomes;
         if (!r.solved()) continue;
         ++solved;
+        if (verify) {
+          const Plan emitted = readPlanFromString(planToJson(r.plan, problem.robot->model),
+                                                  "<plan of seed " + std::to_string(problem.parameters.seed) + ">",
+                                                  problem.robot->model);
+          const VerifyReport v = verifyPlan(problem, emitted);
+          ++verified;
+          if (!v.ok()) {
+            invalidSeeds.push_back(problem.parameters.seed);
+            const Violation& first = v.violations.front();
+            std::printf("seed %llu: INVALID plan, %zu violations, first: state %d: %s: %s\n",
+                        static_cast<unsigned long long>(problem.parameters.seed), v.violations.size(), first.state,
+                        first.check.c_str(), first.message.c_str());
+          }
+        }
         auto t = [&r](const char* k) {
           const auto it = r.plan.timings.find(k);
           return it == r.plan.timings.end() ? 0.0 : 1e3 * it->second;
@@ -75,6 +99,7 @@ void registerBench(CLI::App& app, Runner& run) {
       const double rate = 100.0 * solved / runs;
       std::printf("%s: %d runs from seed %llu, %d solved (%.1f %%)\n\n", problem.name.c_str(), runs,
                   static_cast<unsigned long long>(seed), solved, rate);
+      if (verify) std::printf("verify: %d plans checked, %zu invalid\n\n", verified, invalidSeeds.size());
       std::printf("| ms | min | avg | max |\n|---|---|---|---|\n");
       for (const char* n : names) {
         const Column& c = cols[n];
@@ -101,6 +126,11 @@ void registerBench(CLI::App& app, Runner& run) {
         j["solved"] = solved;
         j["success_rate"] = rate / 100.0;
         j["statuses"] = statuses;
+        if (verify) {
+          j["verified"] = verified;
+          j["invalid"] = invalidSeeds.size();
+          j["invalid_seeds"] = invalidSeeds;
+        }
         for (const char* n : names) {
           const Column& c = cols[n];
           j["ms"][n] = c.n ? nlohmann::ordered_json{{"min", c.min}, {"avg", c.avg()}, {"max", c.max}}
@@ -109,7 +139,7 @@ void registerBench(CLI::App& app, Runner& run) {
         for (const auto& [n, v] : shares) j["outcome_shares"][n] = v / all;
         writeFileAtomic(output, j.dump(1) + "\n");
       }
-      return solved == runs ? 0 : 1;
+      return solved == runs && invalidSeeds.empty() ? 0 : 1;
     };
   });
 }
