@@ -5,6 +5,8 @@
 // on stdout and, with -o, as JSON. --verify re-checks every solved plan (planner/verify.hpp, after a
 // round trip through the plan format) and counts the invalid ones. Exit 0 when every run solved
 // (and, with --verify, every plan is valid), 1 otherwise, 2 bad input.
+// The JSON also has per_run: seed, status, states and the plan's timings (ms) of every run, for the
+// time distributions of docs/results.md (scripts/results-report.py).
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -63,11 +65,18 @@ void registerBench(CLI::App& app, Runner& run) {
       const std::shared_ptr<const PlannerSetup> setup = planner.prepare(problem);
       int verified = 0;
       std::vector<std::uint64_t> invalidSeeds;
+      nlohmann::ordered_json perRun = nlohmann::ordered_json::array();  // one record per run (distributions)
       for (int i = 0; i < runs; ++i) {
         problem.parameters.seed = seed + static_cast<std::uint64_t>(i);
         const PlanResult r = planner.solve(problem, *setup);
         ++statuses[toString(r.status)];
         outcomes += r.diagnostics.outcomes;
+        {
+          nlohmann::ordered_json rec{
+              {"seed", problem.parameters.seed}, {"status", toString(r.status)}, {"states", r.plan.states.size()}};
+          for (const auto& [k, v] : r.plan.timings) rec["ms"][k] = 1e3 * v;
+          perRun.push_back(std::move(rec));
+        }
         if (!r.solved()) continue;
         ++solved;
         if (verify) {
@@ -137,6 +146,7 @@ void registerBench(CLI::App& app, Runner& run) {
                            : nlohmann::ordered_json(nullptr);
         }
         for (const auto& [n, v] : shares) j["outcome_shares"][n] = v / all;
+        j["per_run"] = std::move(perRun);
         writeFileAtomic(output, j.dump(1) + "\n");
       }
       return solved == runs && invalidSeeds.empty() ? 0 : 1;

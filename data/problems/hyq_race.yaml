@@ -22,7 +22,7 @@ bounds:
   rpy: {min: [-0.3, -0.3, -0.3], max: [0.3, 0.3, 0.3]}
 parameters:
   scale: 1.0
-  step: 0.06                           # HyQ's walking step (docs/planner.md: 0.15 lets both hind shanks reach the floor)
+  step: 0.15                           # the paper's HyQ step (0.06 until the shank fix; at 0.15: 1000/1000 seeds solved and verified, docs/results.md)
   friction: 0.5
   robustness: 10
   samples: 10000

@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# Reproduces docs/results.md (issue 7: the paper's Tables I-IV): `acyclic bench` on the six
+# scenario files, `acyclic calibrate` on HRP-2 stairs (Table I), the whole replanning story
+# (plan + three edits + replans, every plan verified) over several seeds, then the tables and
+# PNG plots of docs/results.md regenerated from the JSON by scripts/results-report.py
+# (python3-matplotlib for the plots; not needed by the build or the tests).
+#
+#   scripts/reproduce-results.sh [RUNS]          # RUNS per scenario, default 1000
+#
+# Environment: ACYCLIC (the CLI, default build/bin/acyclic), OUT (results folder, default
+# docs/results), STORY_SEEDS (replanning stories, default 100), CAL_SAMPLES (default 10000),
+# SCENARIOS (space-separated subset), SKIP_CAL=1 / SKIP_STORY=1 (keep the JSON already in OUT).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+RUNS="${1:-1000}"
+ACYCLIC="${ACYCLIC:-build/bin/acyclic}"
+OUT="${OUT:-docs/results}"
+STORY_SEEDS="${STORY_SEEDS:-100}"
+CAL_SAMPLES="${CAL_SAMPLES:-10000}"
+SCENARIOS="${SCENARIOS:-hrp2_stairs hrp2_standing hrp2_car_egress hyq_rubble hyq_race hrp2_replanning}"
+[[ -x "$ACYCLIC" ]] || { echo "reproduce-results: $ACYCLIC not found (build it, or set ACYCLIC=...)" >&2; exit 2; }
+mkdir -p "$OUT"
+
+load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
+started="$(date -u '+%Y-%m-%d %H:%M UTC')"
+
+for s in $SCENARIOS; do
+  echo "== bench $s ($RUNS runs)"
+  # Exit 1 = some run failed: that is a result, not an error.
+  "$ACYCLIC" bench "data/problems/$s.yaml" --runs "$RUNS" -o "$OUT/$s.json" | tee "$OUT/$s.txt" || [[ $? -eq 1 ]]
+done
+
+if [[ "${SKIP_CAL:-0}" != "1" ]]; then
+  echo "== calibrate hrp2_stairs ($CAL_SAMPLES samples)"
+  "$ACYCLIC" calibrate data/problems/hrp2_stairs.yaml --samples "$CAL_SAMPLES" \
+    --json "$OUT/calibration_hrp2_stairs.json" | tee "$OUT/calibration_hrp2_stairs.txt"
+fi
+
+if [[ "${SKIP_STORY:-0}" != "1" ]]; then
+  echo "== replanning story, seeds 0-$((STORY_SEEDS - 1))"
+  tmp="$(mktemp -d)"
+  trap 'rm -rf "$tmp"' EXIT
+  : >"$tmp/story.jsonl"
+  for ((seed = 0; seed < STORY_SEEDS; ++seed)); do
+    rc=0
+    "$ACYCLIC" plan data/problems/hrp2_replanning.yaml --seed "$seed" -o "$tmp/s$seed.json" >"$tmp/out" 2>&1 || rc=$?
+    plans=0 valid=0
+    for f in "$tmp"/s"$seed".json "$tmp"/s"$seed".edit*.json; do
+      [[ -f "$f" ]] || continue
+      plans=$((plans + 1))
+      if "$ACYCLIC" verify data/problems/hrp2_replanning.yaml "$f" >/dev/null 2>&1; then valid=$((valid + 1)); fi
+    done
+    python3 - "$tmp/out" "$seed" "$rc" "$plans" "$valid" >>"$tmp/story.jsonl" <<'EOF'
+import json, re, sys
+text = open(sys.argv[1]).read()
+ms = sum(float(g) + float(c) for g, c in re.findall(r"guide ([0-9.]+) \+ contacts ([0-9.]+)", text))
+first = bool(re.search(r"^\S+: solved \(seed", text, re.M))
+replans = len(re.findall(r"^  replan: solved", text, re.M))
+edits = len(re.findall(r"^edit \d+ ", text, re.M))
+fail = re.findall(r"^  contact planning failed .*$", text, re.M)
+rc = int(sys.argv[3])
+print(json.dumps({"seed": int(sys.argv[2]), "exit": rc, "first_solved": first, "edits": edits,
+                  "replans_solved": replans, "plans": int(sys.argv[4]), "verified": int(sys.argv[5]),
+                  "complete": first and rc == 0 and edits > 0 and replans == edits, "ms": ms,
+                  "failures": [f.strip() for f in fail]}))
+EOF
+    rm -f "$tmp"/s"$seed"*.json
+    printf '.'
+  done
+  echo
+  python3 - "$tmp/story.jsonl" "$OUT/story.json" <<'EOF'
+import json, sys
+seeds = [json.loads(l) for l in open(sys.argv[1])]
+json.dump({"problem": "hrp2_replanning", "edits": max(s["edits"] for s in seeds), "seeds": seeds},
+          open(sys.argv[2], "w"), indent=1)
+EOF
+fi
+
+python3 - "$OUT/machine.json" "$RUNS" "$load_before" "$started" <<'EOF'
+import json, os, subprocess, sys
+cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
+commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
+dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "src", "include", "apps"],
+                       capture_output=True, text=True).stdout.strip()
+json.dump({"commit": commit + (" (+ uncommitted changes in src/include/apps)" if dirty else ""),
+           "date": sys.argv[4], "nproc": os.cpu_count(), "cpu": cpu, "load_before": sys.argv[3],
+           "load_after": " ".join(open("/proc/loadavg").read().split()[:3]),
+           "command": f"scripts/reproduce-results.sh {sys.argv[2]}"}, open(sys.argv[1], "w"), indent=1)
+EOF
+
+python3 scripts/results-report.py "$OUT" docs/results.md
