@@ -18,6 +18,10 @@ PACKAGES=(
 if [[ "${ACYCLIC_WITH_BROWSER:-0}" == "1" ]]; then
   PACKAGES+=(chromium imagemagick)
 fi
+# Optional: the plots of scripts/reproduce-results.sh (docs/results.md); ACYCLIC_WITH_RESULTS=1.
+if [[ "${ACYCLIC_WITH_RESULTS:-0}" == "1" ]]; then
+  PACKAGES+=(python3-matplotlib)
+fi
 
 SUDO=""
 if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi

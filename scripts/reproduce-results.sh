@@ -3,13 +3,16 @@
 # scenario files, `acyclic calibrate` on HRP-2 stairs (Table I), the whole replanning story
 # (plan + three edits + replans, every plan verified) over several seeds, then the tables and
 # PNG plots of docs/results.md regenerated from the JSON by scripts/results-report.py
-# (python3-matplotlib for the plots; not needed by the build or the tests).
+# (python3-matplotlib for the plots: ACYCLIC_WITH_RESULTS=1 scripts/install-deps.sh; not needed by
+# the build or the tests).
 #
 #   scripts/reproduce-results.sh [RUNS]          # RUNS per scenario, default 1000
 #
 # Environment: ACYCLIC (the CLI, default build/bin/acyclic), OUT (results folder, default
 # docs/results), STORY_SEEDS (replanning stories, default 100), CAL_SAMPLES (default 10000),
-# SCENARIOS (space-separated subset), SKIP_CAL=1 / SKIP_STORY=1 (keep the JSON already in OUT).
+# SCENARIOS (space-separated subset), SKIP_CAL=1 / SKIP_STORY=1 (keep the JSON already in OUT),
+# PYTHON (default /usr/bin/python3), REPORT (the Markdown file whose generated part is
+# rewritten, default docs/results.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -18,6 +21,7 @@ ACYCLIC="${ACYCLIC:-build/bin/acyclic}"
 OUT="${OUT:-docs/results}"
 STORY_SEEDS="${STORY_SEEDS:-100}"
 CAL_SAMPLES="${CAL_SAMPLES:-10000}"
+PYTHON="${PYTHON:-/usr/bin/python3}"  # Debian's, where python3-matplotlib is installed
 SCENARIOS="${SCENARIOS:-hrp2_stairs hrp2_standing hrp2_car_egress hyq_rubble hyq_race hrp2_replanning}"
 [[ -x "$ACYCLIC" ]] || { echo "reproduce-results: $ACYCLIC not found (build it, or set ACYCLIC=...)" >&2; exit 2; }
 mkdir -p "$OUT"
@@ -51,7 +55,7 @@ if [[ "${SKIP_STORY:-0}" != "1" ]]; then
       plans=$((plans + 1))
       if "$ACYCLIC" verify data/problems/hrp2_replanning.yaml "$f" >/dev/null 2>&1; then valid=$((valid + 1)); fi
     done
-    python3 - "$tmp/out" "$seed" "$rc" "$plans" "$valid" >>"$tmp/story.jsonl" <<'EOF'
+    "$PYTHON" - "$tmp/out" "$seed" "$rc" "$plans" "$valid" >>"$tmp/story.jsonl" <<'EOF'
 import json, re, sys
 text = open(sys.argv[1]).read()
 ms = sum(float(g) + float(c) for g, c in re.findall(r"guide ([0-9.]+) \+ contacts ([0-9.]+)", text))
@@ -69,7 +73,7 @@ EOF
     printf '.'
   done
   echo
-  python3 - "$tmp/story.jsonl" "$OUT/story.json" <<'EOF'
+  "$PYTHON" - "$tmp/story.jsonl" "$OUT/story.json" <<'EOF'
 import json, sys
 seeds = [json.loads(l) for l in open(sys.argv[1])]
 json.dump({"problem": "hrp2_replanning", "edits": max(s["edits"] for s in seeds), "seeds": seeds},
@@ -77,7 +81,7 @@ json.dump({"problem": "hrp2_replanning", "edits": max(s["edits"] for s in seeds)
 EOF
 fi
 
-python3 - "$OUT/machine.json" "$RUNS" "$load_before" "$started" <<'EOF'
+"$PYTHON" - "$OUT/machine.json" "$RUNS" "$load_before" "$started" <<'EOF'
 import json, os, subprocess, sys
 cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
 commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
@@ -89,4 +93,4 @@ json.dump({"commit": commit + (" (+ uncommitted changes in src/include/apps)" if
            "command": f"scripts/reproduce-results.sh {sys.argv[2]}"}, open(sys.argv[1], "w"), indent=1)
 EOF
 
-python3 scripts/results-report.py "$OUT" docs/results.md
+"$PYTHON" scripts/results-report.py "$OUT" "${REPORT:-docs/results.md}"

@@ -83,7 +83,7 @@ def table_ii(benches):
         fails = ", ".join(f"{k} {v}" for k, v in sorted(b["statuses"].items()) if k != "solved") or "–"
         label = name + (" (first plan)" if name == "hrp2_replanning" else "")
         out.append(f"| {label} | {b['runs']} ({b['seed']}–{b['seed'] + b['runs'] - 1}) | {b['solved']} | "
-                   f"**{rate:.1f} %** | {fmt(paper, 0) if paper is not None else '–'} % | {verdict} | {fails} |")
+                   f"**{rate:.1f} %** | {str(paper) + ' %' if paper is not None else '–'} | {verdict} | {fails} |")
     return out
 
 
@@ -162,13 +162,13 @@ def story_table(story):
     out = [f"Whole story (first plan + {story['edits']} replans) solved for **{len(whole)} of {len(seeds)} seeds** "
            f"({seeds[0]['seed']}–{seeds[-1]['seed']}); every plan written verified: "
            f"{sum(s['verified'] for s in seeds)} valid of {sum(s['plans'] for s in seeds)} written.", "",
-           "| seed | first plan solved | plans written | replans solved | exit | time (ms, guide + P2, all plans) |",
-           "|---|---|---|---|---|---|"]
+           "| seed (not complete) | first plan solved | plans written | replans solved | exit | time (ms, guide + P2, all plans) | failures |",
+           "|---|---|---|---|---|---|---|"]
     for s in seeds:
         if s["complete"]:
             continue
         out.append(f"| {s['seed']} | {'yes' if s['first_solved'] else 'no'} | {s['plans']} | {s['replans_solved']} "
-                   f"| {s['exit']} | {s['ms']:.0f} |")
+                   f"| {s['exit']} | {s['ms']:.0f} | {'; '.join(s['failures']) or '–'} |")
     ms = [s["ms"] for s in whole]
     if ms:
         out.append("")
@@ -189,23 +189,30 @@ def plots(benches, cal, outdir):
     made = []
     names = [n for n in SCENARIOS if n in benches and solved_runs(benches[n])]
     # Time per stage, box plots per scenario (solved runs).
-    fig, axes = plt.subplots(1, len(names), figsize=(3.2 * len(names), 4), squeeze=False)
-    for ax, name in zip(axes[0], names):
+    cols = min(3, len(names))
+    rows = (len(names) + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(4 * cols, 3.6 * rows), squeeze=False)
+    for ax in axes.flat[len(names):]:
+        ax.set_visible(False)
+    for ax, name in zip(axes.flat, names):
         runs = [run_ms(r) for r in solved_runs(benches[name])]
         data = [[r[k] for r in runs] for k, _ in STAGES]
         ax.boxplot(data, labels=[lab for _, lab in STAGES], showfliers=True, flierprops={"markersize": 2})
         ax.set_yscale("log")
         ax.set_title(f"{name}\n({len(runs)} solved)", fontsize=9)
         ax.tick_params(axis="x", labelsize=7, rotation=45)
-    axes[0][0].set_ylabel("ms per run (log)")
+    for r in range(rows):
+        axes[r][0].set_ylabel("ms per run (log)")
     fig.tight_layout()
     path = os.path.join(outdir, "stage_times.png")
     fig.savefig(path, dpi=90)
     plt.close(fig)
     made.append(path)
     # Time per step, histograms, with the target (paper / 10).
-    fig, axes = plt.subplots(1, len(names), figsize=(3.2 * len(names), 3.2), squeeze=False)
-    for ax, name in zip(axes[0], names):
+    fig, axes = plt.subplots(rows, cols, figsize=(4 * cols, 3 * rows), squeeze=False)
+    for ax in axes.flat[len(names):]:
+        ax.set_visible(False)
+    for ax, name in zip(axes.flat, names):
         per = [run_ms(r)["per_step"] for r in solved_runs(benches[name])]
         ax.hist(per, bins=40, color="tab:blue")
         if name in PAPER_TIMES:
