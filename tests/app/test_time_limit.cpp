@@ -61,6 +61,7 @@ TEST(TimeLimit, UnreachableGoalStopsAtTheLimitWithDiagnostics) {
     SCOPED_TRACE(limit);
     r = plan(problem + " --time-limit " + std::to_string(limit) + " -o " + out);
     EXPECT_EQ(r.code, 1) << r.out;
+    std::printf("time limit %.1f s: exit %d after %.3f s of wall-clock time\n", limit, r.code, r.seconds);
     EXPECT_LE(r.seconds, limit * (1 + kMargin)) << r.out;
     // Where it failed: the guide (P1) found no path, after how long and how much search.
     EXPECT_NE(r.out.find("hyq_unreachable: time_limit"), std::string::npos) << r.out;
