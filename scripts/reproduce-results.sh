@@ -28,6 +28,7 @@ mkdir -p "$OUT"
 
 load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
 started="$(date -u '+%Y-%m-%d %H:%M UTC')"
+commit="$(git rev-parse --short HEAD)"  # the tree when the runs start
 
 for s in $SCENARIOS; do
   echo "== bench $s ($RUNS runs)"
@@ -81,13 +82,13 @@ json.dump({"problem": "hrp2_replanning", "edits": max(s["edits"] for s in seeds)
 EOF
 fi
 
-"$PYTHON" - "$OUT/machine.json" "$RUNS" "$load_before" "$started" <<'EOF'
+"$PYTHON" - "$OUT/machine.json" "$RUNS" "$load_before" "$started" "$commit" <<'EOF'
 import json, os, subprocess, sys
 cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
 commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
 dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "src", "include", "apps"],
                        capture_output=True, text=True).stdout.strip()
-json.dump({"commit": commit + (" (+ uncommitted changes in src/include/apps)" if dirty else ""),
+json.dump({"commit": sys.argv[5] + (" (+ uncommitted changes in src/include/apps)" if dirty else ""),
            "date": sys.argv[4], "nproc": os.cpu_count(), "cpu": cpu, "load_before": sys.argv[3],
            "load_after": " ".join(open("/proc/loadavg").read().split()[:3]),
            "command": f"scripts/reproduce-results.sh {sys.argv[2]}"}, open(sys.argv[1], "w"), indent=1)

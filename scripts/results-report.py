@@ -156,25 +156,46 @@ def table_i(cal):
             "| specificity (paper) | " + paper(1) + " |", inr, outr, why]
 
 
+def story_stage(s):
+    """Where an incomplete story stopped."""
+    if not s["first_solved"]:
+        return "first plan failed" + (" (every replan solved)" if s["replans_solved"] == s["edits"] else "")
+    return f"replan after edit {s['replans_solved'] + 1} failed"
+
+
 def story_table(story):
+    import re
+    from collections import Counter, defaultdict
     seeds = story["seeds"]
     whole = [s for s in seeds if s["complete"]]
     out = [f"Whole story (first plan + {story['edits']} replans) solved for **{len(whole)} of {len(seeds)} seeds** "
-           f"({seeds[0]['seed']}–{seeds[-1]['seed']}); every plan written verified: "
-           f"{sum(s['verified'] for s in seeds)} valid of {sum(s['plans'] for s in seeds)} written.", "",
-           "| seed (not complete) | first plan solved | plans written | replans solved | exit | time (ms, guide + P2, all plans) | failures |",
-           "|---|---|---|---|---|---|---|"]
+           f"({seeds[0]['seed']}–{seeds[-1]['seed']}); plans written and checked by `acyclic verify`: "
+           f"{sum(s['verified'] for s in seeds)} valid of {sum(s['plans'] for s in seeds)}.", ""]
+    ms = [s["ms"] for s in whole]
+    if ms:
+        out += [f"Solved stories, time over all four plans (guide + P2, set-up excluded): min {min(ms):.0f} / avg "
+                f"{sum(ms) / len(ms):.0f} / max {max(ms):.0f} ms.", ""]
+    stages = defaultdict(list)
+    reasons = defaultdict(Counter)
     for s in seeds:
         if s["complete"]:
             continue
-        out.append(f"| {s['seed']} | {'yes' if s['first_solved'] else 'no'} | {s['plans']} | {s['replans_solved']} "
-                   f"| {s['exit']} | {s['ms']:.0f} | {'; '.join(s['failures']) or '–'} |")
-    ms = [s["ms"] for s in whole]
-    if ms:
-        out.append("")
-        out.append(f"Solved stories, time over all four plans (guide + P2): min {min(ms):.0f} / avg "
-                   f"{sum(ms) / len(ms):.0f} / max {max(ms):.0f} ms. The table lists only the seeds that did not "
-                   f"complete.")
+        st = story_stage(s)
+        stages[st].append(s["seed"])
+        for f in s["failures"][:1]:
+            # The reason without the key configuration / guide / state numbers.
+            r = re.sub(r"^contact planning failed at key configuration \d+ of guide \d+( of the replan from state \d+)? ",
+                       "", f)
+            r = re.sub(r" \(last contact attempt.*\)$", "", r)
+            r = re.sub(r"^\(limb (\w+)\): ", r"\1: ", r)
+            reasons[st][r] += 1
+    if stages:
+        out += ["| where the story stopped | seeds | count | most frequent reasons (limb: reason, count) |",
+                "|---|---|---|---|"]
+        for st, ss in sorted(stages.items(), key=lambda kv: -len(kv[1])):
+            shown = ", ".join(str(x) for x in ss[:15]) + (", ..." if len(ss) > 15 else "")
+            top = "; ".join(f"{r} ({n})" for r, n in reasons[st].most_common(3))
+            out.append(f"| {st} | {shown} | {len(ss)} | {top} |")
     return out
 
 
