@@ -23,6 +23,7 @@ STORY_SEEDS="${STORY_SEEDS:-100}"
 CAL_SAMPLES="${CAL_SAMPLES:-10000}"
 PYTHON="${PYTHON:-/usr/bin/python3}"  # Debian's, where python3-matplotlib is installed
 SCENARIOS="${SCENARIOS:-hrp2_stairs hrp2_standing hrp2_car_egress hyq_rubble hyq_race hrp2_replanning}"
+export ACYCLIC STORY_SEEDS CAL_SAMPLES
 [[ -x "$ACYCLIC" ]] || { echo "reproduce-results: $ACYCLIC not found (build it, or set ACYCLIC=...)" >&2; exit 2; }
 mkdir -p "$OUT"
 
@@ -91,7 +92,9 @@ dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", 
 json.dump({"commit": sys.argv[5] + (" (+ uncommitted changes in src/include/apps)" if dirty else ""),
            "date": sys.argv[4], "nproc": os.cpu_count(), "cpu": cpu, "load_before": sys.argv[3],
            "load_after": " ".join(open("/proc/loadavg").read().split()[:3]),
-           "command": f"scripts/reproduce-results.sh {sys.argv[2]}"}, open(sys.argv[1], "w"), indent=1)
+           "command": f"ACYCLIC={os.environ['ACYCLIC']} STORY_SEEDS={os.environ['STORY_SEEDS']} "
+                      f"CAL_SAMPLES={os.environ['CAL_SAMPLES']} scripts/reproduce-results.sh {sys.argv[2]}"},
+          open(sys.argv[1], "w"), indent=1)
 EOF
 
 "$PYTHON" scripts/results-report.py "$OUT" "${REPORT:-docs/results.md}"
