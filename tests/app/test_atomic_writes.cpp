@@ -87,7 +87,10 @@ std::set<std::string> entries(const fs::path& dir) {
 class AtomicWrites : public ::testing::Test {
  protected:
   void SetUp() override {
-    root = fs::temp_directory_path() / "acyclic_test_atomic_writes";
+    // One folder per test and process: ctest runs the tests of this fixture in parallel.
+    root = fs::temp_directory_path() / ("acyclic_test_atomic_writes_" +
+                                        std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                                        "_" + std::to_string(::getpid()));
     fs::remove_all(root);
     out = root / "out";
     fs::create_directories(out);
