@@ -38,6 +38,9 @@ if(ACYCLIC_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
   # LeakSanitizer suppressions of third-party leaks, linked into every executable (acyclic_executable_defaults).
   add_library(acyclic_sanitizer_defaults OBJECT cmake/sanitizer_defaults.cpp)
+  # gcc's shared ASan runtime finds the hook only in the dynamic symbol table.
+  target_link_options(acyclic_sanitizer_defaults INTERFACE -Wl,--export-dynamic-symbol=__lsan_default_suppressions
+                      -Wl,--export-dynamic-symbol=__lsan_default_options)
 endif()
 # Executables (CLI, tests, benchmarks, fuzzers) call this.
 function(acyclic_executable_defaults target)
