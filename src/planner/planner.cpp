@@ -42,8 +42,6 @@ std::uint64_t guideSeed(std::uint64_t seed, int attempt) {
   return z ^ (z >> 31);
 }
 
-namespace {
-
 PlanState toPlanState(const RobotDescription& d, const Scene& scene, const State& s) {
   PlanState p;
   p.root = s.root;
@@ -64,8 +62,6 @@ PlanState toPlanState(const RobotDescription& d, const Scene& scene, const State
   if (s.made >= 0) p.made = d.limbs[static_cast<std::size_t>(s.made)].name;
   return p;
 }
-
-}  // namespace
 
 bool PlannerSetup::fits(const Problem& problem) const {
   if (problem.robot.get() != robot || problem.parameters.samples != samples ||

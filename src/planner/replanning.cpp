@@ -55,27 +55,6 @@ struct SampledPath {
   }
 };
 
-PlanState toPlanState(const RobotDescription& d, const Scene& scene, const State& s) {
-  PlanState p;
-  p.root = s.root;
-  p.q = s.q;
-  p.com = s.com;
-  p.b0 = s.b0;
-  p.robustness = s.robustness;
-  for (const LimbContact& c : s.contacts) {
-    PlanContact pc;
-    pc.limb = d.limbs[static_cast<std::size_t>(c.limb)].name;
-    pc.placement = c.X_WC;
-    pc.normal = c.normal();
-    pc.friction = c.mu;
-    pc.obstacle = c.obstacle >= 0 ? scene.obstacle(static_cast<std::size_t>(c.obstacle)).name() : std::string();
-    p.contacts.push_back(pc);
-  }
-  if (s.broke >= 0) p.broke = d.limbs[static_cast<std::size_t>(s.broke)].name;
-  if (s.made >= 0) p.made = d.limbs[static_cast<std::size_t>(s.made)].name;
-  return p;
-}
-
 int limbOf(const RobotDescription& d, const std::string& name) {
   for (std::size_t k = 0; k < d.limbs.size(); ++k)
     if (d.limbs[k].name == name) return static_cast<int>(k);

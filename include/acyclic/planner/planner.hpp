@@ -88,6 +88,9 @@ class Planner {
   PlannerOptions options_;
 };
 
+/// One P2 state as a plan state (limb and obstacle names, contacts, broke/made).
+PlanState toPlanState(const RobotDescription& robot, const Scene& scene, const State& state);
+
 /// The seed of guide attempt `attempt` (0: the problem's seed itself).
 std::uint64_t guideSeed(std::uint64_t seed, int attempt);
 
