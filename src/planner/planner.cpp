@@ -42,6 +42,21 @@ std::uint64_t guideSeed(std::uint64_t seed, int attempt) {
   return z ^ (z >> 31);
 }
 
+void recordP2(Plan& plan, const SequenceDiagnostics& p2) {
+  plan.timings["generate"] = p2.generateSeconds;
+  plan.timings["maintain"] = p2.maintainSeconds;
+  plan.timings["collision"] = p2.collisionSeconds;
+  plan.timings["equilibrium"] = p2.equilibriumSeconds;
+  plan.counters["intermediate_states"] = p2.intermediateStates;
+  const ContactOutcomeCounts& o = p2.outcomes;
+  plan.counters["outcome_success"] = static_cast<double>(o.success);
+  plan.counters["outcome_no_candidates"] = static_cast<double>(o.noCandidates);
+  plan.counters["outcome_kinematic"] = static_cast<double>(o.kinematic);
+  plan.counters["outcome_unsupported"] = static_cast<double>(o.unsupported);
+  plan.counters["outcome_collision"] = static_cast<double>(o.collision);
+  plan.counters["outcome_equilibrium"] = static_cast<double>(o.equilibrium);
+}
+
 PlanState toPlanState(const RobotDescription& d, const Scene& scene, const State& s) {
   PlanState p;
   p.root = s.root;
@@ -148,10 +163,6 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
     plan.timings["setup"] = setupSeconds;
     plan.timings["guide"] = guideSeconds;
     plan.timings["contacts"] = contactSeconds;
-    plan.timings["generate"] = p2.generateSeconds;
-    plan.timings["maintain"] = p2.maintainSeconds;
-    plan.timings["collision"] = p2.collisionSeconds;
-    plan.timings["equilibrium"] = p2.equilibriumSeconds;
     plan.timings["total"] = total.seconds();
     int changes = 0;
     for (const PlanState& s : plan.states) changes += !s.broke.empty() + !s.made.empty();
@@ -159,14 +170,7 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
     plan.counters["states"] = static_cast<double>(plan.states.size());
     plan.counters["contact_changes"] = changes;
     plan.counters["key_configurations"] = static_cast<double>(plan.keyConfigurations.size());
-    plan.counters["intermediate_states"] = p2.intermediateStates;
-    const ContactOutcomeCounts& o = p2.outcomes;
-    plan.counters["outcome_success"] = static_cast<double>(o.success);
-    plan.counters["outcome_no_candidates"] = static_cast<double>(o.noCandidates);
-    plan.counters["outcome_kinematic"] = static_cast<double>(o.kinematic);
-    plan.counters["outcome_unsupported"] = static_cast<double>(o.unsupported);
-    plan.counters["outcome_collision"] = static_cast<double>(o.collision);
-    plan.counters["outcome_equilibrium"] = static_cast<double>(o.equilibrium);
+    recordP2(plan, p2);
     return result;
   };
 

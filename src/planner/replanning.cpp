@@ -213,10 +213,6 @@ PlanResult Replanner::replan(const Plan& current, int k) const {
     plan.timings["setup"] = 0;  // done once by the Replanner (setupSeconds())
     plan.timings["guide"] = guideSeconds;
     plan.timings["contacts"] = contactSeconds;
-    plan.timings["generate"] = p2.generateSeconds;
-    plan.timings["maintain"] = p2.maintainSeconds;
-    plan.timings["collision"] = p2.collisionSeconds;
-    plan.timings["equilibrium"] = p2.equilibriumSeconds;
     plan.timings["total"] = total.seconds();
     int changes = 0;
     for (std::size_t i = static_cast<std::size_t>(k) + 1; i < plan.states.size(); ++i)
@@ -226,14 +222,7 @@ PlanResult Replanner::replan(const Plan& current, int k) const {
     plan.counters["states"] = static_cast<double>(plan.states.size());
     plan.counters["contact_changes"] = changes;  // of the new part
     plan.counters["key_configurations"] = static_cast<double>(plan.keyConfigurations.size());
-    plan.counters["intermediate_states"] = p2.intermediateStates;
-    const ContactOutcomeCounts& o = p2.outcomes;
-    plan.counters["outcome_success"] = static_cast<double>(o.success);
-    plan.counters["outcome_no_candidates"] = static_cast<double>(o.noCandidates);
-    plan.counters["outcome_kinematic"] = static_cast<double>(o.kinematic);
-    plan.counters["outcome_unsupported"] = static_cast<double>(o.unsupported);
-    plan.counters["outcome_collision"] = static_cast<double>(o.collision);
-    plan.counters["outcome_equilibrium"] = static_cast<double>(o.equilibrium);
+    recordP2(plan, p2);
     return result;
   };
 

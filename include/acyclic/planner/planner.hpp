@@ -91,6 +91,10 @@ class Planner {
 /// One P2 state as a plan state (limb and obstacle names, contacts, broke/made).
 PlanState toPlanState(const RobotDescription& robot, const Scene& scene, const State& state);
 
+/// P2's stage timings (generate, maintain, collision, equilibrium) and counters (intermediate
+/// states, Table III outcome counts) into plan.timings / plan.counters.
+void recordP2(Plan& plan, const SequenceDiagnostics& p2);
+
 /// The seed of guide attempt `attempt` (0: the problem's seed itself).
 std::uint64_t guideSeed(std::uint64_t seed, int attempt);
 
