@@ -13,6 +13,7 @@
 #include "acyclic/planner/planner.hpp"
 #include "acyclic/planner/verify.hpp"
 #include "acyclic/scene/scene_io.hpp"
+#include "planner/scenario_problems.hpp"
 
 using namespace acyclic;
 
@@ -24,14 +25,7 @@ std::string dump(const VerifyReport& r) {
   return out;
 }
 
-std::shared_ptr<const RobotDescription> robot(const std::string& name) {
-  static std::map<std::string, std::shared_ptr<const RobotDescription>> cache;
-  auto& slot = cache[name];
-  if (!slot)
-    slot = std::make_shared<RobotDescription>(
-        loadRobotDescription(std::string(ACYCLIC_DATA_DIR) + "/robots/" + name + "/" + name + ".yaml"));
-  return slot;
-}
+std::shared_ptr<const RobotDescription> robot(const std::string& name) { return test::scenarioRobot(name); }
 
 // HyQ on a flat floor (top at z = 0), walking `distance` forward from the standing posture.
 Problem hyqFlat(double distance, std::uint64_t seed) {
@@ -58,32 +52,8 @@ Problem hyqFlat(double distance, std::uint64_t seed) {
   return p;
 }
 
-// data/problems/hrp2_stairs.yaml, built in code.
-Problem hrp2Stairs(std::uint64_t seed) {
-  Problem p;
-  p.name = "hrp2_stairs";
-  p.robot = robot("hrp2");
-  p.scene = std::make_shared<Scene>(loadScene(std::string(ACYCLIC_DATA_DIR) + "/scenes/stairs.yaml"));
-  const RobotDescription& d = *p.robot;
-  p.limbs = {d.limbIndex("rleg"), d.limbIndex("lleg"), d.limbIndex("rarm")};
-  for (const Limb& l : d.limbs) p.heuristics.push_back(l.heuristic);
-  p.heuristics[static_cast<std::size_t>(d.limbIndex("rarm"))] = "efort";
-  p.requiredLimbs = {"rleg", "lleg"};
-  SurfaceFilter legs;
-  legs.maxAngle = 30.0 * kPi / 180.0;
-  p.surfaceFilters = {{"rleg", legs}, {"lleg", legs}};
-  ExtraRootJoints extra(2);
-  extra << 0, 0;
-  p.start = RootConfiguration(Vec3(0, 0, 0.6487), Quat::Identity(), extra);
-  p.goal = RootConfiguration(Vec3(2.1, 0, 1.0987), Quat::Identity(), extra);
-  p.positionBounds = Eigen::AlignedBox3d(Vec3(-0.5, -0.5, 0.55), Vec3(2.6, 0.5, 1.2));
-  p.rpyLower = Vec3(-0.1, -0.1, -0.3);
-  p.rpyUpper = Vec3(0.1, 0.1, 0.3);
-  p.parameters.samples = 3000;
-  p.parameters.seed = seed;
-  p.parameters.timeLimit = 60;
-  return p;
-}
+// data/problems/hrp2_stairs.yaml, built in code (scenario_problems.hpp).
+Problem hrp2Stairs(std::uint64_t seed) { return test::stairsProblem(seed); }
 
 }  // namespace
 
