@@ -13,9 +13,17 @@
 
 // Counting allocator: malloc is interposed (Eigen allocates with malloc, operator new ends in
 // malloc too) and forwards to glibc; the allocation-free tests switch counting on around the
-// calls under test. Not under AddressSanitizer, which owns malloc.
+// calls under test. Not under AddressSanitizer, which owns malloc (gcc defines
+// __SANITIZE_ADDRESS__, clang 14 only answers __has_feature; interposing malloc under clang's
+// static ASan runtime aborts the program before main).
 #if defined(__SANITIZE_ADDRESS__)
 #define ACYCLIC_COUNT_MALLOC 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ACYCLIC_COUNT_MALLOC 0
+#else
+#define ACYCLIC_COUNT_MALLOC 1
+#endif
 #else
 #define ACYCLIC_COUNT_MALLOC 1
 #endif
