@@ -16,182 +16,111 @@ namespace acyclic {
 
 namespace {
 
-constexpr unsigned kTreeDepth = 16;
-constexpr int kKeyOffset = 32768;  // octomap's tree_max_val for depth 16
 // Margin (m) of the conservative node tests, so that their rounding never drops a triangle
 // that the exact test would accept.
 constexpr double kSlack = 1e-9;
 
+// The node tests of a node's children: keep[8 i + j] = 1 when triangle list[i] may be within
+// `reach` of the float box j of (c, h) (the arrays start at the first child; lanes past the
+// last child are computed and ignored): every AABB gap |c_t - c| - (h_t + h) and the plane's
+// slab excess |n.c - n.a| - |n|.h is <= reach.
+ACYCLIC_VECTOR_CLONES void childTests(const float* __restrict cx, const float* __restrict cy,
+                                      const float* __restrict cz, const float* __restrict hx,
+                                      const float* __restrict hy, const float* __restrict hz,
+                                      const CandidateQueryData::NodeBound* bounds, const int* list, int n, float reach,
+                                      int* __restrict keep) {
+  for (int i = 0; i < n; ++i) {
+    const CandidateQueryData::NodeBound& B = bounds[list[i]];
+    const float tcx = B.c[0], tcy = B.c[1], tcz = B.c[2], thx = B.h[0], thy = B.h[1], thz = B.h[2];
+    const float n0 = B.n[0], n1 = B.n[1], n2 = B.n[2], na = B.na, a0 = B.nAbs[0], a1 = B.nAbs[1], a2 = B.nAbs[2];
+    for (int j = 0; j < 8; ++j) {
+      const float gx = std::fabs(tcx - cx[j]) - (thx + hx[j]);
+      const float gy = std::fabs(tcy - cy[j]) - (thy + hy[j]);
+      const float gz = std::fabs(tcz - cz[j]) - (thz + hz[j]);
+      const float gs = std::fabs(n0 * cx[j] + n1 * cy[j] + n2 * cz[j] - na) - (a0 * hx[j] + a1 * hy[j] + a2 * hz[j]);
+      const float gxy = gx > gy ? gx : gy;
+      const float gzs = gz > gs ? gz : gs;
+      const float g = gxy > gzs ? gxy : gzs;
+      keep[8 * i + j] = g <= reach ? 1 : 0;
+    }
+  }
+}
+
+// Depth-first descent of the database's linear octree (nodes with the bounds of their
+// samples): keeps at each node the triangles that may be within eps of its samples' box and
+// records the nodes of level `blockLevel` as blocks.
 struct Traversal {
-  const octomap::OcTree& tree;
   const LimbSampleDatabase& db;
-  double eps, res;
+  float reach;  // eps plus the float tests' error bound
   CandidateQueryData& data;
   CandidateResult& result;
-  unsigned levels;  // blocks are the nodes `levels` above the leaves
-  int cursor = 0;   // cell (or voxel) table position: nodes are met in increasing Morton order
+  int blockLevel;
 
-  // Keeps the triangles of data.active[begin, end) that may be within eps of the node box
-  // (min key k, Morton code `code`); data.active[end, ...) is free scratch.
-  void visit(const octomap::OcTreeNode* node, unsigned depth, const unsigned k[3], std::uint64_t code,
-             std::size_t begin, std::size_t end) {
-    ++result.nodesVisited;
-    const unsigned blockDepth = kTreeDepth - levels;
-    if (levels >= 1 && depth + 1 >= blockDepth) {
-      cells(depth, code, begin, end);
-      return;
+  // The nodes [first, last) (at most 8) of `level`, each with the triangles of
+  // data.active[begin, end) that it may be within eps of; data.active[end, ...) is free
+  // scratch. `same`: a single node holding the same samples as its parent, hence the same
+  // box: no new test.
+  void visit(int level, int first, int last, std::size_t begin, std::size_t end, bool same) {
+    const std::size_t n = end - begin;
+    const int k = last - first;
+    if (!same) {
+      const LimbSampleDatabase::IndexBoxes& f = db.indexBoxes(level);
+      if (data.keep.size() < 8 * n) data.keep.resize(8 * n);
+      const std::size_t o = static_cast<std::size_t>(first);
+      childTests(f.c[0].data() + o, f.c[1].data() + o, f.c[2].data() + o, f.h[0].data() + o, f.h[1].data() + o,
+                 f.h[2].data() + o, data.bounds.data(), data.active.data() + begin, static_cast<int>(n), reach,
+                 data.keep.data());
+      result.triangleTests += static_cast<int>(n) * k;
     }
-    const double size = res * static_cast<double>(1u << (kTreeDepth - depth));
-    const double h = 0.5 * size;
-    double c[3];
-    for (int a = 0; a < 3; ++a) c[a] = (static_cast<double>(static_cast<int>(k[a]) - kKeyOffset)) * res + h;
-    const double reach = h + eps + kSlack;
-    result.triangleTests += static_cast<int>(end - begin);
-    const double lo0 = c[0] - reach, lo1 = c[1] - reach, lo2 = c[2] - reach;
-    const double hi0 = c[0] + reach, hi1 = c[1] + reach, hi2 = c[2] + reach;
-    const double slab = eps + kSlack;
-    const CandidateQueryData::NodeBound* bounds = data.bounds.data();
-    int* active = data.active.data();
-    // Branch-free filter: every index is written, the cursor only advances for kept ones.
-    std::size_t out = end;
-    for (std::size_t t = begin; t < end; ++t) {
-      const int ti = active[t];
-      const CandidateQueryData::NodeBound& B = bounds[ti];
-      const double s = B.n[0] * c[0] + B.n[1] * c[1] + B.n[2] * c[2] - B.na;
-      const bool keep = (B.lo[0] <= hi0) & (B.lo[1] <= hi1) & (B.lo[2] <= hi2) & (B.hi[0] >= lo0) & (B.hi[1] >= lo1) &
-                        (B.hi[2] >= lo2) & (std::abs(s) <= h * B.nAbsSum + slab);
-      active[out] = ti;
-      out += keep ? 1 : 0;
-    }
-    if (out == end) return;
-    if (depth == blockDepth) {
-      voxel(code, end, out);  // levels == 0
-    } else if (tree.nodeHasChildren(node)) {
-      const unsigned half = 1u << (kTreeDepth - depth - 1);
-      const unsigned shift = 3 * (kTreeDepth - depth - 1);
-      for (unsigned i = 0; i < 8; ++i) {
-        if (!tree.nodeChildExists(node, i)) continue;
-        const unsigned kc[3] = {k[0] + ((i & 1) ? half : 0), k[1] + ((i & 2) ? half : 0), k[2] + ((i & 4) ? half : 0)};
-        visit(tree.getNodeChild(node, i), depth + 1, kc, code | (std::uint64_t{i} << shift), end, out);
-      }
-    }
-  }
-
-  // Keeps the triangles in[0, n) that may be within eps of the box [lo, hi] (the node test on
-  // the box of a node's samples instead of its cube) and writes them to out. @return how many.
-  int boxFilter(const double lo[3], const double hi[3], const int* in, std::size_t n, int* out) {
-    result.triangleTests += static_cast<int>(n);
-    const double c0 = 0.5 * (lo[0] + hi[0]), c1 = 0.5 * (lo[1] + hi[1]), c2 = 0.5 * (lo[2] + hi[2]);
-    const double h0 = 0.5 * (hi[0] - lo[0]), h1 = 0.5 * (hi[1] - lo[1]), h2 = 0.5 * (hi[2] - lo[2]);
-    const double m = eps + kSlack;
-    const double lo0 = lo[0] - m, lo1 = lo[1] - m, lo2 = lo[2] - m;
-    const double hi0 = hi[0] + m, hi1 = hi[1] + m, hi2 = hi[2] + m;
-    const CandidateQueryData::NodeBound* bounds = data.bounds.data();
-    int kept = 0;
-    for (std::size_t t = 0; t < n; ++t) {
-      const int ti = in[t];
-      const CandidateQueryData::NodeBound& B = bounds[ti];
-      const double s = B.n[0] * c0 + B.n[1] * c1 + B.n[2] * c2 - B.na;
-      const double r = B.nAbs[0] * h0 + B.nAbs[1] * h1 + B.nAbs[2] * h2;
-      const bool keep = (B.lo[0] <= hi0) & (B.lo[1] <= hi1) & (B.lo[2] <= hi2) & (B.hi[0] >= lo0) & (B.hi[1] >= lo1) &
-                        (B.hi[2] >= lo2) & (std::abs(s) <= r + m);
-      out[kept] = ti;
-      kept += keep ? 1 : 0;
-    }
-    return kept;
-  }
-
-  // Records the block of cells [c0, c1), whose samples' box is [lo, hi], with those of the
-  // triangles in[0, n) that may be within eps of that box.
-  void record(int c0, int c1, const double lo[3], const double hi[3], const int* in, std::size_t n) {
-    const std::size_t base = data.blockTriangles.size();
-    data.blockTriangles.resize(base + n);
-    const int kept = boxFilter(lo, hi, in, n, data.blockTriangles.data() + base);
-    data.blockTriangles.resize(base + static_cast<std::size_t>(kept));
-    if (kept == 0) return;
-    data.blocks.push_back({db.cellStart(c0), db.cellStart(c1), static_cast<int>(base), static_cast<int>(base) + kept});
-  }
-
-  // levels >= 1, a node at depth blockDepth - 1 (or blockDepth when the traversal starts
-  // there) with the triangles data.active[begin, end): its cells (level-1 nodes, whose sample
-  // boxes the database keeps) are contiguous in the cell table. The node's triangles are
-  // filtered against the box of its samples (usually much smaller than its cube), then each
-  // block (the cells sharing their code above the block level) against its own samples' box.
-  void cells(unsigned depth, std::uint64_t code, std::size_t begin, std::size_t end) {
-    const std::uint64_t span = std::uint64_t{1} << (3 * (kTreeDepth - depth));  // voxel codes below the node
-    const int c0 = db.cellFrom(code >> 3, cursor);
-    const int c1 = db.cellFrom((code + span) >> 3, c0);
-    cursor = c1;
-    if (c0 >= c1) return;
-    // The node's blocks (at most 8) and their boxes.
-    struct Group {
-      int c0, c1;
-      double lo[3], hi[3];
-    } groups[8];
-    int ng = 0;
-    const unsigned shift = 3 * (levels - 1);  // cell code bits below the block level
-    for (int c = c0; c < c1; ++ng) {
-      Group& g = groups[ng];
-      const std::uint64_t prefix = db.cellCode(c) >> shift;
-      const double* box = db.cellBox(c);
-      for (int a = 0; a < 3; ++a) {
-        g.lo[a] = box[a];
-        g.hi[a] = box[3 + a];
-      }
-      g.c0 = c;
-      for (++c; c < c1 && (db.cellCode(c) >> shift) == prefix; ++c) {
-        box = db.cellBox(c);
-        for (int a = 0; a < 3; ++a) {
-          g.lo[a] = box[a] < g.lo[a] ? box[a] : g.lo[a];
-          g.hi[a] = box[3 + a] > g.hi[a] ? box[3 + a] : g.hi[a];
+    // Children lists at end + j n; the keep flags are consumed before the descent overwrites them.
+    std::size_t counts[8];
+    for (int j = 0; j < k; ++j) {
+      int* out = data.active.data() + end + static_cast<std::size_t>(j) * n;
+      const int* in = data.active.data() + begin;
+      std::size_t c = 0;
+      if (same) {
+        std::copy(in, in + n, out);
+        c = n;
+      } else {
+        const int* kj = data.keep.data() + j;
+        for (std::size_t i = 0; i < n; ++i) {
+          out[c] = in[i];
+          c += kj[8 * i];
         }
       }
-      g.c1 = c;
+      counts[j] = c;
     }
-    if (ng == 1) {  // one block (or the node is the block): no separate node test
-      record(groups[0].c0, groups[0].c1, groups[0].lo, groups[0].hi, data.active.data() + begin, end - begin);
-      return;
-    }
-    double lo[3], hi[3];
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = groups[0].lo[a];
-      hi[a] = groups[0].hi[a];
-    }
-    for (int i = 1; i < ng; ++i)
-      for (int a = 0; a < 3; ++a) {
-        lo[a] = std::min(lo[a], groups[i].lo[a]);
-        hi[a] = std::max(hi[a], groups[i].hi[a]);
+    const std::vector<LimbSampleDatabase::IndexNode>& nodes = db.indexLevel(level);
+    for (int j = 0; j < k; ++j) {
+      if (counts[j] == 0) continue;
+      ++result.nodesVisited;
+      const std::size_t b = end + static_cast<std::size_t>(j) * n, e = b + counts[j];
+      const LimbSampleDatabase::IndexNode& node = nodes[static_cast<std::size_t>(first + j)];
+      if (level == blockLevel) {
+        const std::size_t base = static_cast<std::size_t>(data.blockTriangleCount);
+        if (data.blockTriangles.size() < base + counts[j])
+          data.blockTriangles.resize(std::max(2 * data.blockTriangles.size(), base + counts[j]));
+        std::copy(data.active.begin() + static_cast<std::ptrdiff_t>(b),
+                  data.active.begin() + static_cast<std::ptrdiff_t>(e),
+                  data.blockTriangles.begin() + static_cast<std::ptrdiff_t>(base));
+        data.blockTriangleCount += static_cast<int>(counts[j]);
+        data.blocks.push_back({node.first, node.last, static_cast<int>(base), static_cast<int>(base + counts[j])});
+        continue;
       }
-    int* active = data.active.data();
-    const std::size_t n = static_cast<std::size_t>(boxFilter(lo, hi, active + begin, end - begin, active + end));
-    if (n == 0) return;
-    for (int i = 0; i < ng; ++i) record(groups[i].c0, groups[i].c1, groups[i].lo, groups[i].hi, active + end, n);
-  }
-
-  // levels == 0: the samples of voxel `code` as one block, with those of the triangles
-  // data.active[begin, end) that may be within eps of their box.
-  void voxel(std::uint64_t code, std::size_t begin, std::size_t end) {
-    cursor = db.voxelFrom(code, cursor);
-    const int v1 = db.voxelFrom(code + 1, cursor);
-    const int first = cursor < db.voxelCount() ? db.voxelStart(cursor) : db.size();
-    const int last = v1 < db.voxelCount() ? db.voxelStart(v1) : db.size();
-    cursor = v1;
-    if (first >= last) return;
-    double lo[3], hi[3];
-    const double* p = db.positions();
-    for (int a = 0; a < 3; ++a) lo[a] = hi[a] = p[3 * first + a];
-    for (int i = first + 1; i < last; ++i)
-      for (int a = 0; a < 3; ++a) {
-        lo[a] = std::min(lo[a], p[3 * i + a]);
-        hi[a] = std::max(hi[a], p[3 * i + a]);
+      // A later sibling's list lies after this one: the descent's scratch starts past all k.
+      const std::size_t scratch = end + static_cast<std::size_t>(k) * n;
+      if (j + 1 == k) {
+        visit(level - 1, node.childBegin, node.childEnd, b, e, node.childEnd - node.childBegin == 1);
+      } else {
+        // Move the list to the scratch start so the child's own scratch does not overwrite
+        // the siblings' lists.
+        std::copy(data.active.begin() + static_cast<std::ptrdiff_t>(b),
+                  data.active.begin() + static_cast<std::ptrdiff_t>(e),
+                  data.active.begin() + static_cast<std::ptrdiff_t>(scratch));
+        visit(level - 1, node.childBegin, node.childEnd, scratch, scratch + counts[j],
+              node.childEnd - node.childBegin == 1);
       }
-    const std::size_t n = end - begin;
-    const std::size_t base = data.blockTriangles.size();
-    data.blockTriangles.resize(base + n);
-    const int kept = boxFilter(lo, hi, data.active.data() + begin, n, data.blockTriangles.data() + base);
-    data.blockTriangles.resize(base + static_cast<std::size_t>(kept));
-    if (kept == 0) return;
-    data.blocks.push_back({first, last, static_cast<int>(base), static_cast<int>(base) + kept});
+    }
   }
 };
 
@@ -206,7 +135,7 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
   data.floatPlanes.clear();
   data.active.clear();
   data.blocks.clear();
-  data.blockTriangles.clear();
+  data.blockTriangleCount = 0;
   if (db.size() == 0 || scene.empty()) return;
   const double eps = std::max(0.0, request.epsilon);
   // The database's bounds inflated by eps, in L and as a world AABB.
@@ -260,13 +189,17 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
       data.triangles.push_back(T);
       CandidateQueryData::NodeBound B;
       for (int a = 0; a < 3; ++a) {
-        B.lo[a] = T.lo[a];
-        B.hi[a] = T.hi[a];
-        B.n[a] = T.n[a];
+        const double c = 0.5 * (T.lo[a] + T.hi[a]);
+        B.c[a] = static_cast<float>(c);
+        // Half size rounded up, covering the centre's rounding: the float box contains the AABB.
+        const double need = std::max(T.hi[a] - static_cast<double>(B.c[a]), static_cast<double>(B.c[a]) - T.lo[a]);
+        B.h[a] = static_cast<float>(need);
+        while (static_cast<double>(B.h[a]) < need) B.h[a] = std::nextafter(B.h[a], HUGE_VALF);
+        B.n[a] = static_cast<float>(T.n[a]);
+        B.nAbs[a] = std::abs(B.n[a]);
+        B.pad[a] = 0;
       }
-      B.na = T.n.dot(T.a);
-      B.nAbsSum = T.nAbsSum;
-      for (int a = 0; a < 3; ++a) B.nAbs[a] = std::abs(T.n[a]);
+      B.na = static_cast<float>(T.n.dot(T.a));
       data.bounds.push_back(B);
       CandidateQueryData::Plane P;
       for (int a = 0; a < 3; ++a) {
@@ -296,73 +229,20 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
   // arithmetic (docs/contact-generation.md).
   const Vec3 extent = db.bounds().min().cwiseAbs().cwiseMax(db.bounds().max().cwiseAbs());
   data.floatMargin = 1e-6 + 4e-6 * (extent.sum() + offsets);
-  const octomap::OcTree& tree = db.octree();
-  const octomap::OcTreeNode* root = tree.getRoot();
-  if (!root) return;
-  // Per-depth lists, each at most all the triangles: room for the whole descent.
+  // Triangle lists: each level of the descent uses at most 9 lists of at most all the
+  // triangles (its nodes' lists and the next level's input).
   const std::size_t nt = data.triangles.size();
-  data.active.resize(nt * (kTreeDepth + 2));
+  const int top = db.indexLevels() - 1;
+  data.active.resize(nt * (9 * static_cast<std::size_t>(top + 1) + 1));
   for (std::size_t t = 0; t < nt; ++t) data.active[t] = static_cast<int>(t);
-  const unsigned levels = static_cast<unsigned>(std::min(8, std::max(0, request.blockLevels)));
-  Traversal tr{tree, db, eps, db.resolution(), data, result, levels, 0};
-  // Start at the deepest level where the samples' bounds span at most 2 nodes per axis: the
-  // nodes above are huge (the root is kilometres wide) and would keep every triangle.
-  octomap::OcTreeKey kLo, kHi;
-  if (!tree.coordToKeyChecked(
-          octomap::point3d(static_cast<float>(db.bounds().min().x()), static_cast<float>(db.bounds().min().y()),
-                           static_cast<float>(db.bounds().min().z())),
-          kLo) ||
-      !tree.coordToKeyChecked(
-          octomap::point3d(static_cast<float>(db.bounds().max().x()), static_cast<float>(db.bounds().max().y()),
-                           static_cast<float>(db.bounds().max().z())),
-          kHi)) {
-    const unsigned k0[3] = {0, 0, 0};
-    tr.visit(root, 0, k0, 0, 0, nt);
-    return;
-  }
-  unsigned depth = kTreeDepth - levels;
-  auto spans = [&](unsigned d) {
-    const unsigned shift = kTreeDepth - d;
-    for (int a = 0; a < 3; ++a)
-      if ((static_cast<unsigned>(kHi[a]) >> shift) - (static_cast<unsigned>(kLo[a]) >> shift) > 1) return false;
-    return true;
-  };
-  while (depth > 0 && !spans(depth)) --depth;
-  if (depth == 0) {  // octomap's search reads depth 0 as "the leaves"
-    const unsigned k0[3] = {0, 0, 0};
-    tr.visit(root, 0, k0, 0, 0, nt);
-    return;
-  }
-  // float rounding of coordToKey may miss a sample by a voxel: widen the range by one key.
-  const unsigned shift = kTreeDepth - depth;
-  struct Start {
-    std::uint64_t code;
-    unsigned k[3];
-    const octomap::OcTreeNode* node;
-  };
-  Start starts[27];
-  int ns = 0;
-  unsigned lo[3], hi[3];
-  for (int a = 0; a < 3; ++a) {
-    lo[a] = (std::max(1u, static_cast<unsigned>(kLo[a])) - 1) >> shift;
-    hi[a] = (std::min(65534u, static_cast<unsigned>(kHi[a])) + 1) >> shift;
-  }
-  for (unsigned x = lo[0]; x <= hi[0]; ++x)
-    for (unsigned y = lo[1]; y <= hi[1]; ++y)
-      for (unsigned z = lo[2]; z <= hi[2]; ++z) {
-        Start st;
-        st.k[0] = x << shift;
-        st.k[1] = y << shift;
-        st.k[2] = z << shift;
-        const octomap::OcTreeKey key(static_cast<octomap::key_type>(st.k[0]), static_cast<octomap::key_type>(st.k[1]),
-                                     static_cast<octomap::key_type>(st.k[2]));
-        st.node = tree.search(key, depth);
-        if (!st.node) continue;
-        st.code = mortonCode(key);
-        starts[ns++] = st;
-      }
-  std::sort(starts, starts + ns, [](const Start& a, const Start& b) { return a.code < b.code; });
-  for (int i = 0; i < ns; ++i) tr.visit(starts[i].node, depth, starts[i].k, starts[i].code, 0, nt);
+  // The float node tests err by less than floatMargin (as the block filter's distances):
+  // widening their reach by it keeps every triangle the exact test could accept.
+  const float reach = static_cast<float>(eps + kSlack + data.floatMargin);
+  Traversal tr{db, reach, data, result, std::min(top, std::max(0, request.blockLevels))};
+  // Children are visited in Morton order and samples are stored in that order: blocks come
+  // out by increasing sample index.
+  const int topCount = static_cast<int>(db.indexLevel(top).size());
+  for (int i = 0; i < topCount; i += 8) tr.visit(top, i, std::min(topCount, i + 8), 0, nt, false);
 }
 
 namespace {

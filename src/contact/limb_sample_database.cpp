@@ -222,8 +222,7 @@ void LimbSampleDatabase::index() {
   octree_->updateInnerOccupancy();
   voxelKeys_.shrink_to_fit();
   voxelStart_.shrink_to_fit();
-  // Float copies of the positions and the cells (level-1 nodes) with their samples' bounds,
-  // for candidate retrieval.
+  // Float copies of the positions, for candidate retrieval.
   const std::size_t padded = static_cast<std::size_t>(n) + kFloatPadding;
   xs_.assign(padded, 0.0f);
   ys_.assign(padded, 0.0f);
@@ -234,29 +233,75 @@ void LimbSampleDatabase::index() {
     ys_[static_cast<std::size_t>(i)] = static_cast<float>(x[1]);
     zs_[static_cast<std::size_t>(i)] = static_cast<float>(x[2]);
   }
-  cellCodes_.clear();
-  cellStart_.clear();
-  cellBoxes_.clear();
+  // The linear octree: level 0 from the voxel table, then each level groups the nodes of the
+  // level below that share their code above it.
+  index_.clear();
+  std::vector<std::uint64_t> codes(voxelKeys_), parentCodes;
+  std::vector<IndexNode> level;
+  level.reserve(voxelKeys_.size());
   for (std::size_t v = 0; v < voxelKeys_.size(); ++v) {
-    const std::uint64_t c = voxelKeys_[v] >> 3;
-    if (cellCodes_.empty() || cellCodes_.back() != c) {
-      cellCodes_.push_back(c);
-      cellStart_.push_back(voxelStart_[v]);
-    }
-  }
-  cellStart_.push_back(n);
-  for (std::size_t c = 0; c + 1 < cellStart_.size(); ++c) {
-    double box[6] = {HUGE_VAL, HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-    for (int i = cellStart_[c]; i < cellStart_[c + 1]; ++i)
+    IndexNode node{
+        {HUGE_VAL, HUGE_VAL, HUGE_VAL}, {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}, voxelStart_[v], voxelStart_[v + 1], 0, 0};
+    for (int i = node.first; i < node.last; ++i)
       for (int a = 0; a < 3; ++a) {
-        box[a] = std::min(box[a], pos_[3 * static_cast<std::size_t>(i) + static_cast<std::size_t>(a)]);
-        box[3 + a] = std::max(box[3 + a], pos_[3 * static_cast<std::size_t>(i) + static_cast<std::size_t>(a)]);
+        const double x = pos_[3 * static_cast<std::size_t>(i) + static_cast<std::size_t>(a)];
+        node.lo[a] = std::min(node.lo[a], x);
+        node.hi[a] = std::max(node.hi[a], x);
       }
-    cellBoxes_.insert(cellBoxes_.end(), box, box + 6);
+    level.push_back(node);
   }
-  cellCodes_.shrink_to_fit();
-  cellStart_.shrink_to_fit();
-  cellBoxes_.shrink_to_fit();
+  index_.push_back(std::move(level));
+  while (index_.back().size() > 1 && index_.size() < 17) {
+    const std::vector<IndexNode>& below = index_.back();
+    std::vector<IndexNode> above;
+    parentCodes.clear();
+    for (std::size_t c = 0; c < below.size(); ++c) {
+      const std::uint64_t code = codes[c] >> 3;
+      const IndexNode& child = below[c];
+      if (parentCodes.empty() || parentCodes.back() != code) {
+        parentCodes.push_back(code);
+        above.push_back({{child.lo[0], child.lo[1], child.lo[2]},
+                         {child.hi[0], child.hi[1], child.hi[2]},
+                         child.first,
+                         child.last,
+                         static_cast<int>(c),
+                         static_cast<int>(c) + 1});
+        continue;
+      }
+      IndexNode& node = above.back();
+      for (int a = 0; a < 3; ++a) {
+        node.lo[a] = std::min(node.lo[a], child.lo[a]);
+        node.hi[a] = std::max(node.hi[a], child.hi[a]);
+      }
+      node.last = child.last;
+      node.childEnd = static_cast<int>(c) + 1;
+    }
+    codes.swap(parentCodes);
+    above.shrink_to_fit();
+    index_.push_back(std::move(above));
+  }
+  indexBoxes_.assign(index_.size(), IndexBoxes());
+  for (std::size_t l = 0; l < index_.size(); ++l) {
+    IndexBoxes& f = indexBoxes_[l];
+    const std::size_t count = index_[l].size();
+    for (int a = 0; a < 3; ++a) {
+      f.c[a].assign(count + 8, 0.0f);
+      f.h[a].assign(count + 8, -1.0f);  // padding: never overlaps anything
+    }
+    for (std::size_t i = 0; i < count; ++i)
+      for (int a = 0; a < 3; ++a) {
+        const IndexNode& node = index_[l][i];
+        const double c = 0.5 * (node.lo[a] + node.hi[a]);
+        const float cf = static_cast<float>(c);
+        // Half size rounded up, plus the centre's rounding error (and some): [cf - hf, cf + hf]
+        // contains [lo, hi].
+        const double need = std::max(node.hi[a] - static_cast<double>(cf), static_cast<double>(cf) - node.lo[a]);
+        float hf = static_cast<float>(need);
+        while (static_cast<double>(hf) < need) hf = std::nextafter(hf, HUGE_VALF);
+        f.c[a][i] = cf;
+        f.h[a][i] = hf;
+      }
+  }
 }
 
 int LimbSampleDatabase::voxelSamples(const octomap::OcTreeKey& k, int* begin) const {
@@ -283,19 +328,6 @@ int LimbSampleDatabase::voxelFrom(std::uint64_t morton, int from) const {
   hi = std::min(hi, nv);
   return static_cast<int>(std::lower_bound(voxelKeys_.begin() + lo, voxelKeys_.begin() + hi, morton) -
                           voxelKeys_.begin());
-}
-
-int LimbSampleDatabase::cellFrom(std::uint64_t code, int from) const {
-  const int nc = cellCount();
-  int lo = std::max(0, from), step = 1, hi = lo;
-  while (hi < nc && cellCodes_[static_cast<std::size_t>(hi)] < code) {
-    lo = hi + 1;
-    hi += step;
-    step *= 2;
-  }
-  hi = std::min(hi, nc);
-  return static_cast<int>(std::lower_bound(cellCodes_.begin() + lo, cellCodes_.begin() + hi, code) -
-                          cellCodes_.begin());
 }
 
 void LimbSampleDatabase::joints(int i, LimbVector& out) const {
@@ -326,8 +358,9 @@ std::size_t LimbSampleDatabase::memoryBytes() const {
   for (const auto* v : {&q_, &pos_, &rot_, &manip_, &jjt_}) b += v->capacity() * sizeof(double);
   b += voxelKeys_.capacity() * sizeof(std::uint64_t) + voxelStart_.capacity() * sizeof(int) + limbName_.capacity();
   b += (xs_.capacity() + ys_.capacity() + zs_.capacity()) * sizeof(float);
-  b += cellCodes_.capacity() * sizeof(std::uint64_t) + cellStart_.capacity() * sizeof(int) +
-       cellBoxes_.capacity() * sizeof(double);
+  for (const std::vector<IndexNode>& level : index_) b += level.capacity() * sizeof(IndexNode);
+  for (const IndexBoxes& f : indexBoxes_)
+    for (int a = 0; a < 3; ++a) b += (f.c[a].capacity() + f.h[a].capacity()) * sizeof(float);
   if (octree_) b += octree_->memoryUsage();
   return b;
 }

@@ -74,12 +74,14 @@ struct CandidateQueryData {
     int obstacle, triangle;
   };
   std::vector<Triangle> triangles;
-  /// The node test's data of triangles[i], packed for the traversal: AABB, unit normal n,
-  /// n.a, |n|_1 and |n| per axis (all in L).
+  /// The node test's data of triangles[i] in float, rounded outwards (L): AABB centre and half
+  /// sizes, unit normal n, n.a and |n| per axis.
   struct NodeBound {
-    double lo[3], hi[3], n[3], na, nAbsSum, nAbs[3];
+    float c[3], h[3], n[3], na, nAbs[3], pad[3];
   };
   std::vector<NodeBound> bounds;
+  /// Per triangle and child node, whether the node test keeps it (scratch of the traversal).
+  std::vector<int> keep;
   /// The exact test's data of triangles[i]: unit normal n and inward unit edge normals
   /// ea, eb, ec with their offsets (n.a, ea.a, eb.b, ec.c), in L.
   struct Plane {
@@ -103,7 +105,8 @@ struct CandidateQueryData {
     int first, last, triBegin, triEnd;
   };
   std::vector<Block> blocks;
-  std::vector<int> blockTriangles;
+  std::vector<int> blockTriangles;  // [0, blockTriangleCount) in use; grown, never shrunk
+  int blockTriangleCount = 0;
 };
 
 /// First phase of findCandidates: fills data.blocks (increasing sample ranges), a superset of

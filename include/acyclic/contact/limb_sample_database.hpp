@@ -14,8 +14,9 @@
 /// respect to the limb's joints (eq. 15), and J J^T itself (3 x 3 symmetric) for EFORT (eq. 14).
 ///
 /// The octree (octomap::OcTree, resolution a parameter) marks every voxel holding at least one
-/// sample as occupied; a sorted voxel table maps each occupied leaf to its samples. Candidate
-/// retrieval (candidate_retrieval.hpp) traverses the octree, never all samples.
+/// sample as occupied; a sorted voxel table maps each occupied leaf to its samples, and the
+/// occupied nodes are also kept as a linear octree with the exact bounds of their samples
+/// (indexLevel). Candidate retrieval (candidate_retrieval.hpp) traverses it, never all samples.
 ///
 /// Cache files: binary, `<dir>/<robot>_<limb>_<key>.samples`, written atomically; see
 /// docs/contact-generation.md for the layout. Stale (key mismatch) and corrupt (bad magic,
@@ -109,17 +110,26 @@ class LimbSampleDatabase {
   const float* ys() const { return ys_.data(); }
   const float* zs() const { return zs_.data(); }
 
-  /// Cells: the occupied octree nodes one level above the leaves (2 x 2 x 2 voxels), in Morton
-  /// order. Cell c holds samples [cellStart(c), cellStart(c + 1)); cellCode(c) is the Morton
-  /// code of its voxels >> 3; cellBox(c) the bounds of its samples' contact points (lo x y z,
-  /// hi x y z, L). Derived from the positions at build and load, like the octree.
-  int cellCount() const { return static_cast<int>(cellCodes_.size()); }
-  std::uint64_t cellCode(int c) const { return cellCodes_[static_cast<std::size_t>(c)]; }
-  int cellStart(int c) const { return cellStart_[static_cast<std::size_t>(c)]; }
-  const double* cellBox(int c) const { return &cellBoxes_[6 * static_cast<std::size_t>(c)]; }
-  /// Index of the first cell whose code is >= code, searching from cell `from` on (cellCount()
-  /// if none).
-  int cellFrom(std::uint64_t code, int from) const;
+  /// The occupied nodes of the octree as a linear octree with exact bounds: level 0 holds the
+  /// occupied voxels, level k the occupied nodes k levels above the leaves (2^k x 2^k x 2^k
+  /// voxels), each level in Morton order, up to the first level with a single node. A node holds
+  /// the samples [first, last) (contiguous: samples are in voxel order), lo/hi bound their
+  /// contact points exactly (L; usually much smaller than the node's cube), and its children
+  /// are the nodes [childBegin, childEnd) of the level below (none on level 0). Derived from the
+  /// positions at build and load, like the octree, for candidate retrieval.
+  struct IndexNode {
+    double lo[3], hi[3];
+    int first, last, childBegin, childEnd;
+  };
+  int indexLevels() const { return static_cast<int>(index_.size()); }
+  const std::vector<IndexNode>& indexLevel(int level) const { return index_[static_cast<std::size_t>(level)]; }
+  /// The boxes of one level's nodes as float centres and half sizes (structure of arrays, each
+  /// followed by 8 padding entries of empty boxes), rounded outwards: each float box contains
+  /// its node's exact box. For the vectorised node tests of candidate retrieval.
+  struct IndexBoxes {
+    std::vector<float> c[3], h[3];
+  };
+  const IndexBoxes& indexBoxes(int level) const { return indexBoxes_[static_cast<std::size_t>(level)]; }
 
   /// Bytes held (sample arrays, voxel table, octree nodes): the figure of the 5 MB budget.
   std::size_t memoryBytes() const;
@@ -139,12 +149,11 @@ class LimbSampleDatabase {
   long attempts_ = 0;
   std::vector<double> q_, pos_, rot_, manip_, jjt_;  // N*nj, 3N, 4N (x y z w), N, 6N (xx xy xz yy yz zz)
   std::unique_ptr<octomap::OcTree> octree_;
-  std::vector<std::uint64_t> voxelKeys_;  // Morton codes of the occupied voxels, increasing
-  std::vector<int> voxelStart_;           // size voxels + 1
-  std::vector<float> xs_, ys_, zs_;       // positions as floats, N + kFloatPadding each
-  std::vector<std::uint64_t> cellCodes_;  // level-1 nodes holding samples: Morton code >> 3, increasing
-  std::vector<int> cellStart_;            // size cells + 1
-  std::vector<double> cellBoxes_;         // 6 per cell
+  std::vector<std::uint64_t> voxelKeys_;       // Morton codes of the occupied voxels, increasing
+  std::vector<int> voxelStart_;                // size voxels + 1
+  std::vector<float> xs_, ys_, zs_;            // positions as floats, N + kFloatPadding each
+  std::vector<std::vector<IndexNode>> index_;  // linear octree, level 0 = voxels
+  std::vector<IndexBoxes> indexBoxes_;         // index_'s boxes as floats
   Eigen::AlignedBox3d bounds_;
 };
 
