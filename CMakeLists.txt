@@ -18,7 +18,7 @@ set(ACYCLIC_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
     "Folder with the shared reference data (equilibrium cases); tests needing it are skipped when absent")
 
 find_program(CCACHE_PROGRAM ccache)
-if(CCACHE_PROGRAM)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
 
@@ -27,11 +27,10 @@ if(ACYCLIC_FUZZ)
     message(FATAL_ERROR "ACYCLIC_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
   set(ACYCLIC_SANITIZE ON)
-  # Coverage instrumentation for libFuzzer in every library; only the fuzz/ programs link the
-  # fuzzer's main. scripts/run-tests.sh runs the unit tests under the sanitizers in a gcc build
-  # instead: clang 14's static ASan runtime aborts at start-up ("CHECK failed: tsd_key_inited",
-  # inside dlsym) for some of the test programs with Debian 12's glibc.
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  # Coverage instrumentation for libFuzzer in every library (src/CMakeLists.txt); only the fuzz/
+  # programs link the fuzzer's main. The CLI and the tests are not instrumented: the same build
+  # runs the unit suite under the sanitizers (scripts/run-tests.sh).
+  set(ACYCLIC_FUZZ_COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()
 if(ACYCLIC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

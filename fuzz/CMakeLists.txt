@@ -46,6 +46,7 @@ foreach(name problem robot urdf plan)
   target_compile_definitions(fuzz_${name} PRIVATE ACYCLIC_FUZZ_BASE_DIR="${base_dir}"
                              ACYCLIC_FUZZ_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   target_link_libraries(fuzz_${name} PRIVATE acyclic)
+  target_compile_options(fuzz_${name} PRIVATE ${ACYCLIC_FUZZ_COMPILE_OPTIONS})
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   acyclic_executable_defaults(fuzz_${name})
   set(corpus "${CMAKE_CURRENT_BINARY_DIR}/corpus/${name}")

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Installs exactly the Debian 12 packages acyclic needs to build, test and view plans
-# (clang + libclang-rt-14-dev: the sanitizer and libFuzzer build of scripts/run-tests.sh).
+# (clang + libclang-rt-14-dev: the sanitizer and libFuzzer build of scripts/run-tests.sh;
+# ninja-build: its build tool).
 # Idempotent: packages already present are left alone; apt-get update runs only when a
 # package is missing. Must run as root (or with sudo available).
 set -euo pipefail
 
 PACKAGES=(
-  build-essential cmake pkg-config git ccache
+  build-essential cmake ninja-build pkg-config git ccache
   libeigen3-dev libfcl-dev libccd-dev liboctomap-dev liburdfdom-dev libompl-dev
   libassimp-dev libqhull-dev coinor-libclp-dev libyaml-cpp-dev nlohmann-json3-dev
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libboost-dev

@@ -31,7 +31,7 @@ function(acyclic_module name)
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_features(${t} PUBLIC cxx_std_17)
-  target_compile_options(${t} PRIVATE -Wall -Wextra -Wno-unused-parameter)
+  target_compile_options(${t} PRIVATE -Wall -Wextra -Wno-unused-parameter ${ACYCLIC_FUZZ_COMPILE_OPTIONS})
   target_compile_definitions(${t} PRIVATE ACYCLIC_VERSION="${PROJECT_VERSION}")
   target_link_libraries(${t} PUBLIC ${M_PUBLIC} PRIVATE ${M_PRIVATE})
   set_target_properties(${t} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${name})
@@ -48,3 +48,9 @@ acyclic_module(guide PUBLIC acyclic_reachability PRIVATE acyclic_dep::ompl)
 acyclic_module(contact PUBLIC acyclic_guide acyclic_equilibrium acyclic_dep::octomap PRIVATE yaml-cpp)
 acyclic_module(planner PUBLIC acyclic_contact acyclic_guide acyclic_equilibrium)
 acyclic_module(io PUBLIC acyclic_planner PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+
+# Unity builds (-DCMAKE_UNITY_BUILD=ON, as scripts/run-tests.sh builds) compile up to 8 sources of
+# a module as one translation unit; a file that defines a name of its anonymous namespace
+# differently from another file of its module compiles on its own (html_viewer.cpp and
+# plan_io.cpp: vec()).
+set_source_files_properties(io/html_viewer.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -6,6 +6,17 @@ set(ACYCLIC_TEST_DEFINES
   ACYCLIC_SHARED_DIR="${ACYCLIC_SHARED_DIR}"
   ACYCLIC_CLI_PATH="$<TARGET_FILE:acyclic_cli>")
 
+# Unity builds (-DCMAKE_UNITY_BUILD=ON, as scripts/run-tests.sh builds) compile up to 8 sources of
+# a test program as one translation unit. These files define a helper of their anonymous
+# namespace under the same name as another file of their program (CliRun, runCli, slurp, dump,
+# errorOf, hrp2, floorScene, boxObject), so they compile on their own; a new clash shows as a
+# redefinition error in a Unity/unity_*.cxx file: rename the helper or add the file here.
+set_source_files_properties(
+  app/test_calibrate_cli.cpp app/test_replanning_cli.cpp app/test_verify_cli.cpp app/test_determinism.cpp
+  io/test_problem_edits.cpp planner/test_replanning.cpp planner/test_verify.cpp
+  reachability/test_rom_builder.cpp scene/test_scene_io.cpp scene/test_scene_query.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+
 if(ACYCLIC_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
