@@ -24,26 +24,53 @@ constexpr double kSlack = 1e-9;
 // `reach` of the float box j of (c, h) (the arrays start at the first child; lanes past the
 // last child are computed and ignored): every AABB gap |c_t - c| - (h_t + h) and the plane's
 // slab excess |n.c - n.a| - |n|.h is <= reach.
-ACYCLIC_VECTOR_CLONES void childTests(const float* __restrict cx, const float* __restrict cy,
-                                      const float* __restrict cz, const float* __restrict hx,
-                                      const float* __restrict hy, const float* __restrict hz,
-                                      const CandidateQueryData::NodeBound* bounds, const int* list, int n, float reach,
-                                      int* __restrict keep) {
+template <bool kEdges>
+inline __attribute__((always_inline)) void childTestsT(const float* __restrict cx, const float* __restrict cy,
+                                                       const float* __restrict cz, const float* __restrict hx,
+                                                       const float* __restrict hy, const float* __restrict hz,
+                                                       const CandidateQueryData::NodeBound* bounds, const int* list,
+                                                       int n, float reach, int* __restrict keep) {
   for (int i = 0; i < n; ++i) {
     const CandidateQueryData::NodeBound& B = bounds[list[i]];
     const float tcx = B.c[0], tcy = B.c[1], tcz = B.c[2], thx = B.h[0], thy = B.h[1], thz = B.h[2];
     const float n0 = B.n[0], n1 = B.n[1], n2 = B.n[2], na = B.na, a0 = B.nAbs[0], a1 = B.nAbs[1], a2 = B.nAbs[2];
+    const float(&e)[3][3] = B.e;
+    const float(&ea)[3][3] = B.eAbs;
     for (int j = 0; j < 8; ++j) {
       const float gx = std::fabs(tcx - cx[j]) - (thx + hx[j]);
       const float gy = std::fabs(tcy - cy[j]) - (thy + hy[j]);
       const float gz = std::fabs(tcz - cz[j]) - (thz + hz[j]);
       const float gs = std::fabs(n0 * cx[j] + n1 * cy[j] + n2 * cz[j] - na) - (a0 * hx[j] + a1 * hy[j] + a2 * hz[j]);
+      // Edge half-spaces (the triangle lies on the inner side of each): the box's farthest
+      // reach inwards, e.c + |e|.h, falls short of e.a by the gap.
+      const float g0 = B.k[0] - (e[0][0] * cx[j] + e[0][1] * cy[j] + e[0][2] * cz[j]) -
+                       (ea[0][0] * hx[j] + ea[0][1] * hy[j] + ea[0][2] * hz[j]);
+      const float g1 = B.k[1] - (e[1][0] * cx[j] + e[1][1] * cy[j] + e[1][2] * cz[j]) -
+                       (ea[1][0] * hx[j] + ea[1][1] * hy[j] + ea[1][2] * hz[j]);
+      const float g2 = B.k[2] - (e[2][0] * cx[j] + e[2][1] * cy[j] + e[2][2] * cz[j]) -
+                       (ea[2][0] * hx[j] + ea[2][1] * hy[j] + ea[2][2] * hz[j]);
       const float gxy = gx > gy ? gx : gy;
       const float gzs = gz > gs ? gz : gs;
-      const float g = gxy > gzs ? gxy : gzs;
-      keep[8 * i + j] = g <= reach ? 1 : 0;
+      const float g01 = g0 > g1 ? g0 : g1;
+      const float g2a = g2 > gxy ? g2 : gxy;
+      const float g = (gzs > g01 ? gzs : g01) > g2a ? (gzs > g01 ? gzs : g01) : g2a;
+      const float gb = gxy > gzs ? gxy : gzs;
+      keep[8 * i + j] = (kEdges ? g : gb) <= reach ? 1 : 0;
     }
   }
+}
+
+// The edge half-spaces prune near the blocks (whose boxes are small next to a triangle); above,
+// the AABB and slab tests do nearly all the pruning at half the cost.
+ACYCLIC_VECTOR_CLONES void childTests(bool edges, const float* __restrict cx, const float* __restrict cy,
+                                      const float* __restrict cz, const float* __restrict hx,
+                                      const float* __restrict hy, const float* __restrict hz,
+                                      const CandidateQueryData::NodeBound* bounds, const int* list, int n, float reach,
+                                      int* __restrict keep) {
+  if (edges)
+    childTestsT<true>(cx, cy, cz, hx, hy, hz, bounds, list, n, reach, keep);
+  else
+    childTestsT<false>(cx, cy, cz, hx, hy, hz, bounds, list, n, reach, keep);
 }
 
 // Depth-first descent of the database's linear octree (nodes with the bounds of their
@@ -67,9 +94,9 @@ struct Traversal {
       const LimbSampleDatabase::IndexBoxes& f = db.indexBoxes(level);
       if (data.keep.size() < 8 * n) data.keep.resize(8 * n);
       const std::size_t o = static_cast<std::size_t>(first);
-      childTests(f.c[0].data() + o, f.c[1].data() + o, f.c[2].data() + o, f.h[0].data() + o, f.h[1].data() + o,
-                 f.h[2].data() + o, data.bounds.data(), data.active.data() + begin, static_cast<int>(n), reach,
-                 data.keep.data());
+      childTests(level <= blockLevel + 1, f.c[0].data() + o, f.c[1].data() + o, f.c[2].data() + o, f.h[0].data() + o,
+                 f.h[1].data() + o, f.h[2].data() + o, data.bounds.data(), data.active.data() + begin,
+                 static_cast<int>(n), reach, data.keep.data());
       result.triangleTests += static_cast<int>(n) * k;
     }
     // Children lists at end + j n; the keep flags are consumed before the descent overwrites them.
@@ -133,7 +160,6 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
   data.bounds.clear();
   data.planes.clear();
   data.floatPlanes.clear();
-  data.active.clear();
   data.blocks.clear();
   data.blockTriangleCount = 0;
   if (db.size() == 0 || scene.empty()) return;
@@ -197,9 +223,19 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
         while (static_cast<double>(B.h[a]) < need) B.h[a] = std::nextafter(B.h[a], HUGE_VALF);
         B.n[a] = static_cast<float>(T.n[a]);
         B.nAbs[a] = std::abs(B.n[a]);
-        B.pad[a] = 0;
       }
       B.na = static_cast<float>(T.n.dot(T.a));
+      B.pad0 = 0;
+      const Vec3* edges[3] = {&T.ea, &T.eb, &T.ec};
+      const Vec3* from[3] = {&T.a, &T.b, &T.c};
+      for (int k = 0; k < 3; ++k) {
+        for (int a = 0; a < 3; ++a) {
+          B.e[k][a] = static_cast<float>((*edges[k])[a]);
+          B.eAbs[k][a] = std::abs(B.e[k][a]);
+        }
+        B.k[k] = static_cast<float>(edges[k]->dot(*from[k]));
+        B.pad1[k] = 0;
+      }
       data.bounds.push_back(B);
       CandidateQueryData::Plane P;
       for (int a = 0; a < 3; ++a) {
@@ -233,7 +269,8 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
   // triangles (its nodes' lists and the next level's input).
   const std::size_t nt = data.triangles.size();
   const int top = db.indexLevels() - 1;
-  data.active.resize(nt * (9 * static_cast<std::size_t>(top + 1) + 1));
+  const std::size_t room = nt * (9 * static_cast<std::size_t>(top + 1) + 1);
+  if (data.active.size() < room) data.active.resize(room);  // grown, never cleared
   for (std::size_t t = 0; t < nt; ++t) data.active[t] = static_cast<int>(t);
   // The float node tests err by less than floatMargin (as the block filter's distances):
   // widening their reach by it keeps every triangle the exact test could accept.

@@ -74,10 +74,12 @@ struct CandidateQueryData {
     int obstacle, triangle;
   };
   std::vector<Triangle> triangles;
-  /// The node test's data of triangles[i] in float, rounded outwards (L): AABB centre and half
-  /// sizes, unit normal n, n.a and |n| per axis.
+  /// The node test's data of triangles[i] in float (L): AABB centre and half sizes (rounded
+  /// outwards), unit normal n, n.a and |n| per axis, and per edge its inward unit normal e in
+  /// the plane, e.a for a vertex a of it and |e| per axis.
   struct NodeBound {
-    float c[3], h[3], n[3], na, nAbs[3], pad[3];
+    float c[3], h[3], n[3], na, nAbs[3], pad0;
+    float e[3][3], k[3], eAbs[3][3], pad1[3];
   };
   std::vector<NodeBound> bounds;
   /// Per triangle and child node, whether the node test keeps it (scratch of the traversal).
