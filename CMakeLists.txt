@@ -27,9 +27,10 @@ if(ACYCLIC_FUZZ)
     message(FATAL_ERROR "ACYCLIC_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
   set(ACYCLIC_SANITIZE ON)
-  # Coverage instrumentation for libFuzzer in every library (src/CMakeLists.txt); only the fuzz/
-  # programs link the fuzzer's main. The CLI and the tests are not instrumented: the same build
-  # runs the unit suite under the sanitizers (scripts/run-tests.sh).
+  # Coverage instrumentation for libFuzzer in every library (src/CMakeLists.txt) and fuzz/
+  # program; only the fuzz/ programs link the fuzzer's main. The CLI and the tests are not
+  # instrumented (with ACYCLIC_BUILD_TESTS they run under ASan + UBSan only; scripts/run-tests.sh
+  # runs the unit suite in a gcc sanitizer build, see docs/reliability.md).
   set(ACYCLIC_FUZZ_COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()
 if(ACYCLIC_SANITIZE)

@@ -83,7 +83,13 @@ void StaticEquilibrium::setContacts(const ContactSet& contacts) {
   if (!contacts.empty()) d.origin /= static_cast<double>(contacts.size());
   d.G = contacts.generatorMatrix();
   d.Gloc = contacts.generatorMatrix(d.origin);
-  d.g1loc = d.Gloc.rowwise().sum();
+  // No contacts: Eigen's vectorised row sum of a 6 x 0 matrix offsets its null data pointer
+  // (undefined behaviour, reported by clang's UBSan); the sum of no columns is zero.
+  if (d.Gloc.cols() > 0) {
+    d.g1loc = d.Gloc.rowwise().sum();
+  } else {
+    d.g1loc.setZero();
+  }
   d.k = contacts.robustnessFactor();
   d.leftNullReady = false;  // computed on the first ClpDual query
   d.dense.reserve(contacts.numGenerators());
