@@ -323,8 +323,8 @@ inline bool nearestTriangle(const CandidateQueryData& data, const int* tris, int
   return found;
 }
 
-void fillCandidate(const Scene& scene, const Iso3& X_WL, const CandidateQueryData& data, int sample, double best,
-                   int bestT, const Vec3& bestPoint, Candidate& out) {
+void fillCandidate(const Iso3& X_WL, const CandidateQueryData& data, int sample, double best, int bestT,
+                   const Vec3& bestPoint, Candidate& out) {
   const CandidateQueryData::Triangle& T = data.triangles[static_cast<std::size_t>(bestT)];
   out.sample = sample;
   out.distance = std::sqrt(best);
@@ -346,7 +346,7 @@ bool evaluateCandidate(const LimbSampleDatabase& db, const Scene& scene, const I
   if (!nearestTriangle(data, data.blockTriangles.data() + B.triBegin, B.triEnd - B.triBegin, db.position(sample), best,
                        bestT, bestPoint))
     return false;
-  fillCandidate(scene, X_WL, data, sample, best, bestT, bestPoint, out);
+  fillCandidate(X_WL, data, sample, best, bestT, bestPoint, out);
   return true;
 }
 
@@ -414,6 +414,14 @@ void findCandidates(const LimbSampleDatabase& db, const Scene& scene, const Iso3
   const double eps2 = eps * eps;
   const double margin = data.floatMargin;
   const float reject = static_cast<float>((eps + 2 * margin) * (eps + 2 * margin));
+  // The float bounds err by less than a margin (docs/contact-generation.md); the thresholds
+  // below carry one more. `lead` bounds (sqrt(best) + 4 margin)^2 - best for best <= reject
+  // (no square root per sample); below `accept` a sample is within eps for certain.
+  const float insideMin = static_cast<float>(3 * margin);
+  const double leadMargin = 5 * margin;
+  const float lead = static_cast<float>(2 * leadMargin * (eps + 2 * margin) + leadMargin * leadMargin);
+  const double acceptDistance = std::max(0.0, eps - 3 * margin);
+  const float accept = static_cast<float>(acceptDistance * acceptDistance);
   const double* pos = db.positions();
   for (std::size_t b = 0; b < data.blocks.size(); ++b) {
     const CandidateQueryData::Block& B = data.blocks[b];
@@ -430,6 +438,8 @@ void findCandidates(const LimbSampleDatabase& db, const Scene& scene, const Iso3
       data.bestInside.resize(static_cast<std::size_t>(n8));
       data.bestTriangle.resize(static_cast<std::size_t>(n8));
     }
+    if (result.candidates.capacity() < result.candidates.size() + static_cast<std::size_t>(n))
+      result.candidates.reserve(2 * (result.candidates.size() + static_cast<std::size_t>(n)));
     if (data.blockPlanes.size() < static_cast<std::size_t>(nt)) data.blockPlanes.resize(static_cast<std::size_t>(nt));
     for (int t = 0; t < nt; ++t)
       data.blockPlanes[static_cast<std::size_t>(t)] = &data.floatPlanes[static_cast<std::size_t>(tris[t])];
@@ -437,35 +447,59 @@ void findCandidates(const LimbSampleDatabase& db, const Scene& scene, const Iso3
                 data.best.data(), data.second.data(), data.bestInside.data(), data.bestTriangle.data());
     for (int j = 0; j < n; ++j) {
       const std::size_t sj = static_cast<std::size_t>(j);
+      const float lb = data.best[sj];
       // Farther than eps from every triangle, float rounding included.
-      if (data.best[sj] > reject) continue;
+      if (lb > reject) continue;
       const int i = B.first + j;
+      // The point projects inside its best triangle and every other one is farther by more
+      // than the float error: that triangle is the nearest, at its plane distance.
+      const bool nearest = (data.bestInside[sj] >= insideMin) & (data.second[sj] > lb + lead);
+      if (nearest & (lb <= accept)) {  // and within eps by more than the float error
+        result.candidates.push_back({i, tris[static_cast<int>(data.bestTriangle[sj])]});
+        continue;
+      }
       const Vec3 p(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]);
-      double best = eps2;
-      int bestT = -1;
-      Vec3 bestPoint;
-      const double lead = std::sqrt(static_cast<double>(data.best[sj])) + 4 * margin;
-      if (data.bestInside[sj] >= 2 * margin && static_cast<double>(data.second[sj]) > lead * lead) {
-        // The point projects inside its best triangle and every other one is farther by
-        // more than the float error: that triangle is the nearest, at its plane distance,
-        // computed as the exact scan's inside case computes it (same bits).
+      if (nearest) {  // near eps: the exact plane distance decides
         const int ti = tris[static_cast<int>(data.bestTriangle[sj])];
         const CandidateQueryData::Plane& P = data.planes[static_cast<std::size_t>(ti)];
         const double dp = dot3(P.n, p) - P.na;
         if (dp * dp > eps2) continue;
         const Vec3 x = p - dp * Vec3(P.n[0], P.n[1], P.n[2]);
-        const double d2 = (x - p).squaredNorm();
-        if (d2 > eps2) continue;
-        best = d2;
-        bestT = ti;
-        bestPoint = x;
-      } else if (!nearestTriangle(data, tris, nt, p, best, bestT, bestPoint)) {
-        continue;  // the exact scan of the block's triangles
+        if ((x - p).squaredNorm() > eps2) continue;
+        result.candidates.push_back({i, ti});
+        continue;
       }
-      result.candidates.emplace_back();
-      fillCandidate(scene, X_WL, data, i, best, bestT, bestPoint, result.candidates.back());
+      double best = eps2;
+      int bestT = -1;
+      Vec3 bestPoint;
+      if (!nearestTriangle(data, tris, nt, p, best, bestT, bestPoint)) continue;  // the exact scan
+      result.candidates.push_back({i, bestT});
     }
   }
+}
+
+void resolveCandidate(const LimbSampleDatabase& db, const Iso3& X_WL, const CandidateQueryData& data,
+                      const CandidateRef& ref, Candidate& out) {
+  // The nearest point as nearestTriangle computes it for that triangle (same bits).
+  const Vec3 p = db.position(ref.sample);
+  const CandidateQueryData::Plane& P = data.planes[static_cast<std::size_t>(ref.triangle)];
+  const double dp = dot3(P.n, p) - P.na;
+  const double sa = dot3(P.ea, p) - P.ka, sb = dot3(P.eb, p) - P.kb, sc = dot3(P.ec, p) - P.kc;
+  Vec3 x;
+  if (std::min(std::min(sa, sb), std::min(sc, 0.0)) >= 0) {
+    x = p - dp * Vec3(P.n[0], P.n[1], P.n[2]);
+  } else {
+    const CandidateQueryData::Triangle& T = data.triangles[static_cast<std::size_t>(ref.triangle)];
+    x = closestPointOnTriangle(p, T.a, T.b, T.c);
+  }
+  fillCandidate(X_WL, data, ref.sample, (x - p).squaredNorm(), ref.triangle, x, out);
+}
+
+std::vector<Candidate> resolveCandidates(const LimbSampleDatabase& db, const Iso3& X_WL, const CandidateResult& result,
+                                         const CandidateQueryData& data) {
+  std::vector<Candidate> out(result.candidates.size());
+  for (std::size_t k = 0; k < out.size(); ++k) resolveCandidate(db, X_WL, data, result.candidates[k], out[k]);
+  return out;
 }
 
 }  // namespace acyclic

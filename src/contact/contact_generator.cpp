@@ -289,9 +289,10 @@ void ContactGenerator::generate(const ContactRequest& req, ContactResult& result
     }
     s.heap.clear();
     for (std::size_t c = 0; c < s.cand.candidates.size(); ++c) {
-      const Candidate& cand = s.cand.candidates[c];
-      ctx.normal = R_LW * cand.normal;
-      const auto& f = scene_.obstacle(static_cast<std::size_t>(cand.obstacle)).friction();
+      const CandidateRef& cand = s.cand.candidates[c];
+      const CandidateQueryData::Triangle& T = s.cq.triangles[static_cast<std::size_t>(cand.triangle)];
+      ctx.normal = R_LW * T.nW;
+      const auto& f = scene_.obstacle(static_cast<std::size_t>(T.obstacle)).friction();
       ctx.mu = f ? *f : parameters_.defaultFriction;
       s.heap.push_back({scoreOf(h.score(*db, cand.sample, ctx)), cand.sample, static_cast<int>(c)});
     }
@@ -323,7 +324,9 @@ void ContactGenerator::generate(const ContactRequest& req, ContactResult& result
       }
       if (!pc) break;
     } else {
-      pc = &s.cand.candidates[static_cast<std::size_t>(s.heap[next++].block)];
+      resolveCandidate(*db, X_WL, s.cq, s.cand.candidates[static_cast<std::size_t>(s.heap[next++].block)],
+                       lazyCandidate);
+      pc = &lazyCandidate;
     }
     const Candidate& cand = *pc;
     ++result.tried;

@@ -90,7 +90,7 @@ void BM_IkProjection(benchmark::State& state) {
   CandidateQueryData qd;
   findCandidates(db, c.scene, chain.X_WL(), CandidateRequest(), r, qd);
   std::vector<std::pair<IkTarget, int>> targets;
-  for (const Candidate& cand : r.candidates) {
+  for (const Candidate& cand : resolveCandidates(db, chain.X_WL(), r, qd)) {
     LimbVector ql;
     db.joints(cand.sample, ql);
     chain.update(ql);

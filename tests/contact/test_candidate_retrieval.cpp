@@ -106,13 +106,13 @@ TEST(CandidateRetrieval, FindsSamplesNearAReachablePlaneAndNoneOutOfReach) {
   findCandidates(db, near, X_WL, req, r, data);
   EXPECT_GT(r.candidates.size(), 20u);
   EXPECT_LT(r.samplesTested, db.size() / 4);  // only the samples of voxels near the plane
-  for (const Candidate& c : r.candidates) {
+  for (const Candidate& c : resolveCandidates(db, X_WL, r, data)) {
     EXPECT_LE(c.distance, req.epsilon);
     EXPECT_NEAR(c.point.z(), 0.0, 1e-9);
     EXPECT_LT((c.normal - Vec3::UnitZ()).norm(), 1e-12);
     EXPECT_NEAR((X_WL * db.position(c.sample) - c.point).norm(), c.distance, 1e-9);
   }
-  expectSameSets(r.candidates, bruteForceFiltered(db, near, X_WL, req));
+  expectSameSets(resolveCandidates(db, X_WL, r, data), bruteForceFiltered(db, near, X_WL, req));
 
   Scene far;
   far.add(Obstacle::box("ground", Vec3(4, 4, 0.1), makeIso(Vec3(0, 0, -1.55))));  // 1.5 m below the soles
@@ -149,7 +149,7 @@ TEST(CandidateRetrieval, OctreeQueryEqualsBruteForceOnStairs) {
       req.epsilon = k % 2 ? 0.05 : 0.02;
       req.blockLevels = k % 4;  // the block size changes the work, never the result
       findCandidates(db, scene, X_WL, req, r, data);
-      expectSameSets(r.candidates, bruteForceFiltered(db, scene, X_WL, req));
+      expectSameSets(resolveCandidates(db, X_WL, r, data), bruteForceFiltered(db, scene, X_WL, req));
       nonEmpty += r.candidates.empty() ? 0 : 1;
     }
   }
@@ -177,7 +177,7 @@ TEST(CandidateRetrieval, OctreeQueryEqualsBruteForceOnRubble) {
       req.maxNormalAngle = k % 2 ? 0.785398 : M_PI;
       req.facingLimbRoot = k % 3 != 0;
       findCandidates(db, scene, X_WL, req, r, data);
-      expectSameSets(r.candidates, bruteForceFiltered(db, scene, X_WL, req));
+      expectSameSets(resolveCandidates(db, X_WL, r, data), bruteForceFiltered(db, scene, X_WL, req));
       nonEmpty += r.candidates.empty() ? 0 : 1;
     }
   }
@@ -201,7 +201,7 @@ TEST(CandidateRetrieval, SkipsTrianglesFacingAwayOrOutsideTheNormalCone) {
   req.facingLimbRoot = false;
   findCandidates(db, scene, X_WL, req, r, data);
   int underside = 0, sides = 0;
-  for (const Candidate& c : r.candidates) {
+  for (const Candidate& c : resolveCandidates(db, X_WL, r, data)) {
     underside += c.normal.z() < -0.99;
     sides += std::abs(c.normal.z()) < 0.01;
   }
@@ -210,11 +210,12 @@ TEST(CandidateRetrieval, SkipsTrianglesFacingAwayOrOutsideTheNormalCone) {
   req.facingLimbRoot = true;
   findCandidates(db, scene, X_WL, req, r, data);
   ASSERT_FALSE(r.candidates.empty());
-  for (const Candidate& c : r.candidates) EXPECT_GT(c.normal.dot(X_WL.translation() - c.point), 0);
+  for (const Candidate& c : resolveCandidates(db, X_WL, r, data))
+    EXPECT_GT(c.normal.dot(X_WL.translation() - c.point), 0);
   req.maxNormalAngle = 0.785398;
   findCandidates(db, scene, X_WL, req, r, data);
   ASSERT_FALSE(r.candidates.empty());
-  for (const Candidate& c : r.candidates) EXPECT_GE(c.normal.z(), std::cos(0.785398) - 1e-12);
+  for (const Candidate& c : resolveCandidates(db, X_WL, r, data)) EXPECT_GE(c.normal.z(), std::cos(0.785398) - 1e-12);
 }
 
 // The float block filter only chooses between exact computations: on a fine random terrain
@@ -254,7 +255,7 @@ TEST(CandidateRetrieval, OctreeQueryEqualsBruteForceOnAFineTerrain) {
       req.epsilon = k % 2 ? 0.03 : 0.01;
       req.blockLevels = 1 + k % 3;
       findCandidates(db, scene, X_WL, req, r, data);
-      expectSameSets(r.candidates, bruteForceFiltered(db, scene, X_WL, req));
+      expectSameSets(resolveCandidates(db, X_WL, r, data), bruteForceFiltered(db, scene, X_WL, req));
       nonEmpty += r.candidates.size() > 50 ? 1 : 0;
     }
   }

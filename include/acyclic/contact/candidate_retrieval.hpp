@@ -39,7 +39,17 @@ struct CandidateRequest {
   int blockLevels = 2;
 };
 
-/// One candidate sample (world frame).
+/// One candidate sample as retrieval returns it: the sample and its nearest usable triangle
+/// (a CandidateQueryData::triangles index, which holds the obstacle, the scene triangle and the
+/// normal). resolveCandidate gives the distance and the nearest surface point: the planner
+/// needs them only for the few candidates it tries, and 8 bytes per candidate instead of 72
+/// keep the result in the L1 cache.
+struct CandidateRef {
+  int sample = -1;
+  int triangle = -1;  ///< index in CandidateQueryData::triangles
+};
+
+/// One candidate sample resolved (world frame).
 struct Candidate {
   int sample = -1;
   double distance = 0;         ///< |contact point - nearest surface point| (m)
@@ -50,12 +60,12 @@ struct Candidate {
 };
 
 struct CandidateResult {
-  std::vector<Candidate> candidates;  ///< sorted by sample index
-  int trianglesConsidered = 0;        ///< usable triangles near the database's bounds
-  int nodesVisited = 0;               ///< octree nodes traversed
-  int samplesTested = 0;              ///< samples whose exact distance was computed
-  int triangleTests = 0;              ///< node-triangle and sample-triangle tests
-  int exactTests = 0;                 ///< of which sample-triangle tests
+  std::vector<CandidateRef> candidates;  ///< sorted by sample index
+  int trianglesConsidered = 0;           ///< usable triangles near the database's bounds
+  int nodesVisited = 0;                  ///< octree nodes traversed
+  int samplesTested = 0;                 ///< samples whose exact distance was computed
+  int triangleTests = 0;                 ///< node-triangle and sample-triangle tests
+  int exactTests = 0;                    ///< of which sample-triangle tests
   void clear() {
     candidates.clear();
     trianglesConsidered = nodesVisited = samplesTested = triangleTests = exactTests = 0;
@@ -127,5 +137,15 @@ bool evaluateCandidate(const LimbSampleDatabase& database, const Scene& scene, c
 /// @param X_WL placement of the limb-root frame in the world (LimbChain::X_WL()).
 void findCandidates(const LimbSampleDatabase& database, const Scene& scene, const Iso3& X_WL,
                     const CandidateRequest& request, CandidateResult& result, CandidateQueryData& data);
+
+/// The candidate `ref` of the last findCandidates with these arguments and `data`, resolved:
+/// distance, nearest surface point and normal (W), obstacle and scene triangle (the values
+/// evaluateCandidate gives for that sample, to the bit).
+void resolveCandidate(const LimbSampleDatabase& database, const Iso3& X_WL, const CandidateQueryData& data,
+                      const CandidateRef& ref, Candidate& out);
+
+/// All candidates of `result` resolved (allocates: for tests and tools, not the hot path).
+std::vector<Candidate> resolveCandidates(const LimbSampleDatabase& database, const Iso3& X_WL,
+                                         const CandidateResult& result, const CandidateQueryData& data);
 
 }  // namespace acyclic
