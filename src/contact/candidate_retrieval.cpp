@@ -219,8 +219,8 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
         B.c[a] = static_cast<float>(c);
         // Half size rounded up, covering the centre's rounding: the float box contains the AABB.
         const double need = std::max(T.hi[a] - static_cast<double>(B.c[a]), static_cast<double>(B.c[a]) - T.lo[a]);
-        B.h[a] = static_cast<float>(need);
-        while (static_cast<double>(B.h[a]) < need) B.h[a] = std::nextafter(B.h[a], HUGE_VALF);
+        // Rounded up: the nearest float errs by at most 2^-24 relative, the factor adds 2^-22.
+        B.h[a] = static_cast<float>(need * (1 + 0x1p-22));
         B.n[a] = static_cast<float>(T.n[a]);
         B.nAbs[a] = std::abs(B.n[a]);
       }
@@ -363,13 +363,28 @@ ACYCLIC_VECTOR_CLONES void blockFilter(const float* __restrict x, const float* _
                                        int n, const CandidateQueryData::FloatPlane* const* planes, int count,
                                        float* __restrict best, float* __restrict second, float* __restrict inside,
                                        float* __restrict which) {
-  for (int j = 0; j < n; ++j) {  // n is a multiple of 8
-    best[j] = HUGE_VALF;
-    second[j] = HUGE_VALF;
-    inside[j] = -HUGE_VALF;
-    which[j] = 0;
+  auto bounds = [](const float* P, float px, float py, float pz, float& lb, float& m) {
+    const float dp = P[0] * px + P[1] * py + P[2] * pz - P[3];
+    const float sa = P[4] * px + P[5] * py + P[6] * pz - P[7];
+    const float sb = P[8] * px + P[9] * py + P[10] * pz - P[11];
+    const float sc = P[12] * px + P[13] * py + P[14] * pz - P[15];
+    const float mab = sb < sa ? sb : sa;
+    m = sc < mab ? sc : mab;
+    const float o = 0.5f * (m - std::fabs(m));  // min(m, 0), exactly
+    lb = dp * dp + o * o;
+  };
+  {  // the first triangle sets the bounds
+    const float* P = planes[0]->v;
+    for (int j = 0; j < n; ++j) {  // n is a multiple of 8
+      float lb, m;
+      bounds(P, x[j], y[j], z[j], lb, m);
+      best[j] = lb;
+      second[j] = HUGE_VALF;
+      inside[j] = m;
+      which[j] = 0;
+    }
   }
-  for (int t = 0; t < count; ++t) {
+  for (int t = 1; t < count; ++t) {
     const float* P = planes[t]->v;
     const float n0 = P[0], n1 = P[1], n2 = P[2], na = P[3];
     const float a0 = P[4], a1 = P[5], a2 = P[6], ka = P[7];
