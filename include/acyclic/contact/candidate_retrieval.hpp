@@ -5,13 +5,15 @@
 /// surface usable by the limb, each with the nearest surface point, its triangle and normal.
 ///
 /// Method: the scene's usable triangles near the database's bounds are moved into the
-/// limb-root frame L; the octree is traversed from the level of the database's bounds, keeping
-/// at each node only the triangles whose AABB and plane slab meet the node's box inflated by
-/// epsilon (a conservative test; near the blocks, the box of the node's samples); per block of
+/// limb-root frame L; the database's linear octree (occupied nodes with the exact bounds of
+/// their samples) is descended, keeping for each node only the triangles that may be within
+/// epsilon of its samples' box (conservative float tests, vectorised over a node's children:
+/// AABB gaps, plane slab and, near the blocks, the triangle's edge half-spaces); per block of
 /// contiguous samples (Morton order), a vectorised float filter bounds each sample's distance to
 /// the block's triangles and only chooses which exact double computation decides
 /// (docs/contact-generation.md). The result equals a scan of all samples with the scene's
 /// nearest-point query (within 1e-9 m, tested), without visiting the samples far from the scene.
+/// Candidates come back compact (sample, nearest triangle); resolveCandidate gives the point.
 #include <vector>
 
 #include "acyclic/contact/limb_sample_database.hpp"
