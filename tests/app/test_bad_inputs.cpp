@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "app/cli_runner.hpp"
+
 namespace {
 
 struct Case {
@@ -44,15 +46,11 @@ struct Output {
 // Runs the CLI in `dir` with stdout and stderr captured separately.
 Output runIn(const std::string& dir, const std::string& args, const std::string& errFile) {
   const std::string cmd = "cd '" + dir + "' && " + ACYCLIC_CLI_PATH + " " + args + " 2>'" + errFile + "'";
-  std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p.get())) out += buf.data();
-  const int status = pclose(p.release());
+  const acyclic::test::ShellRun r = acyclic::test::runShell(cmd);
   std::ifstream e(errFile);
   std::stringstream err;
   err << e.rdbuf();
-  return {WEXITSTATUS(status), out, err.str()};
+  return {r.code, r.out, err.str()};
 }
 
 }  // namespace

@@ -8,20 +8,11 @@
 #include <fstream>
 #include <memory>
 
+#include "app/cli_runner.hpp"
+
 namespace {
-struct CliRun {
-  int code;
-  std::string out;
-};
-CliRun runCli(const std::string& args) {
-  const std::string cmd = std::string(ACYCLIC_CLI_PATH) + " " + args + " 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p.get())) out += buf.data();
-  const int status = pclose(p.release());
-  return {WEXITSTATUS(status), out};
-}
+using CliRun = acyclic::test::ShellRun;
+using acyclic::test::runCli;
 const std::string kStairs = std::string(ACYCLIC_DATA_DIR) + "/problems/hrp2_stairs.yaml";
 }  // namespace
 

@@ -9,20 +9,11 @@
 #include <fstream>
 #include <memory>
 
+#include "app/cli_runner.hpp"
+
 namespace {
-struct CliRun {
-  int code;
-  std::string out;
-};
-CliRun runCli(const std::string& args) {
-  const std::string cmd = std::string(ACYCLIC_CLI_PATH) + " " + args + " 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p.get())) out += buf.data();
-  const int status = pclose(p.release());
-  return {WEXITSTATUS(status), out};
-}
+using CliRun = acyclic::test::ShellRun;
+using acyclic::test::runCli;
 nlohmann::json readJson(const std::string& path) {
   std::ifstream in(path);
   return nlohmann::json::parse(in);
@@ -68,13 +59,9 @@ TEST(ReplanningCli, RefusesToOverwriteEditPlansAndChecksEditCount) {
   std::ofstream((dir / "hrp2_replanning.plan.edit2.json").string()) << "{}";
   const std::string cd = "cd " + dir.string() + " && ";
   const std::string cmd = cd + std::string(ACYCLIC_CLI_PATH) + " plan " + kStory + " 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p.get())) out += buf.data();
-  const int status = pclose(p.release());
-  EXPECT_EQ(WEXITSTATUS(status), 2) << out;
-  EXPECT_NE(out.find("hrp2_replanning.plan.edit2.json"), std::string::npos) << out;
+  const CliRun r = acyclic::test::runShell(cmd);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("hrp2_replanning.plan.edit2.json"), std::string::npos) << r.out;
   EXPECT_FALSE(std::filesystem::exists(dir / "hrp2_replanning.plan.json"));
   // --edits beyond the problem's edits is bad input.
   const std::string stairs = (dir / "stairs.json").string();

@@ -13,6 +13,8 @@
 #include <memory>
 #include <string>
 
+#include "app/cli_runner.hpp"
+
 namespace {
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -36,13 +38,9 @@ struct CliRun {
 CliRun plan(const std::string& args) {
   const std::string cmd = std::string(ACYCLIC_CLI_PATH) + " plan " + args + " 2>&1";
   const auto t0 = std::chrono::steady_clock::now();
-  std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);
-  std::string out;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p.get())) out += buf;
-  const int status = pclose(p.release());
+  const acyclic::test::ShellRun r = acyclic::test::runShell(cmd);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return {WEXITSTATUS(status), out, s};
+  return {r.code, r.out, s};
 }
 
 }  // namespace

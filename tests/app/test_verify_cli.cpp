@@ -10,22 +10,13 @@
 #include "acyclic/io/problem_io.hpp"
 #include "planner/plan_fixture.hpp"
 
+#include "app/cli_runner.hpp"
+
 using namespace acyclic;
 
 namespace {
-struct CliRun {
-  int code;
-  std::string out;
-};
-CliRun run(const std::string& args) {
-  const std::string cmd = std::string(ACYCLIC_CLI_PATH) + " " + args + " 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p.get())) out += buf.data();
-  const int status = pclose(p.release());
-  return {WEXITSTATUS(status), out};
-}
+using CliRun = acyclic::test::ShellRun;
+CliRun run(const std::string& args) { return acyclic::test::runCli(args); }
 const std::string kProblem = std::string(ACYCLIC_TEST_DATA_DIR) + "/planner/hyq_flat.yaml";
 }  // namespace
 

@@ -16,22 +16,14 @@
 
 #include "acyclic/io/problem_io.hpp"
 
+#include "app/cli_runner.hpp"
+
 using namespace acyclic;
 namespace fs = std::filesystem;
 
 namespace {
-struct ShellRun {
-  int code;
-  std::string out;
-};
-ShellRun shell(const std::string& cmd) {
-  std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p.get())) out += buf.data();
-  const int status = pclose(p.release());
-  return {WEXITSTATUS(status), out};
-}
+using acyclic::test::ShellRun;
+ShellRun shell(const std::string& cmd) { return acyclic::test::runShell(cmd); }
 const char* kChromium = "/usr/bin/chromium";
 
 std::string attribute(const std::string& dom, const std::string& name) {
