@@ -85,6 +85,11 @@ void registerCalibrate(CLI::App& app, Runner& run) {
       std::printf("\n| outside but generated: W0 hits / limbs miss |");
       for (const CalibrationRow& row : r.rows)
         std::printf(" %ld / %ld |", row.generatedTrunkCollision, row.generatedNoLimbTouch);
+      std::printf(
+          "\n| in C_reach but none generated: trunk hits / no candidates / kinematic / unsupported / collision |");
+      for (const CalibrationRow& row : r.rows)
+        std::printf(" %ld / %ld / %ld / %ld / %ld |", row.missedTrunkCollision, row.missed.noCandidates,
+                    row.missed.kinematic, row.missed.unsupported, row.missed.collision);
       std::printf("\n");
       if (!jsonFile.empty()) {
         nlohmann::ordered_json j;
@@ -104,6 +109,12 @@ void registerCalibrate(CLI::App& app, Runner& run) {
                                {"none_out_of_reach", row.noneOutOfReach},
                                {"generated_out_trunk_collision", row.generatedTrunkCollision},
                                {"generated_out_no_limb_touch", row.generatedNoLimbTouch},
+                               {"missed_in_reach",
+                                {{"trunk_collision", row.missedTrunkCollision},
+                                 {"no_candidates", row.missed.noCandidates},
+                                 {"kinematic", row.missed.kinematic},
+                                 {"unsupported", row.missed.unsupported},
+                                 {"collision", row.missed.collision}}},
                                {"sensitivity", row.sensitivity()},
                                {"specificity", row.specificity()}});
         j["seconds"] = r.seconds;

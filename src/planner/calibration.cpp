@@ -105,7 +105,9 @@ CalibrationResult calibrate(const Problem& problem, const CalibrationOptions& op
     forwardKinematics(model, data, q);
     cdata.update(model, robot.collision, data);
     bool generated = !(!trunk.empty() && collideRobot(scene, robot.collision, cdata, treq, tres, sq));
-    if (!generated) ++out.trunkCollisions;
+    const bool trunkHit = !generated;
+    if (trunkHit) ++out.trunkCollisions;
+    ContactStatus failure = ContactStatus::Success;  // furthest failure of the limbs tried
     contacts.clear();
     if (generated) {
       // Limbs placed one after the other (limb order), each with the contacts so far in q.
@@ -125,7 +127,11 @@ CalibrationResult calibrate(const Problem& problem, const CalibrationOptions& op
         req.limb = k;
         req.contacts = &withSupport;
         generator.generate(req, cres);
-        if (cres.status != ContactStatus::Success) return false;
+        if (cres.status != ContactStatus::Success) {
+          if (failure == ContactStatus::Success || static_cast<int>(cres.status) > static_cast<int>(failure))
+            failure = cres.status;
+          return false;
+        }
         q = cres.configuration;
         contacts.push_back(cres.contact);
         withSupport.push_back(cres.contact);
@@ -160,6 +166,12 @@ CalibrationResult calibrate(const Problem& problem, const CalibrationOptions& op
       if (reach) {
         ++row.inReach;
         row.generatedInReach += generated;
+        if (!generated) {
+          if (trunkHit)
+            ++row.missedTrunkCollision;
+          else
+            row.missed.record(failure);
+        }
       } else {
         ++row.outOfReach;
         row.noneOutOfReach += !generated;

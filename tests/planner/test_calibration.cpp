@@ -34,6 +34,10 @@ TEST(Calibration, CountsAddUpAndReachShrinksWithS) {
     // Every generated configuration is counted once, inside or outside C_reach(s).
     EXPECT_EQ(row.generatedInReach + (row.outOfReach - row.noneOutOfReach), r.generated);
     EXPECT_EQ(row.generatedTrunkCollision + row.generatedNoLimbTouch, row.outOfReach - row.noneOutOfReach);
+    // Every configuration inside C_reach(s) but not generated has one reason.
+    EXPECT_EQ(row.missedTrunkCollision + row.missed.total(), row.inReach - row.generatedInReach);
+    EXPECT_EQ(row.missed.success, 0);
+    EXPECT_EQ(row.missed.equilibrium, 0);
     EXPECT_GE(row.sensitivity(), 0.0);
     EXPECT_LE(row.sensitivity(), 1.0);
     if (i > 0) {

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "acyclic/contact/contact_generator.hpp"
 #include "acyclic/planner/planner.hpp"
 #include "acyclic/planner/problem.hpp"
 
@@ -48,6 +49,13 @@ struct CalibrationRow {
   /// Outside C_reach(s) but generated, by the first reason eq. 5 failed: W0 scaled by s hits
   /// the scene / the limb volumes miss (what to look at when the specificity at s = 1 is < 1).
   long generatedTrunkCollision = 0, generatedNoLimbTouch = 0;
+  /// Inside C_reach(s) but none generated, by why the ground truth failed (what to look at when
+  /// the sensitivity is < 1): the trunk collides, or the generator's furthest outcome for the
+  /// limb that failed (the first required limb that failed; with no required limb, the furthest
+  /// over the planned limbs): no candidates, kinematic (normal too far, IK, limits), unsupported
+  /// sole, collision. `success` and `equilibrium` stay 0 (the equilibrium test is neutralised).
+  long missedTrunkCollision = 0;
+  ContactOutcomeCounts missed;
   double sensitivity() const { return inReach ? static_cast<double>(generatedInReach) / inReach : 0.0; }
   double specificity() const { return outOfReach ? static_cast<double>(noneOutOfReach) / outOfReach : 0.0; }
 };
