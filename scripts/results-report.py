@@ -149,11 +149,16 @@ def table_i(cal):
         f"{r['out_of_reach']} ({r['none_out_of_reach']})" for r in rows) + " |"
     why = "| outside but generated: W0 hits / limbs miss | " + " | ".join(
         f"{r['generated_out_trunk_collision']} / {r['generated_out_no_limb_touch']}" for r in rows) + " |"
+    miss = []
+    if all("missed_in_reach" in r for r in rows):
+        keys = ["trunk_collision", "no_candidates", "kinematic", "unsupported", "collision"]
+        miss = ["| in C_reach but none generated: trunk hits / no candidates / kinematic / unsupported / collision | "
+                + " | ".join(" / ".join(str(r["missed_in_reach"][k]) for k in keys) for r in rows) + " |"]
     return [f"{cal['problem']}, {cal['samples']} root configurations (seed {cal['seed']}); a contact configuration "
             f"generated for {cal['generated']} ({cal['in_equilibrium']} of them also in robust static equilibrium; "
             f"{cal['trunk_collisions']} trunk collisions); {cal['seconds']:.1f} s.", "",
             head, sep, sens, "| sensitivity (paper) | " + paper(0) + " |", spec,
-            "| specificity (paper) | " + paper(1) + " |", inr, outr, why]
+            "| specificity (paper) | " + paper(1) + " |", inr, outr, why] + miss
 
 
 def story_stage(s):
