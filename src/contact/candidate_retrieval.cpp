@@ -468,8 +468,8 @@ void findCandidates(const LimbSampleDatabase& db, const Scene& scene, const Iso3
       const int i = B.first + j;
       // The point projects inside its best triangle and every other one is farther by more
       // than the float error: that triangle is the nearest, at its plane distance.
-      const bool nearest = (data.bestInside[sj] >= insideMin) & (data.second[sj] > lb + lead);
-      if (nearest & (lb <= accept)) {  // and within eps by more than the float error
+      const bool nearest = (data.bestInside[sj] >= insideMin) && (data.second[sj] > lb + lead);
+      if (nearest && lb <= accept) {  // and within eps by more than the float error
         result.candidates.push_back({i, tris[static_cast<int>(data.bestTriangle[sj])]});
         continue;
       }
