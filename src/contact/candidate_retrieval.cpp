@@ -286,6 +286,17 @@ namespace {
 
 inline double dot3(const double* u, const Vec3& p) { return u[0] * p.x() + u[1] * p.y() + u[2] * p.z(); }
 
+// The point of triangle ti nearest to p (L), given its plane distance dp and its most violated
+// edge distance `out` (min(0, s_a, s_b, s_c)): the plane projection when p projects inside.
+inline Vec3 pointOnTriangle(const CandidateQueryData& data, int ti, const Vec3& p, double dp, double out) {
+  if (out >= 0) {
+    const CandidateQueryData::Plane& P = data.planes[static_cast<std::size_t>(ti)];
+    return p - dp * Vec3(P.n[0], P.n[1], P.n[2]);
+  }
+  const CandidateQueryData::Triangle& T = data.triangles[static_cast<std::size_t>(ti)];
+  return closestPointOnTriangle(p, T.a, T.b, T.c);
+}
+
 // Nearest of the triangles tris[0, count) to p within sqrt(best): updates best (squared
 // distance), bestT and bestPoint (L). @return whether one was found.
 inline bool nearestTriangle(const CandidateQueryData& data, const int* tris, int count, const Vec3& p, double& best,
@@ -304,13 +315,7 @@ inline bool nearestTriangle(const CandidateQueryData& data, const int* tris, int
     const double sa = dot3(P.ea, p) - P.ka, sb = dot3(P.eb, p) - P.kb, sc = dot3(P.ec, p) - P.kc;
     const double out = std::min(std::min(sa, sb), std::min(sc, 0.0));
     if (dp * dp + out * out > best) continue;
-    Vec3 x;
-    if (out >= 0) {
-      x = p - dp * Vec3(P.n[0], P.n[1], P.n[2]);
-    } else {
-      const CandidateQueryData::Triangle& T = data.triangles[static_cast<std::size_t>(ti)];
-      x = closestPointOnTriangle(p, T.a, T.b, T.c);
-    }
+    const Vec3 x = pointOnTriangle(data, ti, p, dp, out);
     const double d2 = (x - p).squaredNorm();
     // Triangles are in scene order: on a tie the first (lowest obstacle, triangle) wins.
     if (d2 < best || (d2 == best && !found && bestT < 0)) {
@@ -385,23 +390,15 @@ ACYCLIC_VECTOR_CLONES void blockFilter(const float* __restrict x, const float* _
     }
   }
   for (int t = 1; t < count; ++t) {
-    const float* P = planes[t]->v;
-    const float n0 = P[0], n1 = P[1], n2 = P[2], na = P[3];
-    const float a0 = P[4], a1 = P[5], a2 = P[6], ka = P[7];
-    const float b0 = P[8], b1 = P[9], b2 = P[10], kb = P[11];
-    const float c0 = P[12], c1 = P[13], c2 = P[14], kc = P[15];
+    // The plane's values copied to locals: the stores below may alias planes[t] as far as the
+    // compiler knows, and reading them per sample would cost more than the arithmetic.
+    float P[16];
+    for (int k = 0; k < 16; ++k) P[k] = planes[t]->v[k];
     const float tf = static_cast<float>(t);
     for (int j0 = 0; j0 < n; j0 += 8) {
       for (int j = j0; j < j0 + 8; ++j) {  // fixed trip count: whole vectors, no epilogue
-        const float px = x[j], py = y[j], pz = z[j];
-        const float dp = n0 * px + n1 * py + n2 * pz - na;
-        const float sa = a0 * px + a1 * py + a2 * pz - ka;
-        const float sb = b0 * px + b1 * py + b2 * pz - kb;
-        const float sc = c0 * px + c1 * py + c2 * pz - kc;
-        const float mab = sb < sa ? sb : sa;
-        const float m = sc < mab ? sc : mab;
-        const float o = 0.5f * (m - std::fabs(m));  // min(m, 0), exactly
-        const float lb = dp * dp + o * o;
+        float lb, m;
+        bounds(P, x[j], y[j], z[j], lb, m);
         const float b = best[j], s = second[j], in = inside[j], w = which[j];
         const bool better = lb < b;
         const float sl = lb < s ? lb : s;
@@ -479,7 +476,7 @@ void findCandidates(const LimbSampleDatabase& db, const Scene& scene, const Iso3
         const CandidateQueryData::Plane& P = data.planes[static_cast<std::size_t>(ti)];
         const double dp = dot3(P.n, p) - P.na;
         if (dp * dp > eps2) continue;
-        const Vec3 x = p - dp * Vec3(P.n[0], P.n[1], P.n[2]);
+        const Vec3 x = pointOnTriangle(data, ti, p, dp, 0.0);
         if ((x - p).squaredNorm() > eps2) continue;
         result.candidates.push_back({i, ti});
         continue;
@@ -500,13 +497,7 @@ void resolveCandidate(const LimbSampleDatabase& db, const Iso3& X_WL, const Cand
   const CandidateQueryData::Plane& P = data.planes[static_cast<std::size_t>(ref.triangle)];
   const double dp = dot3(P.n, p) - P.na;
   const double sa = dot3(P.ea, p) - P.ka, sb = dot3(P.eb, p) - P.kb, sc = dot3(P.ec, p) - P.kc;
-  Vec3 x;
-  if (std::min(std::min(sa, sb), std::min(sc, 0.0)) >= 0) {
-    x = p - dp * Vec3(P.n[0], P.n[1], P.n[2]);
-  } else {
-    const CandidateQueryData::Triangle& T = data.triangles[static_cast<std::size_t>(ref.triangle)];
-    x = closestPointOnTriangle(p, T.a, T.b, T.c);
-  }
+  const Vec3 x = pointOnTriangle(data, ref.triangle, p, dp, std::min(std::min(sa, sb), std::min(sc, 0.0)));
   fillCandidate(X_WL, data, ref.sample, (x - p).squaredNorm(), ref.triangle, x, out);
 }
 
