@@ -1,9 +1,12 @@
 // `acyclic info FILE`: a summary of a robot description (joints, limbs, mass, COM, reference
 // postures) or of a scene (obstacles, triangles, bounds). The kind of file is told by its
 // top-level keys: `urdf` for a robot description, `obstacles` for a scene.
+#include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "acyclic/core/error.hpp"
 #include "acyclic/robot/kinematics.hpp"
@@ -37,6 +40,18 @@ int robotInfo(const std::string& file, bool json) {
   forwardKinematics(m, data, d.defaultConfiguration());
   const Vec3 com = centerOfMass(m, data);
   const std::string& postureName = d.postures.at(d.defaultPosture).name;
+  // Each effector's contact point and normal (world) at the default posture, and the root
+  // height that puts the lowest contact point on z = 0 (a start placement on flat ground).
+  std::vector<Vec3> contactPoints, contactNormals;
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const Limb& l : d.limbs) {
+    const Iso3& X = data.X_WF[static_cast<std::size_t>(l.effectorFrame)];
+    contactPoints.push_back(X * l.effectorOffset);
+    contactNormals.push_back(X.linear() * l.contactNormal);
+    lowest = std::min(lowest, contactPoints.back().z());
+  }
+  const double rootZ = m.hasFloatingBase() ? rootPlacement(m, d.defaultConfiguration()).translation().z() : 0.0;
+  const double groundRootZ = rootZ - lowest;
 
   if (json) {
     nlohmann::json j;
@@ -62,6 +77,10 @@ int robotInfo(const std::string& file, bool json) {
                         {"joints", l.joints.size()},
                         {"contact_type", contactTypeName(l.contactType)},
                         {"heuristic", l.heuristic}};
+      const std::size_t k = j["limbs"].size();
+      lj["contact_point"] = jvec(contactPoints[k]);
+      lj["contact_normal_world"] = jvec(contactNormals[k]);
+      lj["effector_body"] = m.joint(l.effectorBody).name;
       j["limbs"].push_back(lj);
     }
     for (int jid : d.extraRootJoints) j["extra_root_joints"].push_back(m.joint(jid).name);
@@ -69,6 +88,7 @@ int robotInfo(const std::string& file, bool json) {
     j["collision_geometries"] = d.collision.ngeometries();
     j["self_collision_pairs"] = d.collision.selfCollisionPairs().size();
     j["trunk_boxes"] = d.trunkVolume.size();
+    if (m.hasFloatingBase()) j["root_height_contacts_on_ground"] = groundRootZ;
     std::printf("%s\n", j.dump(2).c_str());
     return 0;
   }
@@ -93,7 +113,13 @@ int robotInfo(const std::string& file, bool json) {
     if (l.contactType == ContactType::Surface) std::printf(" %.3f x %.3f m", l.soleSize.x(), l.soleSize.y());
     std::printf(", offset %s, normal %s, heuristic %s\n", vec(l.effectorOffset, 3).c_str(),
                 vec(l.contactNormal, 3).c_str(), l.heuristic.c_str());
+    const std::size_t k = static_cast<std::size_t>(&l - d.limbs.data());
+    std::printf("             contact point %s m, normal %s in %s\n", vec(contactPoints[k], 3).c_str(),
+                vec(contactNormals[k], 3).c_str(), postureName.c_str());
   }
+  if (m.hasFloatingBase() && !d.limbs.empty())
+    std::printf("  root height     %.4f m puts the lowest contact point of %s on z = 0\n", groundRootZ,
+                postureName.c_str());
   std::printf("  reference postures:");
   for (std::size_t i = 0; i < d.postures.size(); ++i)
     std::printf(" %s%s", d.postures[i].name.c_str(), static_cast<int>(i) == d.defaultPosture ? " (default)" : "");

@@ -10,32 +10,6 @@
 
 namespace acyclic {
 
-void addToContactSet(const LimbContact& c, ContactSet& set) {
-  if (c.type == ContactType::Surface) {
-    set.addSurface(c.X_WC, c.halfSize.x(), c.halfSize.y(), c.mu);
-  } else {
-    set.addPoint(c.X_WC.translation(), c.X_WC.linear().col(2), c.mu);
-  }
-}
-
-const char* toString(ContactStatus s) {
-  switch (s) {
-    case ContactStatus::Success:
-      return "success";
-    case ContactStatus::NoCandidates:
-      return "no_candidates";
-    case ContactStatus::Kinematic:
-      return "kinematic";
-    case ContactStatus::Unsupported:
-      return "unsupported";
-    case ContactStatus::Collision:
-      return "collision";
-    case ContactStatus::Equilibrium:
-      return "equilibrium";
-  }
-  return "?";
-}
-
 void ContactOutcomeCounts::record(ContactStatus s, long n) {
   switch (s) {
     case ContactStatus::Success:
@@ -70,13 +44,11 @@ ContactOutcomeCounts& ContactOutcomeCounts::operator+=(const ContactOutcomeCount
 }
 
 struct ContactGenerator::Scratch {
-  explicit Scratch(const RobotDescription& d, int generators)
-      : data(d.model), cdata(d.collision), cs(generators), q(d.model.nq()) {}
+  Scratch(const RobotDescription& d, const Scene& scene, const AcceptanceParameters& ap)
+      : data(d.model), acceptance(d, scene, ap), q(d.model.nq()) {}
   RobotData data;
-  RobotCollisionData cdata;
-  SceneQueryData sq;
+  ContactAcceptance acceptance;  // the one acceptance rule (contact_acceptance.hpp)
   std::vector<LimbChain> chains;
-  std::vector<std::vector<int>> limbGeoms, effectorGeoms, bodyGeoms;
   CandidateResult cand;
   CandidateQueryData cq;
   struct Ranked {
@@ -85,18 +57,23 @@ struct ContactGenerator::Scratch {
     int block;  // lazy: the block of the sample; eager: the index of the candidate
   };
   std::vector<Ranked> heap;
-  ContactSet cs;
-  StaticEquilibrium eq;
+  std::vector<LimbContact> contacts;  // the other limbs' contacts and the new one
   EquilibriumResult eqr;
   VecX q;
   LimbVector ql;
-  RobotSceneRequest rreq, ereq;
-  RobotSceneResult rres;
-  SelfCollisionRequest sreq;
-  SelfCollisionResult sres;
-  NearestPointRequest npreq;
-  NearestPointResult npres;
 };
+
+namespace {
+AcceptanceParameters acceptanceParameters(const ContactGeneratorParameters& p) {
+  AcceptanceParameters a;
+  a.supportTolerance = p.supportTolerance;
+  a.supportAngle = p.supportAngle;
+  a.robustnessThreshold = p.robustnessThreshold;
+  a.generatorsPerContact = p.generatorsPerContact;
+  a.backend = p.backend;
+  return a;
+}
+}  // namespace
 
 ContactGenerator::ContactGenerator(const RobotDescription& d, const Scene& scene,
                                    std::vector<const LimbSampleDatabase*> databases,
@@ -106,7 +83,7 @@ ContactGenerator::ContactGenerator(const RobotDescription& d, const Scene& scene
     throw InputError("", "databases",
                      "expected one sample database per limb (" + std::to_string(d.limbs.size()) + "), got " +
                          std::to_string(databases_.size()));
-  s_ = std::make_unique<Scratch>(d, p.generatorsPerContact);
+  s_ = std::make_unique<Scratch>(d, scene, acceptanceParameters(p));
   const RobotModel& model = d.model;
   for (std::size_t k = 0; k < d.limbs.size(); ++k) {
     const Limb& limb = d.limbs[k];
@@ -114,19 +91,8 @@ ContactGenerator::ContactGenerator(const RobotDescription& d, const Scene& scene
     LimbVector ref;
     s_->chains.back().get(d.defaultConfiguration(), ref);
     heuristics_.push_back(makeHeuristic(limb.heuristic, ref, d.file, "limbs[" + std::to_string(k) + "].heuristic"));
-    s_->limbGeoms.push_back(d.collision.geometriesOfJoints(model.subtree(limb.rootJoint)));
-    std::vector<int> effector = d.collision.geometriesOfFrame(limb.effectorFrame);
-    std::sort(effector.begin(), effector.end());
-    std::vector<int> body;
-    for (int g : s_->limbGeoms.back()) {
-      if (!std::binary_search(effector.begin(), effector.end(), g)) body.push_back(g);
-    }
-    s_->effectorGeoms.push_back(std::move(effector));
-    s_->bodyGeoms.push_back(std::move(body));
   }
-  s_->ereq.collision.filter.mask.assign(scene.size(), true);
-  s_->npreq.filter.contactOnly = true;
-  s_->npreq.maxDistance = p.supportTolerance;
+  s_->contacts.reserve(d.limbs.size() + 1);
 }
 
 ContactGenerator::~ContactGenerator() = default;
@@ -135,77 +101,39 @@ void ContactGenerator::setHeuristic(int limb, std::unique_ptr<Heuristic> h) {
   heuristics_.at(static_cast<std::size_t>(limb)) = std::move(h);
 }
 
-bool ContactGenerator::accept(int limbIndex, const LimbContact& contact, bool checkSupport,
-                              const std::vector<LimbContact>* others, ContactStatus& failure, ContactResult& result) {
+bool ContactGenerator::accept(int limbIndex, const LimbContact& contact, bool checkSupport, bool checkEquilibrium,
+                              const std::vector<LimbContact>* others, Rejection& why, ContactResult& result) {
   Scratch& s = *s_;
-  const RobotModel& model = description_.model;
-  const RobotCollisionModel& cm = description_.collision;
-  const Vec3 n = contact.normal();
-  if (checkSupport && contact.type == ContactType::Surface) {
-    const double cosMax = std::cos(parameters_.supportAngle);
-    for (int c = 0; c < 4; ++c) {
-      const Vec3 corner =
-          contact.X_WC * Vec3((c & 1 ? 1 : -1) * contact.halfSize.x(), (c & 2 ? 1 : -1) * contact.halfSize.y(), 0.0);
-      if (!nearestSurfacePoint(scene_, corner, s.npreq, s.npres, s.sq) || s.npres.normal.dot(n) < cosMax) {
-        failure = ContactStatus::Unsupported;
-        return false;
-      }
-    }
-  }
-  forwardKinematics(model, s.data, s.q);
-  s.cdata.update(model, cm, s.data);
-  const auto L = static_cast<std::size_t>(limbIndex);
-  s.sreq.geometries = &s.limbGeoms[L];
-  selfCollision(model, cm, s.cdata, s.sreq, s.sres);
-  if (s.sres.collision) {
-    failure = ContactStatus::Collision;
-    return false;
-  }
-  // The contact's collision rule (the same as ContactSequencePlanner's and verifyPlan's): the
-  // effector link's geometries may touch the obstacle that supports the contact and nothing
-  // else; every other geometry of the limb touches nothing.
-  if (!s.bodyGeoms[L].empty()) {
-    s.rreq.geometries = &s.bodyGeoms[L];
-    if (collideRobot(scene_, cm, s.cdata, s.rreq, s.rres, s.sq)) {
-      failure = ContactStatus::Collision;
-      return false;
-    }
-  }
-  if (!s.effectorGeoms[L].empty()) {
-    auto& mask = s.ereq.collision.filter.mask;
-    if (mask.size() != scene_.size()) mask.assign(scene_.size(), true);
-    if (contact.obstacle >= 0) mask[static_cast<std::size_t>(contact.obstacle)] = false;
-    s.ereq.geometries = &s.effectorGeoms[L];
-    const bool hit = collideRobot(scene_, cm, s.cdata, s.ereq, s.rres, s.sq);
-    if (contact.obstacle >= 0) mask[static_cast<std::size_t>(contact.obstacle)] = true;
-    if (hit) {
-      failure = ContactStatus::Collision;
-      return false;
-    }
-  }
-  s.cs.clear();
+  ContactAcceptance& acc = s.acceptance;
+  if (checkSupport && !acc.supported(contact, why)) return false;
+  acc.setConfiguration(s.q);
+  s.contacts.clear();
   if (others) {
-    for (const LimbContact& c : *others) {
-      if (c.limb != limbIndex) addToContactSet(c, s.cs);
-    }
+    for (const LimbContact& c : *others)
+      if (c.limb != limbIndex) s.contacts.push_back(c);
   }
-  addToContactSet(contact, s.cs);
-  s.eq.setContacts(s.cs);
-  EquilibriumRequest er;
-  er.com = centerOfMass(model, s.data);
-  er.mass = model.totalMass();
-  er.backend = parameters_.backend;
-  s.eq.solve(er, s.eqr);
-  if (!robustEnough(s.eqr, parameters_.robustnessThreshold)) {
-    failure = ContactStatus::Equilibrium;
-    return false;
-  }
+  s.contacts.push_back(contact);
+  // Only the limb moved: its geometries against the robot and the scene (the others' were
+  // accepted with their own contacts).
+  if (!acc.collisionFree(&acc.limbGeometries(limbIndex), s.contacts, why)) return false;
+  if (!checkEquilibrium) return true;
+  if (!acc.inEquilibrium(s.contacts, why, s.eqr)) return false;
   result.b0 = s.eqr.b0;
   result.robustness = s.eqr.robustness;
   return true;
 }
 
 namespace {
+// The kinematic failure's detail: the residual and a limb joint left at its limit.
+void kinematicRejection(const LimbChain& chain, const Limb& limb, const LimbVector& ql, const IkResult& ik,
+                        Rejection& why) {
+  why.status = ContactStatus::Kinematic;
+  why.positionError = ik.positionError;
+  why.angleError = ik.angleError;
+  const int j = chain.jointAtLimit(ql);
+  why.limitJoint = j >= 0 ? limb.joints[static_cast<std::size_t>(j)] : -1;
+}
+
 int stageRank(ContactStatus s) {
   switch (s) {
     case ContactStatus::NoCandidates:
@@ -242,6 +170,7 @@ void ContactGenerator::generate(const ContactRequest& req, ContactResult& result
   result.candidates = result.tried = 0;
   result.rejected = ContactOutcomeCounts();
   result.ik = IkResult();
+  result.why = Rejection();
 
   s.q = *req.configuration;
   forwardKinematics(model, s.data, s.q);
@@ -338,10 +267,19 @@ void ContactGenerator::generate(const ContactRequest& req, ContactResult& result
       target.kind = IkTarget::Kind::Pose;
       target.rotation = alignContactRotation(chain.X_WC().linear(), cand.normal);
     }
-    ContactStatus failure = ContactStatus::Kinematic;
-    const bool aligned = limb.contactType != ContactType::Surface ||
-                         chain.X_WC().linear().col(2).dot(cand.normal) >= std::cos(parameters_.maxNormalDeviation);
-    const bool ok = aligned && solveIk(chain, target, parameters_.ik, s.ql, result.ik) && chain.withinLimits(s.ql);
+    Rejection why;
+    why.status = ContactStatus::Kinematic;
+    const double alignment =
+        limb.contactType == ContactType::Surface ? chain.X_WC().linear().col(2).dot(cand.normal) : 1.0;
+    const bool aligned = alignment >= std::cos(parameters_.maxNormalDeviation);
+    bool ok = false;
+    if (!aligned) {
+      why.normalDeviation = std::acos(std::clamp(alignment, -1.0, 1.0));
+    } else if (!(solveIk(chain, target, parameters_.ik, s.ql, result.ik) && chain.withinLimits(s.ql))) {
+      kinematicRejection(chain, limb, s.ql, result.ik, why);
+    } else {
+      ok = true;
+    }
     if (ok) {
       chain.set(s.ql, s.q);
       chain.update(s.ql);
@@ -355,17 +293,21 @@ void ContactGenerator::generate(const ContactRequest& req, ContactResult& result
       contact.mu = f ? *f : parameters_.defaultFriction;
       contact.obstacle = cand.obstacle;
       contact.triangle = cand.triangle;
-      if (accept(req.limb, contact, true, req.contacts, failure, result)) {
+      if (accept(req.limb, contact, true, true, req.contacts, why, result)) {
         result.status = ContactStatus::Success;
         result.configuration = s.q;
         result.contact = contact;
         result.sample = cand.sample;
+        result.why = Rejection();
         counts_.record(result.status);
         return;
       }
     }
-    result.rejected.record(failure);
-    if (stageRank(failure) > stageRank(furthest)) furthest = failure;
+    result.rejected.record(why.status);
+    if (stageRank(why.status) >= stageRank(furthest)) {
+      furthest = why.status;
+      result.why = why;
+    }
   }
   result.status = result.candidates == 0 ? ContactStatus::NoCandidates : furthest;
   counts_.record(result.status);
@@ -397,19 +339,24 @@ void ContactGenerator::maintain(const MaintainRequest& req, ContactResult& resul
     target.kind = IkTarget::Kind::Pose;
     target.rotation = contact.X_WC.linear();
   }
-  ContactStatus failure = ContactStatus::Kinematic;
+  Rejection why;
+  why.status = ContactStatus::Kinematic;
   if (solveIk(chain, target, parameters_.ik, s.ql, result.ik) && chain.withinLimits(s.ql)) {
     chain.set(s.ql, s.q);
-    if (accept(contact.limb, contact, false, req.contacts, failure, result)) {
+    if (accept(contact.limb, contact, false, req.checkEquilibrium, req.contacts, why, result)) {
       result.status = ContactStatus::Success;
       result.configuration = s.q;
       result.contact = contact;
+      result.why = Rejection();
       counts_.record(result.status);
       return;
     }
+  } else {
+    kinematicRejection(chain, limb, s.ql, result.ik, why);
   }
-  result.rejected.record(failure);
-  result.status = failure;
+  result.rejected.record(why.status);
+  result.status = why.status;
+  result.why = why;
   counts_.record(result.status);
 }
 

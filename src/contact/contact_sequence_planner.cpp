@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "acyclic/core/error.hpp"
@@ -29,37 +30,40 @@ const char* toString(SequenceStatus s) {
 }
 
 struct ContactSequencePlanner::Scratch {
-  explicit Scratch(const RobotDescription& d, int generators) : data(d.model), cdata(d.collision), cs(generators) {}
+  Scratch(const RobotDescription& d, const Scene& scene, const AcceptanceParameters& ap)
+      : data(d.model), acceptance(d, scene, ap) {}
   RobotData data;
-  RobotCollisionData cdata;
   SceneQueryData sq;
-  ContactSet cs;
-  StaticEquilibrium eq;
+  ContactAcceptance acceptance;  // the one acceptance rule (contact_acceptance.hpp)
   EquilibriumResult eqr;
   std::vector<LimbChain> chains;
-  std::vector<std::vector<int>> limbGeoms;      // per limb: geometries of the bodies below its root joint
-  std::vector<int> geomLimb;                    // per geometry: its limb, -1 for the trunk
-  std::vector<LimbVector> reference;            // per limb: reference posture's limb joints
-  std::vector<std::vector<int>> freeOrder;      // per limb: samples closest to the reference first
-  std::vector<int> body;                        // geometries tested against the scene by validState
-  std::vector<std::vector<int>> effectorGeoms;  // per limb: geometries of the effector frame's link
-  std::vector<int> one;
-  RobotSceneRequest ereq;
-  std::vector<char> planned;  // per limb
-  RobotSceneRequest rreq;
-  RobotSceneResult rres;
-  SelfCollisionRequest sreq;
-  SelfCollisionResult sres;
+  std::vector<LimbVector> reference;        // per limb: reference posture's limb joints
+  std::vector<std::vector<int>> freeOrder;  // per limb: samples closest to the reference first
+  std::vector<LimbContact> none;            // no contact (a free limb's test)
+  std::vector<char> planned;                // per limb
+  Rejection why;                            // the last rejection of a state or contact test
   ContactResult cres;
   Stopwatch clock;
 };
+
+namespace {
+AcceptanceParameters acceptanceOf(const ContactGeneratorParameters& p) {
+  AcceptanceParameters a;
+  a.supportTolerance = p.supportTolerance;
+  a.supportAngle = p.supportAngle;
+  a.robustnessThreshold = p.robustnessThreshold;
+  a.generatorsPerContact = p.generatorsPerContact;
+  a.backend = p.backend;
+  return a;
+}
+}  // namespace
 
 ContactSequencePlanner::ContactSequencePlanner(const RobotDescription& d, const Scene& scene,
                                                std::vector<const LimbSampleDatabase*> databases,
                                                const SequencePlannerParameters& p)
     : description_(d), scene_(scene), databases_(std::move(databases)), parameters_(p) {
   generator_ = std::make_unique<ContactGenerator>(d, scene, databases_, p.contacts);
-  s_ = std::make_unique<Scratch>(d, p.contacts.generatorsPerContact);
+  s_ = std::make_unique<Scratch>(d, scene, acceptanceOf(p.contacts));
   const RobotModel& model = d.model;
   const std::size_t nl = d.limbs.size();
   if (parameters_.limbs.empty()) {
@@ -73,7 +77,6 @@ ContactSequencePlanner::ContactSequencePlanner(const RobotDescription& d, const 
       throw InputError("", "limbs", "limb '" + d.limbs[static_cast<std::size_t>(k)].name + "' has no sample database");
     s_->planned[static_cast<std::size_t>(k)] = 1;
   }
-  s_->geomLimb.assign(static_cast<std::size_t>(d.collision.ngeometries()), -1);
   for (std::size_t k = 0; k < nl; ++k) {
     const Limb& limb = d.limbs[k];
     s_->chains.emplace_back(model, limb);
@@ -84,9 +87,6 @@ ContactSequencePlanner::ContactSequencePlanner(const RobotDescription& d, const 
                                       ? parameters_.heuristics[k]
                                       : limb.heuristic;
     if (databases_[k]) generator_->setHeuristic(static_cast<int>(k), makeHeuristic(heuristic, ref, "", "heuristics"));
-    s_->limbGeoms.push_back(d.collision.geometriesOfJoints(model.subtree(limb.rootJoint)));
-    for (int g : s_->limbGeoms.back()) s_->geomLimb[static_cast<std::size_t>(g)] = static_cast<int>(k);
-    s_->effectorGeoms.push_back(d.collision.geometriesOfFrame(limb.effectorFrame));
     std::vector<int> order;
     if (const LimbSampleDatabase* db = databases_[k]) {
       std::vector<double> dist(static_cast<std::size_t>(db->size()));
@@ -119,7 +119,9 @@ void ContactSequencePlanner::fail(int key, int limb, std::string reason) {
   diagnostics_.keyConfiguration = key;
   diagnostics_.limb = limb;
   diagnostics_.reason = std::move(reason);
-  ACYCLIC_DEBUG("P2: key configuration " << key << ", limb " << limb << ": " << diagnostics_.reason);
+  ACYCLIC_INFO("P2: key configuration " << key << ", limb "
+                                        << (limb >= 0 ? description_.limbs[static_cast<std::size_t>(limb)].name : "-")
+                                        << ": " << diagnostics_.reason);
 }
 
 bool ContactSequencePlanner::timeUp() const {
@@ -129,74 +131,34 @@ bool ContactSequencePlanner::timeUp() const {
 bool ContactSequencePlanner::limbCollides(int limb, const VecX& q) {
   ScopedTimer t(diagnostics_.collisionSeconds);
   Scratch& s = *s_;
-  const RobotModel& model = description_.model;
-  forwardKinematics(model, s.data, q);
-  s.cdata.update(model, description_.collision, s.data);
-  const auto& geoms = s.limbGeoms[static_cast<std::size_t>(limb)];
-  if (geoms.empty()) return false;
-  s.sreq.geometries = &geoms;
-  selfCollision(model, description_.collision, s.cdata, s.sreq, s.sres);
-  if (s.sres.collision) return true;
-  s.rreq.geometries = &geoms;
-  return collideRobot(scene_, description_.collision, s.cdata, s.rreq, s.rres, s.sq);
-}
-
-bool ContactSequencePlanner::contactLimbCollides(const LimbContact& c, const VecX& q) {
-  ScopedTimer t(diagnostics_.collisionSeconds);
-  Scratch& s = *s_;
-  const RobotModel& model = description_.model;
-  const auto L = static_cast<std::size_t>(c.limb);
-  forwardKinematics(model, s.data, q);
-  s.cdata.update(model, description_.collision, s.data);
-  s.sreq.geometries = &s.limbGeoms[L];
-  selfCollision(model, description_.collision, s.cdata, s.sreq, s.sres);
-  if (s.sres.collision) return true;
-  const auto& eg = s.effectorGeoms[L];
-  s.one.clear();
-  for (int g : s.limbGeoms[L])
-    if (std::find(eg.begin(), eg.end(), g) == eg.end()) s.one.push_back(g);
-  s.rreq.geometries = &s.one;
-  if (!s.one.empty() && collideRobot(scene_, description_.collision, s.cdata, s.rreq, s.rres, s.sq)) return true;
-  s.ereq.collision.filter.mask.assign(scene_.size(), true);
-  if (c.obstacle >= 0) s.ereq.collision.filter.mask[static_cast<std::size_t>(c.obstacle)] = false;
-  s.ereq.geometries = &eg;
-  return !eg.empty() && collideRobot(scene_, description_.collision, s.cdata, s.ereq, s.rres, s.sq);
+  s.acceptance.setConfiguration(q);
+  return !s.acceptance.collisionFree(&s.acceptance.limbGeometries(limb), s.none, s.why);
 }
 
 ContactStatus ContactSequencePlanner::generateContact(const ContactRequest& request, ContactResult& result) {
-  // The generator applies the planner's collision rule itself (contact_generator.hpp, test 3).
+  // The generator applies the acceptance rule itself (contact_acceptance.hpp).
   ScopedTimer t(diagnostics_.generateSeconds);
   generator_->generate(request, result);
   return result.status;
 }
 
-ContactStatus ContactSequencePlanner::maintainContact(const LimbContact& c, VecX& q) {
+ContactStatus ContactSequencePlanner::maintainContact(const LimbContact& c, VecX& q,
+                                                      const std::vector<LimbContact>* others) {
   Scratch& s = *s_;
-  const RobotModel& model = description_.model;
-  const auto L = static_cast<std::size_t>(c.limb);
-  LimbChain& chain = s.chains[L];
-  ContactStatus status = ContactStatus::Kinematic;
-  {
-    ScopedTimer t(diagnostics_.maintainSeconds);
-    forwardKinematics(model, s.data, q);
-    chain.setBase(s.data.X_WJ[static_cast<std::size_t>(chain.parentJoint())]);
-    LimbVector ql;
-    chain.get(q, ql);
-    IkTarget target;
-    target.position = c.position();
-    if (c.type == ContactType::Surface) {
-      target.kind = IkTarget::Kind::Pose;
-      target.rotation = c.X_WC.linear();
-    }
-    IkResult ik;
-    if (solveIk(chain, target, parameters_.contacts.ik, ql, ik) && chain.withinLimits(ql)) {
-      chain.set(ql, q);
-      status = ContactStatus::Success;
-    }
+  ScopedTimer t(diagnostics_.maintainSeconds);
+  MaintainRequest req;
+  req.configuration = &q;
+  req.contact = &c;
+  req.contacts = others;
+  req.checkEquilibrium = false;  // Algorithm 2 checks the equilibrium of the whole state
+  generator_->maintain(req, s.cres);
+  diagnostics_.maintainOutcomes.record(s.cres.status);
+  if (s.cres.status == ContactStatus::Success) {
+    q = s.cres.configuration;
+  } else {
+    s.why = s.cres.why;
   }
-  if (status == ContactStatus::Success && contactLimbCollides(c, q)) status = ContactStatus::Collision;
-  diagnostics_.maintainOutcomes.record(status);
-  return status;
+  return s.cres.status;
 }
 
 bool ContactSequencePlanner::freeLimbFree(int limb, VecX& q) {
@@ -242,59 +204,19 @@ bool ContactSequencePlanner::validState(State& state) {
   }
   {
     ScopedTimer t(diagnostics_.collisionSeconds);
-    forwardKinematics(model, s.data, state.q);
-    s.cdata.update(model, description_.collision, s.data);
-    // Every geometry in place, except the effector link's geometries of a contact limb, which
-    // are tested against every obstacle but the supporting one (the rule of the contact
-    // generator and of verifyPlan).
-    s.body.clear();
-    for (std::size_t g = 0; g < s.geomLimb.size(); ++g) {
-      const int k = s.geomLimb[g];
-      const auto& eg = k >= 0 ? s.effectorGeoms[static_cast<std::size_t>(k)] : s.one;
-      if (k < 0 || !state.inContact(k) || std::find(eg.begin(), eg.end(), static_cast<int>(g)) == eg.end())
-        s.body.push_back(static_cast<int>(g));
-    }
-    s.one.clear();
-    for (const LimbContact& c : state.contacts) {
-      s.ereq.collision.filter.mask.assign(scene_.size(), true);
-      if (c.obstacle >= 0) s.ereq.collision.filter.mask[static_cast<std::size_t>(c.obstacle)] = false;
-      s.ereq.geometries = &s.effectorGeoms[static_cast<std::size_t>(c.limb)];
-      if (!s.ereq.geometries->empty() && collideRobot(scene_, description_.collision, s.cdata, s.ereq, s.rres, s.sq)) {
-        diagnostics_.reason = "collision of " + model.frame(s.rres.frame).name + " with the scene";
-        return false;
-      }
-    }
-    s.rreq.geometries = &s.body;
-    if (!s.body.empty() && collideRobot(scene_, description_.collision, s.cdata, s.rreq, s.rres, s.sq)) {
-      diagnostics_.reason = "collision of " + model.frame(s.rres.frame).name + " with the scene";
-      return false;
-    }
-    s.sreq.geometries = nullptr;
-    selfCollision(model, description_.collision, s.cdata, s.sreq, s.sres);
-    if (s.sres.collision) {
-      diagnostics_.reason = "self-collision " + description_.collision.geometry(s.sres.first).name + " / " +
-                            description_.collision.geometry(s.sres.second).name;
+    s.acceptance.setConfiguration(state.q);
+    if (!s.acceptance.collisionFree(nullptr, state.contacts, s.why)) {
+      diagnostics_.reason = describe(description_, scene_, s.why);
       return false;
     }
   }
   ScopedTimer t(diagnostics_.equilibriumSeconds);
-  state.com = centerOfMass(model, s.data);
-  if (state.contacts.empty()) {
-    diagnostics_.reason = "no contact";
-    return false;
-  }
-  s.cs.clear();
-  for (const LimbContact& c : state.contacts) addToContactSet(c, s.cs);
-  s.eq.setContacts(s.cs);
-  EquilibriumRequest er;
-  er.com = state.com;
-  er.mass = model.totalMass();
-  er.backend = parameters_.contacts.backend;
-  s.eq.solve(er, s.eqr);
+  state.com = s.acceptance.centerOfMass();
+  const bool ok = s.acceptance.inEquilibrium(state.contacts, s.why, s.eqr);
   state.b0 = s.eqr.b0;
   state.robustness = s.eqr.robustness;
-  if (!robustEnough(s.eqr, parameters_.contacts.robustnessThreshold)) {
-    diagnostics_.reason = "not in robust static equilibrium";
+  if (!ok) {
+    diagnostics_.reason = describe(description_, scene_, s.why);
     return false;
   }
   return true;
@@ -323,11 +245,12 @@ bool ContactSequencePlanner::initialState(const RootConfiguration& root, const V
   else
     setRoot(description_, root, state.q);
   forwardKinematics(model, s.data, state.q);
-  // Stance: the planned limbs whose contact frame already lies on a usable surface.
+  // Stance: the planned limbs whose contact frame lies within startProjection of a usable
+  // surface (projected onto it below).
   std::vector<LimbContact> stance;
+  std::string gaps;  // per limb without a stance contact: how far the nearest surface is
   NearestPointRequest nreq;
   nreq.filter.contactOnly = true;
-  nreq.maxDistance = 2e-3;
   NearestPointResult nres;
   for (int k : parameters_.limbs) {
     const auto L = static_cast<std::size_t>(k);
@@ -340,7 +263,16 @@ bool ContactSequencePlanner::initialState(const RootConfiguration& root, const V
     const Iso3 X_WC = chain.X_WC();
     nreq.normalDirection = X_WC.linear().col(2);
     nreq.maxNormalAngle = limb.contactType == ContactType::Surface ? parameters_.contacts.supportAngle : 3.2;
-    if (!nearestSurfacePoint(scene_, X_WC.translation(), nreq, nres, s.sq)) continue;
+    nreq.maxDistance = parameters_.startProjection;
+    if (!nearestSurfacePoint(scene_, X_WC.translation(), nreq, nres, s.sq)) {
+      nreq.maxDistance = std::numeric_limits<double>::infinity();
+      const bool any = nearestSurfacePoint(scene_, X_WC.translation(), nreq, nres, s.sq);
+      gaps += (gaps.empty() ? "" : ", ") + limb.name + " " +
+              (any ? std::to_string(static_cast<int>(std::lround(nres.distance * 1000))) + " mm"
+                   : std::string("no surface")) +
+              " from a surface";
+      continue;
+    }
     LimbContact c;
     c.limb = k;
     c.type = limb.contactType;
@@ -352,19 +284,12 @@ bool ContactSequencePlanner::initialState(const RootConfiguration& root, const V
     c.mu = f ? *f : parameters_.contacts.defaultFriction;
     c.obstacle = nres.obstacle;
     c.triangle = nres.triangle;
-    bool supported = true;
-    if (c.type == ContactType::Surface) {
-      NearestPointRequest creq = nreq;
-      creq.maxDistance = parameters_.contacts.supportTolerance;
-      creq.normalDirection = c.normal();
-      creq.maxNormalAngle = parameters_.contacts.supportAngle;
-      for (int corner = 0; corner < 4 && supported; ++corner) {
-        const Vec3 p = c.X_WC * Vec3((corner & 1 ? 1 : -1) * c.halfSize.x(), (corner & 2 ? 1 : -1) * c.halfSize.y(), 0);
-        NearestPointResult cres;
-        supported = nearestSurfacePoint(scene_, p, creq, cres, s.sq);
-      }
+    if (s.acceptance.supported(c, s.why)) {
+      stance.push_back(c);
+    } else {
+      gaps +=
+          (gaps.empty() ? "" : ", ") + limb.name + " sole not supported (corner " + std::to_string(s.why.corner) + ")";
     }
-    if (supported) stance.push_back(c);
   }
   // Keep the stance exactly (IK onto the surface points), with every stance contact.
   for (const LimbContact& c : stance) {
@@ -394,7 +319,9 @@ bool ContactSequencePlanner::initialState(const RootConfiguration& root, const V
   for (int k : std::deque<int>(state.freeLimbs)) freeLimbFree(k, state.q);
   state.broke = state.made = -1;
   if (!validState(state)) {
-    fail(0, -1, "initial state: " + diagnostics_.reason + " (" + std::to_string(state.contacts.size()) + " contacts)");
+    fail(0, -1,
+         "initial state: " + diagnostics_.reason + " (" + std::to_string(state.contacts.size()) + " contacts" +
+             (gaps.empty() || !state.contacts.empty() ? std::string() : "; " + gaps) + ")");
     return false;
   }
   return true;
@@ -411,16 +338,15 @@ bool ContactSequencePlanner::genFullBody(const State& previous, const RootConfig
   std::string brokenWhy;
   for (int k : previous.contactLimbs) {
     const LimbContact c = *next.contact(k);
-    const ContactStatus status = maintainContact(c, next.q);
-    if (status == ContactStatus::Success) continue;
+    if (maintainContact(c, next.q) == ContactStatus::Success) continue;
     if (broken >= 0) {
       fail(key, k,
-           "contacts of " + names(description_, {broken, k}) + " cannot both be maintained (" + brokenWhy + ", " +
-               toString(status) + ")");
+           "contacts of " + names(description_, {broken, k}) + " cannot both be maintained (" + brokenWhy + "; " +
+               describe(description_, scene_, s.why) + ")");
       return false;
     }
     broken = k;
-    brokenWhy = toString(status);
+    brokenWhy = describe(description_, scene_, s.why);
     next.breakContact(k);
     next.broke = k;
   }
@@ -436,7 +362,7 @@ bool ContactSequencePlanner::genFullBody(const State& previous, const RootConfig
     req.previousRoot = previous.root.position;
     generateContact(req, s.cres);
     if (s.cres.status != ContactStatus::Success) {
-      why = description_.limbs[static_cast<std::size_t>(k)].name + ": " + toString(s.cres.status);
+      why = description_.limbs[static_cast<std::size_t>(k)].name + ": " + describe(description_, scene_, s.cres.why);
       continue;
     }
     State candidate = next;

@@ -92,6 +92,13 @@ bool LimbChain::withinLimits(const LimbVector& qLimb, double tol) const {
   return true;
 }
 
+int LimbChain::jointAtLimit(const LimbVector& qLimb, double tol) const {
+  for (int i = 0; i < n_; ++i) {
+    if (qLimb[i] <= lower_[i] + tol || qLimb[i] >= upper_[i] - tol) return i;
+  }
+  return -1;
+}
+
 void LimbChain::get(const VecX& q, LimbVector& qLimb) const {
   qLimb.resize(n_);
   for (int i = 0; i < n_; ++i) qLimb[i] = q[limb_->qIndices[static_cast<std::size_t>(i)]];

@@ -1,5 +1,7 @@
 #include "acyclic/core/files.hpp"
 
+#include <cstdlib>
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -100,6 +102,57 @@ std::string resolveRelativeTo(const std::string& referencingFile, const std::str
 bool fileExists(const std::string& path) {
   std::error_code ec;
   return fs::is_regular_file(path, ec);
+}
+
+bool isPackageUri(const std::string& uri) { return uri.rfind("package://", 0) == 0; }
+
+namespace {
+std::vector<std::string> splitSearchPath(const char* env) {
+  std::vector<std::string> out;
+  if (!env) return out;
+  std::string item;
+  for (const char* c = env;; ++c) {
+    if (*c == ':' || *c == '\0') {
+      if (!item.empty()) out.push_back(item);
+      item.clear();
+      if (*c == '\0') break;
+    } else {
+      item += *c;
+    }
+  }
+  return out;
+}
+}  // namespace
+
+std::string findPackageFile(const std::string& uri, const std::vector<std::string>& packageDirs,
+                            std::string* searched) {
+  namespace fs = std::filesystem;
+  const std::string rest = uri.substr(std::string("package://").size());
+  const auto slash = rest.find('/');
+  if (!isPackageUri(uri) || slash == std::string::npos || slash == 0)
+    throw InputError("", "", "malformed package URI '" + uri + "' (expected package://NAME/path)");
+  const std::string name = rest.substr(0, slash), sub = rest.substr(slash + 1);
+  std::vector<std::string> dirs = packageDirs;
+  for (const auto& d : splitSearchPath(std::getenv("ROS_PACKAGE_PATH"))) dirs.push_back(d);
+  for (const char* var : {"AMENT_PREFIX_PATH", "CMAKE_PREFIX_PATH"})
+    for (const auto& d : splitSearchPath(std::getenv(var))) dirs.push_back((fs::path(d) / "share").string());
+  auto isFile = [](const fs::path& p) {
+    std::error_code ec;
+    return fs::is_regular_file(p, ec);
+  };
+  for (const auto& d : dirs) {
+    std::string trimmed = d;
+    while (trimmed.size() > 1 && trimmed.back() == '/') trimmed.pop_back();
+    const fs::path dir(trimmed);
+    if (dir.filename() == name && isFile(dir / sub)) return (dir / sub).lexically_normal().string();
+    if (isFile(dir / name / sub)) return (dir / name / sub).lexically_normal().string();
+  }
+  if (searched) {
+    searched->clear();
+    for (const auto& d : dirs) *searched += (searched->empty() ? "" : ", ") + d;
+    if (searched->empty()) *searched = "no package_dirs, ROS_PACKAGE_PATH, AMENT_PREFIX_PATH or CMAKE_PREFIX_PATH";
+  }
+  return "";
 }
 
 }  // namespace acyclic

@@ -144,8 +144,19 @@ void readParameters(const YamlReader& n, ProblemParameters& p) {
     n["scale"].fail("expected s >= 1 (s = 1 is the necessary condition), got " + std::to_string(p.scale));
   p.step = positive(n, "step", p.step);
   p.friction = positive(n, "friction", p.friction);
-  p.robustness = n.getDouble("robustness", p.robustness);
-  if (p.robustness < 0) n["robustness"].fail("expected a threshold >= 0 newtons, got " + std::to_string(p.robustness));
+  if (n.has("robustness") && n["robustness"].isMap()) {
+    // Relative to the robot's weight (resolved against the robot in loadProblem).
+    const YamlReader r = n["robustness"];
+    r.checkKeys({"fraction_of_weight"});
+    p.robustnessFractionOfWeight = r.getDouble("fraction_of_weight");
+    if (!(p.robustnessFractionOfWeight >= 0 && p.robustnessFractionOfWeight <= 10))
+      r["fraction_of_weight"].fail("expected a fraction of the robot's weight in [0, 10]");
+  } else {
+    p.robustness = n.getDouble("robustness", p.robustness);
+    if (!(p.robustness >= 0))
+      n["robustness"].fail("expected a threshold >= 0 newtons (or {fraction_of_weight: f}), got " +
+                           std::to_string(p.robustness));
+  }
   p.samples = positiveInt(n, "samples", p.samples);
   p.octreeResolution = positive(n, "octree_resolution", p.octreeResolution);
   p.epsilon = positive(n, "epsilon", p.epsilon);
@@ -311,6 +322,9 @@ Problem parse(const YamlReader& top, const std::string& file) {
   }
 
   if (auto params = top.child("parameters")) readParameters(*params, p.parameters);
+  if (p.parameters.robustnessFractionOfWeight >= 0)
+    p.parameters.robustness =
+        p.parameters.robustnessFractionOfWeight * robot.model.totalMass() * 9.81;  // |EquilibriumRequest::gravity|
 
   std::optional<VecX> full;
   const YamlReader start = top["start"];

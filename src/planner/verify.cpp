@@ -12,6 +12,11 @@
 #include "acyclic/scene/robot_scene.hpp"
 #include "acyclic/scene/scene_query.hpp"
 
+#include <fcl/narrowphase/collision.h>
+
+#include <algorithm>
+#include <limits>
+
 namespace acyclic {
 namespace {
 
@@ -54,6 +59,78 @@ std::pair<double, double> distanceToGuide(const RootPath& guide, const RootConfi
   return {best, where};
 }
 
+struct ActiveContact {
+  int limb;
+  PlanContact contact;
+};
+
+// Does limb `k` own geometry g under the zone rule: g on a body of the limb's subtree, or on
+// one of its contact_links?
+bool limbOwns(const RobotDescription& robot, int k, int g) {
+  const Limb& limb = robot.limbs[static_cast<std::size_t>(k)];
+  const RobotGeometry& geo = robot.collision.geometry(g);
+  for (int f : limb.contactFrames)
+    if (geo.frame == f) return true;
+  for (int j = geo.joint; j > 0; j = robot.model.joint(j).parent)
+    if (j == limb.rootJoint) return true;
+  return false;
+}
+
+// Distance of p (W) outside the contact zone of an active contact (0 inside): the sole
+// rectangle grown by the margin and within the margin of the contact plane, or the ball of
+// radius contact radius + margin about a point contact.
+double zoneGap(const Limb& limb, const PlanContact& c, const Vec3& p) {
+  const double m = limb.zoneMargin;
+  if (limb.contactType == ContactType::Surface) {
+    const Vec3 local = c.placement.linear().transpose() * (p - c.placement.translation());
+    const double dx = std::max(0.0, std::abs(local.x()) - (0.5 * limb.soleSize.x() + m));
+    const double dy = std::max(0.0, std::abs(local.y()) - (0.5 * limb.soleSize.y() + m));
+    const double dz = std::max(0.0, std::abs(local.z()) - m);
+    return std::sqrt(dx * dx + dy * dy + dz * dz);
+  }
+  return std::max(0.0, (p - c.placement.translation()).norm() - limb.contactRadius - m);
+}
+
+// Geometry g against every obstacle, pair by pair with FCL: "" when the rule holds, else
+// the violation.
+std::string sceneCollision(const RobotDescription& robot, const Scene& scene, const RobotCollisionData& collision,
+                           int g, const std::vector<ActiveContact>& active) {
+  const fcl::CollisionObjectd& object = collision.objects[static_cast<std::size_t>(g)];
+  std::vector<const ActiveContact*> zones;
+  for (const ActiveContact& a : active)
+    if (limbOwns(robot, a.limb, g)) zones.push_back(&a);
+  const RobotGeometry& geo = robot.collision.geometry(g);
+  const std::string who = geo.name + " (link " + robot.model.frame(geo.frame).name + ")";
+  constexpr std::size_t kMaxContacts = 512;
+  for (std::size_t o = 0; o < scene.size(); ++o) {
+    const Obstacle& obstacle = scene.obstacle(o);
+    if (!object.getAABB().overlap(obstacle.collisionObject().getAABB())) continue;
+    const bool zoned = !zones.empty() && obstacle.contact();
+    fcl::CollisionRequestd request(zoned ? kMaxContacts : 1, zoned);
+    fcl::CollisionResultd result;
+    if (fcl::collide(&obstacle.collisionObject(), &object, request, result) == 0) continue;
+    if (!zoned) return who + " collides with obstacle '" + obstacle.name() + "'";
+    if (result.numContacts() >= kMaxContacts)
+      return who + " touches obstacle '" + obstacle.name() + "' at more than " + std::to_string(kMaxContacts) +
+             " points";
+    for (std::size_t i = 0; i < result.numContacts(); ++i) {
+      const fcl::Contactd& ct = result.getContact(i);
+      double gap = std::numeric_limits<double>::infinity();
+      const ActiveContact* nearest = nullptr;
+      for (const ActiveContact* a : zones) {
+        const double d = zoneGap(robot.limbs[static_cast<std::size_t>(a->limb)], a->contact, ct.pos);
+        if (d < gap) {
+          gap = d;
+          nearest = a;
+        }
+      }
+      if (gap > 0)
+        return who + " touches obstacle '" + obstacle.name() + "' (triangle " + std::to_string(ct.b1) + ") " +
+               num(gap * 100, "%.1f") + " cm outside the contact zone of " + nearest->contact.limb;
+    }
+  }
+  return "";
+}
 }  // namespace
 
 VerifyReport verifyPlan(const Problem& problem, const Plan& plan, const VerifyOptions& o) {
@@ -76,8 +153,7 @@ VerifyReport verifyPlan(const Problem& problem, const Plan& plan, const VerifyOp
   SceneQueryData query;
   StaticEquilibrium lp;
 
-  std::vector<char> effector(static_cast<std::size_t>(robot.collision.ngeometries()), 0);
-  std::vector<int> support(effector.size(), -1), body;
+  std::vector<ActiveContact> active;
   double previousArc = 0;
   for (std::size_t i = 0; i < plan.states.size(); ++i) {
     const PlanState& s = plan.states[i];
@@ -124,7 +200,7 @@ VerifyReport verifyPlan(const Problem& problem, const Plan& plan, const VerifyOp
 
     // Contacts: on a usable surface, aligned, matching FK; build the equilibrium contact set.
     ContactSet contacts;
-    std::fill(effector.begin(), effector.end(), 0);
+    active.clear();
     for (const PlanContact& c : s.contacts) {
       int k = -1;
       const Limb* limb = findLimb(robot, c.limb, &k);
@@ -160,11 +236,9 @@ VerifyReport verifyPlan(const Problem& problem, const Plan& plan, const VerifyOp
       nreq.normalDirection = c.normal;
       nreq.maxNormalAngle = o.normalTolerance * kDeg;
       nreq.filter.contactOnly = true;
-      int supportObstacle = -1;
       for (std::size_t pi = 0; pi < points.size(); ++pi) {
         NearestPointResult nres;
         nearestSurfacePoint(scene, points[pi], nreq, nres, query);
-        if (pi == 0) supportObstacle = nres.obstacle;
         if (!nres.found)
           fail(si, "contact",
                c.limb + (pi == 0 ? ": contact point" : ": sole corner " + std::to_string(pi)) +
@@ -175,38 +249,14 @@ VerifyReport verifyPlan(const Problem& problem, const Plan& plan, const VerifyOp
         contacts.addSurface(c.placement, hx, hy, c.friction);
       else
         contacts.addPoint(pc, c.normal, c.friction);
-      // The effector touches its supporting obstacle: it is tested against every other
-      // obstacle only (below); the rest of the limb against all of them.
-      for (int g : robot.collision.geometriesOfFrame(limb->effectorFrame)) {
-        effector[static_cast<std::size_t>(g)] = 1;
-        support[static_cast<std::size_t>(g)] = supportObstacle;
-      }
+      active.push_back({k, c});
     }
 
-    // Collisions with the scene and with itself.
-    body.clear();
-    for (int g = 0; g < robot.collision.ngeometries(); ++g)
-      if (!effector[static_cast<std::size_t>(g)]) body.push_back(g);
-    auto reportCollision = [&](const RobotSceneResult& r) {
-      fail(si, "collision",
-           "link " + model.frame(r.frame).name + " collides with obstacle '" +
-               (r.obstacle >= 0 ? scene.obstacle(static_cast<std::size_t>(r.obstacle)).name() : std::string("?")) +
-               "'");
-    };
-    RobotSceneRequest rreq;
-    rreq.geometries = &body;
-    RobotSceneResult rres;
-    if (collideRobot(scene, robot.collision, collision, rreq, rres, query)) reportCollision(rres);
+    // Collisions with the scene under the contact-zone rule (docs/contact-generation.md,
+    // "Contact acceptance"; checked here pair by pair, independently of the planner's kernel).
     for (int g = 0; g < robot.collision.ngeometries(); ++g) {
-      if (!effector[static_cast<std::size_t>(g)]) continue;
-      const std::vector<int> one{g};
-      RobotSceneRequest ereq;
-      ereq.geometries = &one;
-      ereq.collision.filter.mask.assign(scene.size(), true);
-      const int sup = support[static_cast<std::size_t>(g)];
-      if (sup >= 0) ereq.collision.filter.mask[static_cast<std::size_t>(sup)] = false;
-      RobotSceneResult eres;
-      if (collideRobot(scene, robot.collision, collision, ereq, eres, query)) reportCollision(eres);
+      const std::string failure = sceneCollision(robot, scene, collision, g, active);
+      if (!failure.empty()) fail(si, "collision", failure);
     }
     SelfCollisionResult sres;
     selfCollision(model, robot.collision, collision, SelfCollisionRequest{}, sres);

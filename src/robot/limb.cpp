@@ -17,6 +17,7 @@ Limb makeLimb(const RobotModel& model, const std::string& name, const std::strin
     throw InputError("", "", "limb '" + name + "': the root joint must be a moving joint, not the robot's root");
   limb.effectorFrame = model.frameId(effectorFrame);
   int j = model.frame(limb.effectorFrame).joint;
+  limb.effectorBody = j;
   while (j > 0 && j != limb.rootJoint) {
     limb.joints.push_back(j);
     j = model.joint(j).parent;

@@ -1,10 +1,13 @@
 #include "acyclic/robot/robot_description.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <regex>
 #include <sstream>
 
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/files.hpp"
+#include "acyclic/core/log.hpp"
 #include "acyclic/core/se3.hpp"
 #include "acyclic/robot/kinematics.hpp"
 #include "core/yaml_reader.hpp"
@@ -31,8 +34,20 @@ const ReferencePosture& RobotDescription::posture(const std::string& postureName
 
 namespace {
 
-std::string resolveExisting(const YamlReader& r, const std::string& file) {
+// A path relative to the file, or a package:// URI on the package search path.
+std::string resolveExisting(const YamlReader& r, const std::string& file,
+                            const std::vector<std::string>& packageDirs = {}) {
   const std::string rel = r.asString();
+  if (isPackageUri(rel)) {
+    std::string searched, found;
+    try {
+      found = findPackageFile(rel, packageDirs, &searched);
+    } catch (const InputError& e) {
+      r.fail(e.message());
+    }
+    if (found.empty()) r.fail("cannot resolve '" + rel + "' (searched in: " + searched + ")");
+    return found;
+  }
   const std::string p = resolveRelativeTo(file, rel);
   if (!fileExists(p)) r.fail("file not found: " + p);
   return p;
@@ -59,7 +74,7 @@ int frameOf(const RobotModel& model, const YamlReader& r) {
 Limb readLimb(const RobotModel& model, const YamlReader& r, const std::string& file) {
   r.expectMap();
   r.checkKeys({"name", "root_joint", "effector_frame", "effector_offset", "contact_normal", "contact_type", "sole_size",
-               "heuristic", "rom"});
+               "heuristic", "rom", "contact_zone", "contact_links"});
   const std::string name = r.getString("name");
   const int root = jointOf(model, r["root_joint"]);
   if (root == 0) r["root_joint"].fail("the root joint of a limb must be a moving joint, not the robot's root");
@@ -92,14 +107,104 @@ Limb readLimb(const RobotModel& model, const YamlReader& r, const std::string& f
   if (limb.heuristic != "manipulability" && limb.heuristic != "efort" && limb.heuristic != "reference")
     r["heuristic"].fail("expected one of manipulability, efort, reference; got '" + limb.heuristic + "'");
   if (r.has("rom")) limb.romPath = resolveExisting(r["rom"], file);
+  if (r.has("contact_zone")) {
+    const YamlReader z = r["contact_zone"];
+    z.expectMap();
+    z.checkKeys({"radius", "margin"});
+    limb.contactRadius = z.getDouble("radius", limb.contactRadius);
+    limb.zoneMargin = z.getDouble("margin", limb.zoneMargin);
+    if (!(limb.contactRadius >= 0 && limb.contactRadius <= 1)) z["radius"].fail("expected a radius in [0, 1] m");
+    if (!(limb.zoneMargin >= 0 && limb.zoneMargin <= 0.5)) z["margin"].fail("expected a margin in [0, 0.5] m");
+  }
+  if (r.has("contact_links")) {
+    for (const auto& l : r["contact_links"].sequence()) limb.contactFrames.push_back(frameOf(model, l));
+  }
   return limb;
 }
 
-VecX readPosture(const RobotModel& model, const YamlReader& r) {
+// The joint values of the SRDF's <group_state name="NAME">: joint name -> its values (the
+// root joint has 7: x y z qx qy qz qw, Pinocchio's convention).
+std::vector<std::pair<std::string, std::vector<double>>> readGroupState(const std::string& srdf,
+                                                                        const std::string& name,
+                                                                        const YamlReader& where) {
+  if (srdf.empty()) where.fail("a posture from the SRDF needs the description's 'srdf'");
+  std::string text = readFile(srdf);
+  for (std::size_t a = text.find("<!--"); a != std::string::npos; a = text.find("<!--", a)) {
+    const std::size_t b = text.find("-->", a);
+    if (b == std::string::npos) throw InputError(srdf, "", "malformed XML: unterminated comment");
+    text.erase(a, b + 3 - a);
+  }
+  static const std::regex state(R"(<group_state\b([^>]*)>([\s\S]*?)</group_state\s*>)");
+  static const std::regex nameAttr(R"(\bname\s*=\s*["']([^"']*)["'])");
+  static const std::regex valueAttr(R"(\bvalue\s*=\s*["']([^"']*)["'])");
+  static const std::regex joint(R"(<joint\b([^>]*)/?>)");
+  std::vector<std::string> names;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), state); it != std::sregex_iterator(); ++it) {
+    const std::string attrs = (*it)[1];
+    std::smatch m;
+    if (!std::regex_search(attrs, m, nameAttr)) continue;
+    names.push_back(m[1]);
+    if (m[1] != name) continue;
+    std::vector<std::pair<std::string, std::vector<double>>> out;
+    const std::string body = (*it)[2];
+    for (auto jt = std::sregex_iterator(body.begin(), body.end(), joint); jt != std::sregex_iterator(); ++jt) {
+      const std::string ja = (*jt)[1];
+      std::smatch jn, jv;
+      if (!std::regex_search(ja, jn, nameAttr) || !std::regex_search(ja, jv, valueAttr))
+        throw InputError(srdf, "group_state " + name, "a <joint> without name or value");
+      std::istringstream values(jv[1].str());
+      std::vector<double> v;
+      for (double x; values >> x;) v.push_back(x);
+      if (!values.eof() || v.empty() || !std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); }))
+        throw InputError(srdf, "group_state " + name + ", joint " + jn[1].str(),
+                         "expected finite numbers, got '" + jv[1].str() + "'");
+      out.emplace_back(jn[1], std::move(v));
+    }
+    return out;
+  }
+  std::string known;
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  where.fail("no group_state '" + name + "' in " + srdf + " (it has: " + (known.empty() ? "none" : known) + ")");
+}
+
+VecX readPosture(const RobotModel& model, const YamlReader& r, const std::string& srdf) {
   r.expectMap();
-  r.checkKeys({"root", "joints"});
+  r.checkKeys({"srdf", "root", "joints"});
   VecX q = neutralConfiguration(model);
   for (int j = 1; j < model.njoints(); ++j) q[model.joint(j).idxQ] = 0.0;
+  if (r.has("srdf")) {
+    // Joints the SRDF names that the model does not have are errors; the root joint is the
+    // SRDF's virtual floating joint (any name with 7 values).
+    for (const auto& [name, v] : readGroupState(srdf, r.getString("srdf"), r["srdf"])) {
+      if (v.size() == 7) {
+        if (!model.hasFloatingBase())
+          r["srdf"].fail("group_state joint '" + name + "' places a root, the robot has a fixed base");
+        Quat quat(v[6], v[3], v[4], v[5]);
+        if (std::abs(quat.norm() - 1) > 1e-3)
+          r["srdf"].fail("group_state joint '" + name + "': quaternion is not unit");
+        Iso3 X = Iso3::Identity();
+        X.linear() = quat.normalized().toRotationMatrix();
+        X.translation() = Vec3(v[0], v[1], v[2]);
+        setRootPlacement(model, q, X);
+        continue;
+      }
+      int id = -1;
+      try {
+        id = model.jointId(name);
+      } catch (const InputError& e) {
+        r["srdf"].fail("group_state joint: " + e.message());
+      }
+      const Joint& J = model.joint(id);
+      if (v.size() != 1 || J.nq != 1) r["srdf"].fail("group_state joint '" + name + "': expected one value");
+      if (!(v[0] >= J.lower - 1e-9 && v[0] <= J.upper + 1e-9)) {
+        std::ostringstream ss;
+        ss << "group_state value " << v[0] << " outside the limits [" << J.lower << ", " << J.upper << "] of joint '"
+           << name << "'";
+        r["srdf"].fail(ss.str());
+      }
+      q[J.idxQ] = v[0];
+    }
+  }
   if (r.has("root")) {
     if (!model.hasFloatingBase())
       r["root"].fail("the robot has a fixed base (floating_base: false): no root placement");
@@ -136,20 +241,42 @@ namespace {
 
 RobotDescription parse(const YamlReader& y, const std::string& path) {
   y.expectMap();
-  y.checkKeys({"name", "urdf", "srdf", "package_dirs", "floating_base", "extra_root_joints", "limbs", "trunk_volume",
-               "reference_postures", "default_posture"});
+  y.checkKeys({"name", "urdf", "srdf", "package_dirs", "floating_base", "extra_root_joints", "joint_limits", "limbs",
+               "trunk_volume", "reference_postures", "default_posture"});
   RobotDescription d;
   d.file = path;
-  d.urdfPath = resolveExisting(y["urdf"], path);
-  if (y.has("srdf")) d.srdfPath = resolveExisting(y["srdf"], path);
   if (y.has("package_dirs")) {
     for (const auto& p : y["package_dirs"].sequence()) d.packageDirs.push_back(resolveRelativeTo(path, p.asString()));
   }
+  d.urdfPath = resolveExisting(y["urdf"], path, d.packageDirs);
+  if (y.has("srdf")) d.srdfPath = resolveExisting(y["srdf"], path, d.packageDirs);
   UrdfOptions uo;
   uo.packageDirs = d.packageDirs;
   uo.floatingBase = y.getBool("floating_base", true);
   d.model = RobotModel::fromUrdf(d.urdfPath, uo);
   d.name = y.getString("name", d.model.name());
+  if (y.has("joint_limits")) {
+    const YamlReader jl = y["joint_limits"];
+    jl.expectMap();
+    for (const auto& key : jl.keys()) {
+      const YamlReader v = jl[key];
+      const auto lim = v.asDoubles(2);
+      int id = -1;
+      try {
+        id = d.model.jointId(key);
+        d.model.setJointLimits(id, lim[0], lim[1]);
+      } catch (const InputError& e) {
+        v.fail(e.message());
+      }
+    }
+  }
+  for (int j = 1; j < d.model.njoints(); ++j) {
+    const Joint& J = d.model.joint(j);
+    if (J.nq == 1 && std::isfinite(J.lower) && std::isfinite(J.upper) &&
+        J.upper - J.lower > 2 * 3.14159265358979323846 + 1e-6)
+      ACYCLIC_WARN(path << ": joint '" << J.name << "' has limits spanning " << (J.upper - J.lower)
+                        << " rad (more than a turn); narrow them with joint_limits: {" << J.name << ": [lo, hi]}");
+  }
   CollisionModelOptions co;
   co.srdfPath = d.srdfPath;
   d.collision = RobotCollisionModel::build(d.model, co);
@@ -173,7 +300,7 @@ RobotDescription parse(const YamlReader& y, const std::string& path) {
 
   const YamlReader postures = y["reference_postures"];
   postures.expectMap();
-  for (const auto& key : postures.keys()) d.postures.push_back({key, readPosture(d.model, postures[key])});
+  for (const auto& key : postures.keys()) d.postures.push_back({key, readPosture(d.model, postures[key], d.srdfPath)});
   if (d.postures.empty()) postures.fail("expected at least one posture");
   if (y.has("default_posture")) {
     const std::string name = y.getString("default_posture");

@@ -55,16 +55,6 @@ Iso3 toIso(const urdf::Pose& p) {
 }
 Vec3 toVec(const urdf::Vector3& v) { return Vec3(v.x, v.y, v.z); }
 
-std::vector<std::string> splitPath(const char* env) {
-  std::vector<std::string> out;
-  if (!env) return out;
-  std::stringstream ss(env);
-  std::string item;
-  while (std::getline(ss, item, ':'))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 bool isFile(const fs::path& p) {
   std::error_code ec;
   return fs::is_regular_file(p, ec);
@@ -253,25 +243,16 @@ class RobotModelBuilder {
     const std::string pkg = "package://";
     const std::string file = "file://";
     if (uri.compare(0, pkg.size(), pkg) == 0) {
-      const std::string rest = uri.substr(pkg.size());
-      const auto slash = rest.find('/');
-      if (slash == std::string::npos || slash == 0)
-        throw InputError(file_, where, "malformed package URI '" + uri + "' (expected package://NAME/path)");
-      const std::string name = rest.substr(0, slash), sub = rest.substr(slash + 1);
-      std::vector<std::string> dirs = opt_.packageDirs;
-      for (const auto& d : splitPath(std::getenv("ROS_PACKAGE_PATH"))) dirs.push_back(d);
-      for (const auto& d : dirs) {
-        std::string trimmed = d;
-        while (trimmed.size() > 1 && trimmed.back() == '/') trimmed.pop_back();
-        const fs::path dir(trimmed);
-        if (dir.filename() == name && isFile(dir / sub)) return (dir / sub).lexically_normal().string();
-        if (isFile(dir / name / sub)) return (dir / name / sub).lexically_normal().string();
+      std::string searched, found;
+      try {
+        found = findPackageFile(uri, opt_.packageDirs, &searched);
+      } catch (const InputError& e) {
+        throw InputError(file_, where, e.message());
       }
-      std::string searched;
-      for (const auto& d : dirs) searched += (searched.empty() ? "" : ", ") + d;
+      if (!found.empty()) return found;
+      const std::string name = uri.substr(pkg.size(), uri.find('/', pkg.size()) - pkg.size());
       throw InputError(file_, where,
-                       "cannot resolve mesh URI '" + uri + "' (package '" + name + "' searched in: " +
-                           (searched.empty() ? "no package dirs and no ROS_PACKAGE_PATH" : searched) + ")");
+                       "cannot resolve mesh URI '" + uri + "' (package '" + name + "' searched in: " + searched + ")");
     }
     std::string path = uri;
     if (uri.compare(0, file.size(), file) == 0) path = uri.substr(file.size());
@@ -380,6 +361,15 @@ std::string RobotModel::qName(int i) const {
   for (const auto& j : joints_)
     if (j.nq == 1 && j.idxQ == i) return j.name;
   return "q[" + std::to_string(i) + "]";
+}
+
+void RobotModel::setJointLimits(int id, double lower, double upper) {
+  if (id <= 0 || id >= njoints() || joints_[static_cast<std::size_t>(id)].nq != 1)
+    throw InputError("", "", "expected a moving joint with one value");
+  if (!(lower <= upper) || !std::isfinite(lower) || !std::isfinite(upper))
+    throw InputError("", "", "expected finite limits with lower <= upper");
+  joints_[static_cast<std::size_t>(id)].lower = lower;
+  joints_[static_cast<std::size_t>(id)].upper = upper;
 }
 
 }  // namespace acyclic

@@ -59,7 +59,20 @@ Obstacle readObstacle(const YamlReader& node, const std::string& baseDir) {
     o.emplace(Obstacle::cylinder(name, radius, length, X_WO));
   } else {
     const YamlReader meshNode = node["mesh"];
-    const std::string path = resolve(baseDir, meshNode.asString());
+    // A path relative to the scene file, or package://NAME/... on the package search path
+    // (docs/robot-description.md), e.g. the hpp-environments meshes.
+    std::string path;
+    if (isPackageUri(meshNode.asString())) {
+      std::string searched;
+      try {
+        path = findPackageFile(meshNode.asString(), {}, &searched);
+      } catch (const InputError& e) {
+        meshNode.fail(e.message());
+      }
+      if (path.empty()) meshNode.fail("cannot resolve '" + meshNode.asString() + "' (searched in: " + searched + ")");
+    } else {
+      path = resolve(baseDir, meshNode.asString());
+    }
     MeshLoadOptions options;
     if (node.has("scale")) options.scale = positiveVec3(node["scale"]);
     TriangleMesh mesh;

@@ -34,7 +34,8 @@ bool collideCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* c
   auto& req = c.data->fclCollisionRequest;
   auto& res = c.data->fclCollisionResult;
   req.num_max_contacts = wanted - r.hits.size();
-  req.enable_contact = false;  // triangle ids are enough; contact points cost a GJK/EPA each
+  // Triangle ids are enough unless asked: contact points cost a GJK/EPA each.
+  req.enable_contact = c.request->contactPoints;
   res.clear();
   // Obstacle first so that b1 is always the obstacle triangle.
   if (fcl::collide(sceneObject, c.query, req, res) == 0) return false;
@@ -45,6 +46,10 @@ bool collideCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* c
     h.obstacle = obstacle->index();
     h.triangle = static_cast<int>(ct.b1);
     h.objectPrimitive = ct.b2 == fcl::Contactd::NONE ? -1 : static_cast<int>(ct.b2);
+    if (c.request->contactPoints) {
+      h.point = ct.pos;
+      h.depth = ct.penetration_depth;
+    }
     if (!r.collision) {
       r.collision = true;
       r.object = h.object;

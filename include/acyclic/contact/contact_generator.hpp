@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "acyclic/contact/candidate_retrieval.hpp"
+#include "acyclic/contact/contact_acceptance.hpp"
 #include "acyclic/contact/heuristic.hpp"
 #include "acyclic/contact/limb_kinematics.hpp"
 #include "acyclic/contact/limb_sample_database.hpp"
@@ -36,21 +37,6 @@
 #include "acyclic/scene/scene.hpp"
 
 namespace acyclic {
-
-/// An active contact of a limb (world frame).
-struct LimbContact {
-  int limb = -1;                          ///< index in RobotDescription::limbs
-  ContactType type = ContactType::Point;  ///< as the limb's
-  Iso3 X_WC = Iso3::Identity();           ///< contact frame: origin on the surface, z = outward surface normal
-  Eigen::Vector2d halfSize = Eigen::Vector2d::Zero();  ///< sole half sizes along C's x, y (surface)
-  double mu = 0.5;                                     ///< friction of the touched surface
-  int obstacle = -1, triangle = -1;                    ///< touched obstacle (Scene index) and triangle
-  Vec3 position() const { return X_WC.translation(); }
-  Vec3 normal() const { return X_WC.linear().col(2); }
-};
-
-/// Adds a limb contact to an equilibrium contact set (a point, or the sole's 4 corners).
-void addToContactSet(const LimbContact& contact, ContactSet& set);
 
 struct ContactGeneratorParameters {
   double epsilon = 0.03;    ///< candidate distance to a surface (m)
@@ -76,10 +62,6 @@ struct ContactGeneratorParameters {
   std::vector<SurfaceFilter> surfaceFilters;
 };
 
-enum class ContactStatus { Success, NoCandidates, Kinematic, Unsupported, Collision, Equilibrium };
-/// "success", "no_candidates", "kinematic", "unsupported", "collision", "equilibrium".
-const char* toString(ContactStatus status);
-
 /// Outcome counts (the paper's Table III and its finer reasons).
 struct ContactOutcomeCounts {
   long success = 0, noCandidates = 0, kinematic = 0, unsupported = 0, collision = 0, equilibrium = 0;
@@ -101,6 +83,9 @@ struct MaintainRequest {
   const VecX* configuration = nullptr;                 ///< whole-body q with the NEW root, size nq
   const LimbContact* contact = nullptr;                ///< the limb's existing contact to keep
   const std::vector<LimbContact>* contacts = nullptr;  ///< the other limbs' active contacts (may be null)
+  /// Also require robust equilibrium with `contacts` and the kept contact (the sequence
+  /// planner checks the equilibrium of the whole state instead).
+  bool checkEquilibrium = true;
 };
 
 struct ContactResult {
@@ -114,6 +99,9 @@ struct ContactResult {
   int tried = 0;                  ///< candidates projected
   IkResult ik;                    ///< of the last projection
   ContactOutcomeCounts rejected;  ///< per-candidate rejection reasons of this call
+  /// Failure: the last rejection of the furthest stage reached (the colliding pair, the IK
+  /// residual, the robustness; describe() in contact_acceptance.hpp prints it).
+  Rejection why;
 };
 
 class ContactGenerator {
@@ -143,8 +131,8 @@ class ContactGenerator {
 
  private:
   struct Scratch;
-  bool accept(int limb, const LimbContact& contact, bool checkSupport, const std::vector<LimbContact>* others,
-              ContactStatus& failure, ContactResult& result);
+  bool accept(int limb, const LimbContact& contact, bool checkSupport, bool checkEquilibrium,
+              const std::vector<LimbContact>* others, Rejection& why, ContactResult& result);
   const RobotDescription& description_;
   const Scene& scene_;
   std::vector<const LimbSampleDatabase*> databases_;

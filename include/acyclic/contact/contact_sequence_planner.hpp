@@ -55,6 +55,9 @@ struct SequencePlannerParameters {
   /// GenFullBody extension: when every contact is maintained but the state is not valid (the
   /// COM left the support), reposition the oldest contact that can be at the new root.
   bool repositionAtNewRoot = true;
+  /// At the start, a planned limb whose contact point lies within this distance (m) of a usable
+  /// surface is projected onto it (IK) and starts in contact.
+  double startProjection = 0.03;
 };
 
 enum class SequenceStatus { Success, InvalidStart, Failed, TimeLimit };
@@ -106,12 +109,11 @@ class ContactSequencePlanner {
   /// initialState at keys[0] (or `start`), then interpolate.
   SequenceResult plan(const std::vector<RootConfiguration>& keys, const VecX* start = nullptr);
 
-  /// MaintainContact: the limb's IK from its joints in q onto the contact (position, and
-  /// orientation for surface contacts), then the limb's collision tests (the effector link
-  /// against every obstacle but the supporting one, the rest of the limb in place, the limb
-  /// against the robot). No equilibrium test: Algorithm 2 checks equilibrium once, for the
-  /// whole state. On success q holds the new limb joints.
-  ContactStatus maintainContact(const LimbContact& contact, VecX& q);
+  /// MaintainContact: ContactGenerator::maintain (the limb's IK from its joints in q onto the
+  /// contact, position and orientation for surface contacts, then the acceptance rule's
+  /// collision tests of the limb, contact_acceptance.hpp). No equilibrium test: Algorithm 2
+  /// checks equilibrium once, for the whole state. On success q holds the new limb joints.
+  ContactStatus maintainContact(const LimbContact& contact, VecX& q, const std::vector<LimbContact>* others = nullptr);
   /// The whole-state test: joint limits, free limbs and trunk against the scene, self-collision,
   /// equilibrium with every contact (fills com, b0, robustness). Exposed for tests.
   bool validState(State& state);
@@ -123,12 +125,9 @@ class ContactSequencePlanner {
  private:
   struct Scratch;
   bool freeLimbFree(int limb, VecX& q);  // gives a free limb a collision-free configuration
-  bool contactLimbCollides(const LimbContact& contact, const VecX& q);
   ContactStatus generateContact(const ContactRequest& request, ContactResult& result);
   ContactOutcomeCounts outcomes() const {
-    ContactOutcomeCounts o = generator_->counts();
-    o += diagnostics_.maintainOutcomes;
-    return o;
+    return generator_->counts();  // GenerateContact and MaintainContact calls
   }
   bool limbCollides(int limb, const VecX& q);  // limb geometries vs scene and robot
   void fail(int key, int limb, std::string reason);

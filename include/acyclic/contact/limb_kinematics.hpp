@@ -65,6 +65,8 @@ class LimbChain {
   void clamp(LimbVector& qLimb) const;
   /// True when every value lies within [lower - tol, upper + tol].
   bool withinLimits(const LimbVector& qLimb, double tol = 1e-9) const;
+  /// Index (in the chain) of the first joint within tol of one of its limits, -1 if none.
+  int jointAtLimit(const LimbVector& qLimb, double tol = 1e-6) const;
 
   /// Reads / writes the limb's entries of a full configuration.
   void get(const VecX& q, LimbVector& qLimb) const;

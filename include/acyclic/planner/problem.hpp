@@ -26,8 +26,10 @@ struct ProblemParameters {
   /// Guide discretisation step, as metres of pure root translation: key configurations are
   /// `0.7 * step` apart in the paper's weighted distance (paper: torso moves ~15 cm, 3 cm in the car).
   double step = 0.15;
-  double friction = 0.5;           ///< default friction coefficient mu (obstacles may override)
-  double robustness = 0.0;         ///< threshold on r = k b0 [N], the peer-compatible robustness (paper: 2, 10, 20)
+  double friction = 0.5;    ///< default friction coefficient mu (obstacles may override)
+  double robustness = 0.0;  ///< threshold on r = k b0 [N], the peer-compatible robustness (paper: 2, 10, 20)
+  /// >= 0: the file gave `robustness: {fraction_of_weight: f}`; robustness = f m g (g = 9.81).
+  double robustnessFractionOfWeight = -1;
   int samples = 10000;             ///< limb samples per limb database (paper: N = 10^4)
   double octreeResolution = 0.03;  ///< sample database octree leaf size [m]
   double epsilon = 0.03;           ///< candidate effector within epsilon of a surface [m]

@@ -32,6 +32,17 @@ struct Limb {
   Eigen::Vector2d soleSize = Eigen::Vector2d::Zero();  ///< full size (x, y) in the effector frame, surface contacts
   std::string heuristic = "manipulability";            ///< manipulability | efort | reference
   std::string romPath;  ///< optional user-supplied reachable-volume mesh (limb-root frame), resolved path
+  /// Contact zone (docs/contact-generation.md, "Contact acceptance"): while the limb is in
+  /// contact, its geometries may touch contact surfaces only at points inside the zone: the sole
+  /// rectangle grown by zoneMargin, within zoneMargin of the surface plane (surface contacts), or
+  /// the ball of radius contactRadius + zoneMargin about the contact point (point contacts).
+  double contactRadius = 0.05;  ///< m, point contacts
+  double zoneMargin = 0.02;     ///< m
+  /// Frames (links) outside the limb's subtree whose geometries also obey the limb's zone
+  /// (the description's `contact_links`; the subtree of root_joint is always included).
+  std::vector<int> contactFrames;
+  /// The body (joint id) carrying the effector frame through fixed joints: the effector.
+  int effectorBody = -1;
 };
 
 /// Builds the chain of a limb. @throws InputError("", "", ...) naming the unknown joint or

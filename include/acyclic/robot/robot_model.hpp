@@ -102,6 +102,9 @@ class RobotModel {
   int nframes() const { return static_cast<int>(frames_.size()); }
   const std::vector<Joint>& joints() const { return joints_; }
   const Joint& joint(int id) const { return joints_.at(id); }
+  /// Narrows the limits of a moving 1-dof joint (the robot description's `joint_limits`).
+  /// @throws InputError("", "", ...) for a bad joint or lower > upper.
+  void setJointLimits(int id, double lower, double upper);
   const std::vector<Frame>& frames() const { return frames_; }
   const Frame& frame(int id) const { return frames_.at(id); }
   const std::vector<CollisionElement>& collisionElements() const { return collisionElements_; }

@@ -48,12 +48,18 @@ struct SceneHit {
   int obstacle = -1;         ///< Scene index of the obstacle
   int triangle = -1;         ///< triangle index in the obstacle's mesh
   int objectPrimitive = -1;  ///< triangle of the query object when it is a BVH, else -1
+  /// CollisionRequest::contactPoints only: FCL's contact point (W) and penetration depth.
+  Vec3 point = Vec3::Zero();
+  double depth = 0;
 };
 
 struct CollisionRequest {
   /// Hits to collect before stopping; 1 stops at the first intersecting triangle.
   std::size_t maxContacts = 1;
   ObstacleFilter filter;
+  /// Also compute each hit's contact point and depth (SceneHit::point; costs a narrow-phase
+  /// contact computation per hit). The contact-zone rule (contact/contact_acceptance.hpp) needs it.
+  bool contactPoints = false;
 };
 
 struct CollisionResult {
