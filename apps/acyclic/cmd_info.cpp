@@ -42,12 +42,13 @@ int robotInfo(const std::string& file, bool json) {
   const std::string& postureName = d.postures.at(d.defaultPosture).name;
   // Each effector's contact point and normal (world) at the default posture, and the root
   // height that puts the lowest contact point on z = 0 (a start placement on flat ground).
-  std::vector<Vec3> contactPoints, contactNormals;
+  std::vector<Vec3> contactPoints, contactNormals, downInEffector;
   double lowest = std::numeric_limits<double>::infinity();
   for (const Limb& l : d.limbs) {
     const Iso3& X = data.X_WF[static_cast<std::size_t>(l.effectorFrame)];
     contactPoints.push_back(X * l.effectorOffset);
     contactNormals.push_back(X.linear() * l.contactNormal);
+    downInEffector.push_back(X.linear().transpose() * -Vec3::UnitZ());  // to write effector_offset / contact_normal
     lowest = std::min(lowest, contactPoints.back().z());
   }
   const double rootZ = m.hasFloatingBase() ? rootPlacement(m, d.defaultConfiguration()).translation().z() : 0.0;
@@ -81,6 +82,7 @@ int robotInfo(const std::string& file, bool json) {
       lj["contact_point"] = jvec(contactPoints[k]);
       lj["contact_normal_world"] = jvec(contactNormals[k]);
       lj["effector_body"] = m.joint(l.effectorBody).name;
+      lj["world_down_in_effector_frame"] = jvec(downInEffector[k]);
       j["limbs"].push_back(lj);
     }
     for (int jid : d.extraRootJoints) j["extra_root_joints"].push_back(m.joint(jid).name);
@@ -114,8 +116,9 @@ int robotInfo(const std::string& file, bool json) {
     std::printf(", offset %s, normal %s, heuristic %s\n", vec(l.effectorOffset, 3).c_str(),
                 vec(l.contactNormal, 3).c_str(), l.heuristic.c_str());
     const std::size_t k = static_cast<std::size_t>(&l - d.limbs.data());
-    std::printf("             contact point %s m, normal %s in %s\n", vec(contactPoints[k], 3).c_str(),
-                vec(contactNormals[k], 3).c_str(), postureName.c_str());
+    std::printf("             contact point %s m, normal %s in %s; world down in the effector frame %s\n",
+                vec(contactPoints[k], 3).c_str(), vec(contactNormals[k], 3).c_str(), postureName.c_str(),
+                vec(downInEffector[k], 3).c_str());
   }
   if (m.hasFloatingBase() && !d.limbs.empty())
     std::printf("  root height     %.4f m puts the lowest contact point of %s on z = 0\n", groundRootZ,

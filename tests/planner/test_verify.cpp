@@ -88,3 +88,19 @@ TEST(Verify, EmptyPlanIsAViolation) {
   const VerifyReport r = verifyPlan(f.problem, f.plan);
   EXPECT_TRUE(has(r, -1, "plan", "no state"));
 }
+
+TEST(Verify, TouchOutsideTheContactZoneIsACollisionNamingTheGeometry) {
+  test::HyqPlanFixture f;
+  // The lf contact claimed 9 cm to the side of the foot: the foot sphere still touches the
+  // floor, now outside that contact's zone (radius 0.05 + margin 0.02); verify's own check.
+  f.plan.states[0].contacts[0].placement.translation().y() += 0.09;
+  const VerifyReport r = verifyPlan(f.problem, f.plan);
+  EXPECT_TRUE(has(r, 0, "collision", "touches obstacle 'floor'")) << dump(r);
+  EXPECT_TRUE(has(r, 0, "collision", "outside the contact zone of lf")) << dump(r);
+  EXPECT_TRUE(has(r, 0, "collision", "(link lf_")) << dump(r);
+  // Without any contact claimed for lf, its foot on the floor is a plain collision.
+  test::HyqPlanFixture g;
+  g.plan.states[1].contacts.erase(g.plan.states[1].contacts.begin());
+  const VerifyReport r2 = verifyPlan(g.problem, g.plan);
+  EXPECT_TRUE(has(r2, 1, "collision", "collides with obstacle 'floor'")) << dump(r2);
+}

@@ -3,6 +3,17 @@
 name: anymal_c
 urdf: package://example-robot-data/robots/anymal_c_simple_description/urdf/anymal.urdf
 srdf: package://example-robot-data/robots/anymal_c_simple_description/srdf/anymal.srdf
+# The URDF's HFE and KFE limits span +-9.42 rad (no real limit): narrowed to the range of the
+# standing posture's side (front knees bend backwards, hind knees forwards).
+joint_limits:
+  LF_HFE: [-2.0, 2.0]
+  RF_HFE: [-2.0, 2.0]
+  LH_HFE: [-2.0, 2.0]
+  RH_HFE: [-2.0, 2.0]
+  LF_KFE: [-2.7, 0.0]
+  RF_KFE: [-2.7, 0.0]
+  LH_KFE: [0.0, 2.7]
+  RH_KFE: [0.0, 2.7]
 limbs:
   # Point contacts at the foot frames (the foot sphere's centre); the shank geometry reaches
   # close to the foot, inside the contact zone.

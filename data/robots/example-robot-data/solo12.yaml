@@ -19,12 +19,14 @@ joint_limits:
   HL_KFE: [0.0, 2.8]
   HR_KFE: [0.0, 2.8]
 limbs:
-  # Point contacts at the foot frames (the centre of the foot's rounded tip, radius ~0.016);
-  # the small robot gets a small contact zone.
-  - {name: fl, root_joint: FL_HAA, effector_frame: FL_FOOT, contact_zone: {radius: 0.03}}
-  - {name: fr, root_joint: FR_HAA, effector_frame: FR_FOOT, contact_zone: {radius: 0.03}}
-  - {name: hl, root_joint: HL_HAA, effector_frame: HL_FOOT, contact_zone: {radius: 0.03}}
-  - {name: hr, root_joint: HR_HAA, effector_frame: HR_FOOT, contact_zone: {radius: 0.03}}
+  # Point contacts on the underside of the foot's rounded tip (radius 0.016 about the foot
+  # frame): 0.016 along the world's down direction at the standing posture, expressed in the
+  # foot frame (`acyclic info` prints "world down in the effector frame"). The small robot gets
+  # a small contact zone.
+  - {name: fl, root_joint: FL_HAA, effector_frame: FL_FOOT, effector_offset: [-0.01142, -0.0016, -0.01109], contact_zone: {radius: 0.03}}
+  - {name: fr, root_joint: FR_HAA, effector_frame: FR_FOOT, effector_offset: [-0.01142, 0.0016, -0.01109], contact_zone: {radius: 0.03}}
+  - {name: hl, root_joint: HL_HAA, effector_frame: HL_FOOT, effector_offset: [0.01142, -0.0016, -0.01109], contact_zone: {radius: 0.03}}
+  - {name: hr, root_joint: HR_HAA, effector_frame: HR_FOOT, effector_offset: [0.01142, 0.0016, -0.01109], contact_zone: {radius: 0.03}}
 trunk_volume:
   links: [base_link]
 reference_postures:
