@@ -191,6 +191,11 @@ std::string planToJson(const Plan& plan, const RobotModel& model) {
   Json counters = Json::object();
   for (const auto& [k, v] : plan.counters) counters[k] = v;
   j["counters"] = counters;
+  if (!plan.diagnostics.empty()) {
+    Json d = Json::object();
+    for (const auto& [k, v] : plan.diagnostics) d[k] = v;
+    j["diagnostics"] = d;
+  }
   // Last, and the only part that differs between two runs of the same problem and seed.
   Json timings = Json::object();
   for (const auto& [k, v] : plan.timings) timings[k] = v;
@@ -258,6 +263,8 @@ Plan readPlanFromString(const std::string& text, const std::string& name, const 
   }
   if (r.has("counters"))
     r["counters"].eachKey([&](const std::string& k, const Reader& v) { p.counters[k] = v.number(); });
+  if (r.has("diagnostics"))
+    r["diagnostics"].eachKey([&](const std::string& k, const Reader& v) { p.diagnostics[k] = v.string(); });
   if (r.has("timings")) r["timings"].eachKey([&](const std::string& k, const Reader& v) { p.timings[k] = v.number(); });
   return p;
 }

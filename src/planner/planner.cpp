@@ -159,6 +159,15 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
     result.status = status;
     result.message = std::move(message);
     plan.status = toString(status);
+    // Where and why (the colliding pair, the residual, the robustness) travels with the plan.
+    plan.diagnostics.clear();
+    if (status != PlanStatus::Solved) {
+      plan.diagnostics["message"] = result.message;
+      if (!result.diagnostics.reason.empty()) plan.diagnostics["reason"] = result.diagnostics.reason;
+      if (!result.diagnostics.limb.empty()) plan.diagnostics["limb"] = result.diagnostics.limb;
+      if (result.diagnostics.keyConfiguration >= 0)
+        plan.diagnostics["key_configuration"] = std::to_string(result.diagnostics.keyConfiguration);
+    }
     result.diagnostics.outcomes = p2.outcomes;
     plan.timings["setup"] = setupSeconds;
     plan.timings["guide"] = guideSeconds;

@@ -12,6 +12,7 @@
 
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/files.hpp"
+#include "acyclic/core/log.hpp"
 #include "acyclic/core/se3.hpp"
 
 namespace acyclic {
@@ -99,6 +100,7 @@ class RobotModelBuilder {
       m_.lower_[m_.joints_[j].idxQ] = m_.joints_[j].lower;
       m_.upper_[m_.joints_[j].idxQ] = m_.joints_[j].upper;
     }
+    warnVisuals();
   }
 
  private:
@@ -124,6 +126,7 @@ class RobotModelBuilder {
     const int frameId = static_cast<int>(m_.frames_.size());
     m_.frames_.push_back(f);
     addCollisions(link, frameId);
+    checkVisuals(link);
 
     std::vector<urdf::JointSharedPtr> children(link.child_joints.begin(), link.child_joints.end());
     std::sort(children.begin(), children.end(), [](const auto& a, const auto& b) { return a->name < b->name; });
@@ -190,6 +193,37 @@ class RobotModelBuilder {
       if (c->name == name) return c;
     throw InputError(file_, "joint child '" + name + "'", "link not found");
   }
+
+  // Visual meshes are not used by the planner (the viewer draws collision geometry), but a
+  // missing or empty one usually means a wrong package path: counted, then one warning line.
+  void checkVisuals(const urdf::Link& link) {
+    std::vector<urdf::VisualSharedPtr> elems = link.visual_array;
+    if (elems.empty() && link.visual) elems.push_back(link.visual);
+    for (const auto& v : elems) {
+      if (!v || !v->geometry || v->geometry->type != urdf::Geometry::MESH) continue;
+      const std::string& uri = static_cast<const urdf::Mesh&>(*v->geometry).filename;
+      std::string path;
+      try {
+        path = resolveUri(uri, link.name);
+      } catch (const InputError&) {
+      }
+      std::error_code ec;
+      const bool bad = path.empty() || fs::file_size(path, ec) == 0 || ec;
+      if (!bad) continue;
+      if (badVisuals_++ == 0) firstBadVisual_ = "'" + uri + "' (link '" + link.name + "')";
+    }
+  }
+
+ public:
+  void warnVisuals() const {
+    if (badVisuals_ > 0)
+      ACYCLIC_WARN(file_ << ": " << badVisuals_ << " visual mesh(es) missing or empty, first " << firstBadVisual_
+                         << " (visuals are not used for planning)");
+  }
+
+ private:
+  int badVisuals_ = 0;
+  std::string firstBadVisual_;
 
   void addCollisions(const urdf::Link& link, int frameId) {
     std::vector<urdf::CollisionSharedPtr> elems = link.collision_array;
@@ -368,8 +402,11 @@ void RobotModel::setJointLimits(int id, double lower, double upper) {
     throw InputError("", "", "expected a moving joint with one value");
   if (!(lower <= upper) || !std::isfinite(lower) || !std::isfinite(upper))
     throw InputError("", "", "expected finite limits with lower <= upper");
-  joints_[static_cast<std::size_t>(id)].lower = lower;
-  joints_[static_cast<std::size_t>(id)].upper = upper;
+  Joint& j = joints_[static_cast<std::size_t>(id)];
+  j.lower = lower;
+  j.upper = upper;
+  lower_[j.idxQ] = lower;
+  upper_[j.idxQ] = upper;
 }
 
 }  // namespace acyclic

@@ -47,6 +47,9 @@ struct Plan {
   std::vector<RootConfiguration> keyConfigurations;  ///< its discretisation
   std::map<std::string, double> timings;             ///< seconds per stage: the only non-deterministic part
   std::map<std::string, double> counters;            ///< outcome counts (Table III) and sizes
+  /// Not solved: where and why, one line each ("message"; "reason": the failed test with its
+  /// colliding pair, IK residual or robustness; "limb"; "key_configuration"). Empty when solved.
+  std::map<std::string, std::string> diagnostics;
 };
 
 }  // namespace acyclic
