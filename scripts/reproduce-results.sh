@@ -55,7 +55,7 @@ if [[ "${SKIP_STORY:-0}" != "1" ]]; then
     for f in "$tmp"/s"$seed".json "$tmp"/s"$seed".edit*.json; do
       [[ -f "$f" ]] || continue
       plans=$((plans + 1))
-      if "$ACYCLIC" verify data/problems/hrp2_replanning.yaml "$f" >/dev/null 2>&1; then valid=$((valid + 1)); fi
+      if "$ACYCLIC" verify data/problems/hrp2_replanning.yaml "$f" --allow-partial >/dev/null 2>&1; then valid=$((valid + 1)); fi
     done
     "$PYTHON" - "$tmp/out" "$seed" "$rc" "$plans" "$valid" >>"$tmp/story.jsonl" <<'EOF'
 import json, re, sys

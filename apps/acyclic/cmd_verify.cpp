@@ -1,6 +1,8 @@
 // `acyclic verify PROBLEM.yaml PLAN.json`: re-checks a plan independently of the planner
-// (planner/verify.hpp). Exit 0 when every check passes, 1 when any fails (each printed with
-// its state index), 2 on bad input (unreadable files, a plan for another robot).
+// (planner/verify.hpp). Exit 0 when every check passes and the plan reaches the goal (status
+// "solved"), 1 when any check fails (each printed with its state index) or when a valid plan is
+// incomplete (another status; --allow-partial accepts it), 2 on bad input (unreadable files, a
+// plan for another robot).
 #include <cstdio>
 
 #include "acyclic/core/error.hpp"
@@ -26,6 +28,10 @@ void registerVerify(CLI::App& app, Runner& run) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   sub->add_flag("-q,--quiet", quiet, "Print nothing; the exit code tells");
+  static bool allowPartial = false;
+  sub->add_flag("--allow-partial", allowPartial,
+                "exit 0 for a valid plan that does not reach the goal (a status other than 'solved'); "
+                "without it such a plan prints 'valid, incomplete (status: ...)' and exits 1");
   static int editCount = 0;
   auto* editsOpt = sub->add_option("--edits", editCount,
                                    "apply the problem's first N scene edits before checking (default: the plan's "
@@ -47,6 +53,12 @@ void registerVerify(CLI::App& app, Runner& run) {
       for (int i = 0; i < edits; ++i) applyEdits(*problem.scene, problem.edits[static_cast<std::size_t>(i)].operations);
       if (edits > 0 && !quiet) std::printf("scene with edits 1..%d of the problem applied\n", edits);
       const VerifyReport report = verifyPlan(problem, plan, options);
+      // A valid plan of a failed run stops short of the goal: scripts counting exit codes must
+      // not read it as a success.
+      const bool complete = plan.status == "solved";
+      const std::string verdict = !report.ok() ? "INVALID"
+                                  : complete   ? "valid"
+                                               : "valid, incomplete (status: " + plan.status + ")";
       if (!quiet) {
         for (const Violation& v : report.violations) {
           if (v.state >= 0)
@@ -55,9 +67,9 @@ void registerVerify(CLI::App& app, Runner& run) {
             std::printf("plan: %s: %s\n", v.check.c_str(), v.message.c_str());
         }
         std::printf("%s: %d states, %zu violations: %s\n", planFile.c_str(), report.statesChecked,
-                    report.violations.size(), report.ok() ? "valid" : "INVALID");
+                    report.violations.size(), verdict.c_str());
       }
-      return report.ok() ? 0 : 1;
+      return report.ok() && (complete || allowPartial) ? 0 : 1;
     };
   });
 }

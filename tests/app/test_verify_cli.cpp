@@ -48,3 +48,32 @@ TEST(VerifyCli, ExitCodesAndMessages) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("malformed JSON"), std::string::npos) << r.out;
 }
+
+TEST(VerifyCli, ValidButIncompletePlanExitsOneUnlessAllowPartial) {
+  const auto dir = std::filesystem::temp_directory_path() / "acyclic_test_verify_cli_partial";
+  std::filesystem::create_directories(dir);
+  test::HyqPlanFixture f;
+  const Problem problem = loadProblem(kProblem);
+  const std::string partial = (dir / "partial.json").string();
+  f.plan.status = "contact_planning_failed";  // a failed run's plan: every state valid, the goal not reached
+  writePlan(f.plan, problem.robot->model, partial);
+
+  CliRun r = run("verify " + kProblem + " " + partial);
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("2 states, 0 violations: valid, incomplete (status: contact_planning_failed)"),
+            std::string::npos)
+      << r.out;
+  r = run("verify " + kProblem + " " + partial + " --allow-partial");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("valid, incomplete (status: contact_planning_failed)"), std::string::npos) << r.out;
+  r = run("verify " + kProblem + " " + partial + " -q");
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+
+  // --allow-partial does not turn an invalid plan into a valid one.
+  f.plan.states[1].contacts.clear();
+  writePlan(f.plan, problem.robot->model, partial);
+  r = run("verify " + kProblem + " " + partial + " --allow-partial");
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("INVALID"), std::string::npos) << r.out;
+}
