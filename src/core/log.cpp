@@ -9,7 +9,17 @@
 namespace acyclic {
 namespace {
 std::atomic<int> g_level{static_cast<int>(LogLevel::Quiet)};
-std::mutex g_mutex;
+std::mutex g_mutex;  // stderr lines of Progress and of the default handler
+// Serialises handler calls; recursive so that a handler may log (or swap handlers) itself.
+std::recursive_mutex g_handlerMutex;
+std::shared_ptr<LogHandler>& defaultHandlerSlot() {
+  static std::shared_ptr<LogHandler> h = std::make_shared<StderrLogHandler>();
+  return h;
+}
+std::shared_ptr<LogHandler>& handlerSlot() {
+  static std::shared_ptr<LogHandler> h = defaultHandlerSlot();
+  return h;
+}
 const char* prefix(LogLevel l) {
   switch (l) {
     case LogLevel::Warn:
@@ -28,10 +38,49 @@ void setLogLevel(LogLevel level) { g_level = static_cast<int>(level); }
 LogLevel logLevel() { return static_cast<LogLevel>(g_level.load()); }
 bool logEnabled(LogLevel level) { return static_cast<int>(level) <= g_level.load() && level != LogLevel::Quiet; }
 
+const char* toString(LogLevel level) {
+  switch (level) {
+    case LogLevel::Warn:
+      return "warn";
+    case LogLevel::Info:
+      return "info";
+    case LogLevel::Debug:
+      return "debug";
+    default:
+      return "quiet";
+  }
+}
+
 void logMessage(LogLevel level, const std::string& message) {
+  if (!logEnabled(level)) return;
+  std::lock_guard<std::recursive_mutex> lock(g_handlerMutex);
+  // A copy: the handler stays alive through its call even if it replaces itself.
+  const std::shared_ptr<LogHandler> handler = handlerSlot();
+  if (handler) handler->log(level, message);
+}
+
+void StderrLogHandler::log(LogLevel level, const std::string& message) {
   std::lock_guard<std::mutex> lock(g_mutex);
   std::fprintf(stderr, "acyclic: %s%s\n", prefix(level), message.c_str());
 }
+
+void CallbackLogHandler::log(LogLevel level, const std::string& message) {
+  if (callback_) callback_(level, message);
+}
+
+std::shared_ptr<LogHandler> setLogHandler(std::shared_ptr<LogHandler> handler) {
+  std::lock_guard<std::recursive_mutex> lock(g_handlerMutex);
+  std::shared_ptr<LogHandler> previous = std::move(handlerSlot());
+  handlerSlot() = std::move(handler);
+  return previous;
+}
+
+std::shared_ptr<LogHandler> logHandler() {
+  std::lock_guard<std::recursive_mutex> lock(g_handlerMutex);
+  return handlerSlot();
+}
+
+std::shared_ptr<LogHandler> defaultLogHandler() { return defaultHandlerSlot(); }
 
 bool stderrIsTerminal() { return isatty(fileno(stderr)) != 0; }
 
