@@ -14,6 +14,7 @@ option(ACYCLIC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ACYCLIC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(ACYCLIC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ACYCLIC_FUZZ "Build the libFuzzer targets of fuzz/ (clang; implies ACYCLIC_SANITIZE)" OFF)
+option(ACYCLIC_PYTHON "Build the Python module acyclic (pybind11, numpy; python/, docs/python.md)" OFF)
 set(ACYCLIC_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
     "Folder with the shared reference data (equilibrium cases); tests needing it are skipped when absent")
 
@@ -63,6 +64,14 @@ endif()
 if(ACYCLIC_FUZZ)
   enable_testing()
   add_subdirectory(fuzz)
+endif()
+
+if(ACYCLIC_PYTHON)
+  if(ACYCLIC_SANITIZE)
+    message(FATAL_ERROR "ACYCLIC_PYTHON with ACYCLIC_SANITIZE: a sanitized module cannot be loaded by python")
+  endif()
+  enable_testing()
+  add_subdirectory(python)
 endif()
 
 include(acyclicInstall)

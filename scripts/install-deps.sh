@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs exactly the Debian 12 packages acyclic needs to build, test and view plans
 # (clang + libclang-rt-14-dev: the sanitizer and libFuzzer build of scripts/run-tests.sh;
-# ninja-build: its build tool).
+# ninja-build: its build tool; python3-dev, pybind11, numpy, pytest: the Python module, ACYCLIC_PYTHON,
+# docs/python.md).
 # Idempotent: packages already present are left alone; apt-get update runs only when a
 # package is missing. Must run as root (or with sudo available).
 set -euo pipefail
@@ -14,6 +15,7 @@ PACKAGES=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   clang-format libjs-three
   clang libclang-rt-14-dev
+  python3-dev python3-pybind11 pybind11-dev python3-numpy python3-pytest
 )
 # Optional extras (viewer test in a real browser); installed when ACYCLIC_WITH_BROWSER=1.
 if [[ "${ACYCLIC_WITH_BROWSER:-0}" == "1" ]]; then

@@ -7,10 +7,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DACYCLIC_PYTHON=ON
 cmake --build build -j"$(nproc)"
 ./build/bin/acyclic info data/robots/hrp2/hrp2.yaml
 ./build/bin/acyclic plan -o build/hrp2_stairs.plan.json --html build/hrp2_stairs.html
 ./build/bin/acyclic verify data/problems/hrp2_stairs.yaml build/hrp2_stairs.plan.json
 echo "plan: build/hrp2_stairs.plan.json (format: docs/plan-format.md)"
 echo "viewer: build/hrp2_stairs.html (open it in any browser, offline)"
+echo "python: PYTHONPATH=build/python python3 -c 'import acyclic' (docs/python.md)"

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # README command (2): installs the Debian packages, builds and runs the whole test suite
 # through ctest in three builds:
-#  1. Release (gcc): unit tests, packaging test, format check, short benchmark runs;
+#  1. Release (gcc, with the Python module): unit tests (incl. pytest, label python), packaging test,
+#     format check, short benchmark runs;
 #  2. gcc with AddressSanitizer + UndefinedBehaviorSanitizer (ACYCLIC_SANITIZE, -O1): the unit
 #     tests again (no benchmarks, packaging or format check: they ran in 1);
 #  3. clang with ASan + UBSan + libFuzzer (ACYCLIC_FUZZ, -O1, libraries and fuzz/ only): a short
@@ -21,7 +22,7 @@ generator() { if [[ -f "$1/CMakeCache.txt" ]]; then :; else echo "-GNinja"; fi; 
 
 build="${ACYCLIC_BUILD_DIR:-build}"
 SECONDS=0
-cmake -S . -B "$build" $(generator "$build") -DCMAKE_BUILD_TYPE=Release -DCMAKE_UNITY_BUILD=ON
+cmake -S . -B "$build" $(generator "$build") -DCMAKE_BUILD_TYPE=Release -DCMAKE_UNITY_BUILD=ON -DACYCLIC_PYTHON=ON
 cmake --build "$build" -j"$jobs"
 step "release build"
 ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 900
@@ -36,7 +37,7 @@ if [[ "${ACYCLIC_SKIP_SANITIZE:-0}" != "1" ]]; then
     -DACYCLIC_SANITIZE=ON -DACYCLIC_BUILD_BENCHMARKS=OFF -DCMAKE_UNITY_BUILD=ON
   cmake --build "$asan" -j"$jobs"
   step "sanitizer build"
-  ctest --test-dir "$asan" --output-on-failure -j"$jobs" --timeout 1800 -LE "packaging|format|bench"
+  ctest --test-dir "$asan" --output-on-failure -j"$jobs" --timeout 1800 -LE "packaging|format|bench|python"
   step "sanitizer tests"
 
   fuzz="${ACYCLIC_FUZZ_BUILD_DIR:-build-fuzz}"
