@@ -12,7 +12,6 @@
 #include "app/cli_runner.hpp"
 
 namespace {
-using acyclic::test::runCli;
 const std::string kShardProblem = std::string(ACYCLIC_DATA_DIR) + "/problems/hrp2_stairs.yaml";
 
 nlohmann::ordered_json readJsonFile(const std::filesystem::path& p) {
@@ -49,12 +48,12 @@ TEST(BenchShards, FourMergedShardsEqualOneRun) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const std::string common = "bench " + kShardProblem + " --runs 10 --seed 5 --verify";
-  const auto one = runCli(common + " -o " + (dir / "one.json").string());
+  const auto one = acyclic::test::runCli(common + " -o " + (dir / "one.json").string());
   ASSERT_LE(one.code, 1) << one.out;
   std::string parts;
   for (int i = 0; i < 4; ++i) {
     const std::string part = (dir / ("part" + std::to_string(i) + ".jsonl")).string();
-    const auto r = runCli(common + " --shard " + std::to_string(i) + "/4 -o " + part);
+    const auto r = acyclic::test::runCli(common + " --shard " + std::to_string(i) + "/4 -o " + part);
     ASSERT_LE(r.code, 1) << r.out;
     // Runs k = i, i+4, ... of 10: seeds 5 + k, one JSON line each.
     std::ifstream in(part);
@@ -70,7 +69,7 @@ TEST(BenchShards, FourMergedShardsEqualOneRun) {
     EXPECT_EQ(lines, i < 2 ? 3 : 2) << part;
     parts += " " + part;
   }
-  const auto merged = runCli("bench --merge" + parts + " -o " + (dir / "merged.json").string());
+  const auto merged = acyclic::test::runCli("bench --merge" + parts + " -o " + (dir / "merged.json").string());
   EXPECT_EQ(merged.code, one.code) << merged.out;
   nlohmann::ordered_json a = readJsonFile(dir / "one.json"), b = readJsonFile(dir / "merged.json");
   EXPECT_EQ(a["runs"], 10);
@@ -83,7 +82,7 @@ TEST(BenchShards, FourMergedShardsEqualOneRun) {
   EXPECT_NE(merged.out.find("10 runs from seed 5"), std::string::npos) << merged.out;
 
   // A shard without -o writes its JSON lines on stdout, nothing else.
-  const auto toStdout = runCli(common + " --shard 3/4 2>/dev/null");
+  const auto toStdout = acyclic::test::runCli(common + " --shard 3/4 2>/dev/null");
   std::istringstream lines(toStdout.out);
   std::string line;
   int n = 0;
@@ -100,34 +99,34 @@ TEST(BenchShards, MergeRejectsIncompleteOrMixedCampaigns) {
   std::filesystem::create_directories(dir);
   const std::string p0 = (dir / "p0.jsonl").string(), p1 = (dir / "p1.jsonl").string(),
                     other = (dir / "other.jsonl").string();
-  ASSERT_LE(runCli("bench " + kShardProblem + " --runs 4 --shard 0/2 -o " + p0).code, 1);
-  ASSERT_LE(runCli("bench " + kShardProblem + " --runs 4 --shard 1/2 -o " + p1).code, 1);
-  ASSERT_LE(runCli("bench " + kShardProblem + " --runs 5 --shard 1/2 -o " + other).code, 1);
+  ASSERT_LE(acyclic::test::runCli("bench " + kShardProblem + " --runs 4 --shard 0/2 -o " + p0).code, 1);
+  ASSERT_LE(acyclic::test::runCli("bench " + kShardProblem + " --runs 4 --shard 1/2 -o " + p1).code, 1);
+  ASSERT_LE(acyclic::test::runCli("bench " + kShardProblem + " --runs 5 --shard 1/2 -o " + other).code, 1);
 
-  auto r = runCli("bench --merge " + p0);  // shard 1 forgotten
+  auto r = acyclic::test::runCli("bench --merge " + p0);  // shard 1 forgotten
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("the shards hold 2 of the campaign's 4 runs: seed 1 (run 1) is missing"), std::string::npos)
       << r.out;
-  r = runCli("bench --merge " + p0 + " " + p1 + " " + p1);  // a shard twice
+  r = acyclic::test::runCli("bench --merge " + p0 + " " + p1 + " " + p1);  // a shard twice
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("also at " + p1 + ":1"), std::string::npos) << r.out;
-  r = runCli("bench --merge " + p0 + " " + other);  // another campaign (5 runs)
+  r = acyclic::test::runCli("bench --merge " + p0 + " " + other);  // another campaign (5 runs)
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("another campaign"), std::string::npos) << r.out;
   { std::ofstream(dir / "junk.jsonl") << "{\"seed\": 1}\n"; }
-  r = runCli("bench --merge " + (dir / "junk.jsonl").string());
+  r = acyclic::test::runCli("bench --merge " + (dir / "junk.jsonl").string());
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("junk.jsonl: line 1: missing 'problem'"), std::string::npos) << r.out;
-  r = runCli("bench --merge " + p0 + " " + p1);
+  r = acyclic::test::runCli("bench --merge " + p0 + " " + p1);
   EXPECT_LE(r.code, 1) << r.out;
   EXPECT_NE(r.out.find("4 runs from seed 0"), std::string::npos) << r.out;
 
   for (const char* bad : {"4/4", "1/0", "-1/2", "1", "a/b", "1/2x"}) {
-    r = runCli("bench " + kShardProblem + " --runs 4 --shard " + std::string(bad));
+    r = acyclic::test::runCli("bench " + kShardProblem + " --runs 4 --shard " + std::string(bad));
     EXPECT_EQ(r.code, 2) << bad << "\n" << r.out;
   }
-  r = runCli("bench " + kShardProblem + " --merge " + p0 + " " + p1);  // PROBLEM comes from the records
+  r = acyclic::test::runCli("bench " + kShardProblem + " --merge " + p0 + " " + p1);  // PROBLEM comes from the records
   EXPECT_EQ(r.code, 2) << r.out;
-  r = runCli("bench --runs 3");  // no PROBLEM
+  r = acyclic::test::runCli("bench --runs 3");  // no PROBLEM
   EXPECT_EQ(r.code, 2) << r.out;
 }
