@@ -13,8 +13,11 @@ limbs:
   - {name: rf, root_joint: rf_haa_joint, effector_frame: rf_foot, effector_offset: [0, 0, -0.021]}
   - {name: lh, root_joint: lh_haa_joint, effector_frame: lh_foot, effector_offset: [0, 0, -0.021]}
   - {name: rh, root_joint: rh_haa_joint, effector_frame: rh_foot, effector_offset: [0, 0, -0.021]}
+# W0: the trunk and the upper legs at the standing posture (their meshes hang below the trunk
+# box: with the trunk alone the guide passes low over the blocks and the upper legs hit their
+# faces; 40 % of 100 seeds solved on darpareduced against 85 % of 20 with this W0).
 trunk_volume:
-  links: [trunk]
+  links: [trunk, lf_upperleg, rf_upperleg, lh_upperleg, rh_upperleg]
 reference_postures:
   standing: {srdf: standing}   # the SRDF's group_state (root at z = 0.5775: foot centres on z = 0)
 default_posture: standing
