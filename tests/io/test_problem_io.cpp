@@ -1,5 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <cstdlib>
+
+#include "acyclic/core/files.hpp"
+
 #include <filesystem>
 #include <functional>
 
@@ -135,9 +140,21 @@ TEST(ProblemIo, InlineObstacles) {
 }
 
 TEST(ProblemIo, EveryShippedProblemLoads) {
+  // The example-robot-data robots and hpp-environments scenes come from the package search
+  // path (ACYCLIC_SHARED_DIR here); their problems are skipped where that data is absent.
+  const std::string shared = ACYCLIC_SHARED_DIR;
+  const bool realData = std::filesystem::is_directory(shared + "/robots/example-robot-data") &&
+                        std::filesystem::is_directory(shared + "/scenes/hpp-environments");
+  if (realData) setenv("ROS_PACKAGE_PATH", (shared + "/robots:" + shared + "/scenes").c_str(), 1);
   for (const auto& e : std::filesystem::directory_iterator(kData + "/problems")) {
     if (e.path().extension() != ".yaml") continue;
     SCOPED_TRACE(e.path().string());
+    const std::string text = readFile(e.path().string());
+    if (!realData &&
+        (text.find("example-robot-data") != std::string::npos || text.find("darpareduced") != std::string::npos)) {
+      std::printf("skipped %s: example-robot-data / hpp-environments not under %s\n", e.path().c_str(), shared.c_str());
+      continue;
+    }
     const Problem p = loadProblem(e.path().string());
     EXPECT_FALSE(p.scene->empty());
     EXPECT_TRUE(p.positionBounds.contains(p.start.position));

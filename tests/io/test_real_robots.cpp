@@ -24,16 +24,17 @@ const std::string kShared = ACYCLIC_SHARED_DIR;
 // Points ROS_PACKAGE_PATH at the shared robots and scenes; false when they are absent.
 bool useSharedPackages() {
   namespace fs = std::filesystem;
-  if (!fs::is_directory(kShared + "/robots/example-robot-data") || !fs::is_directory(kShared + "/scenes/hpp-environments"))
+  if (!fs::is_directory(kShared + "/robots/example-robot-data") ||
+      !fs::is_directory(kShared + "/scenes/hpp-environments"))
     return false;
   const std::string path = kShared + "/robots:" + kShared + "/scenes";
   setenv("ROS_PACKAGE_PATH", path.c_str(), 1);
   return true;
 }
 
-#define REQUIRE_SHARED()                                                                                     \
-  if (!useSharedPackages())                                                                                  \
-  GTEST_SKIP() << "example-robot-data / hpp-environments not found under " << kShared                       \
+#define REQUIRE_SHARED()                                                              \
+  if (!useSharedPackages())                                                           \
+  GTEST_SKIP() << "example-robot-data / hpp-environments not found under " << kShared \
                << "/robots and /scenes (ACYCLIC_SHARED_DIR): real-robot tests skipped"
 
 RobotDescription load(const std::string& robot) {
