@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "acyclic/core/files.hpp"
+#include "acyclic/core/progress.hpp"
 #include "acyclic/io/plan_io.hpp"
 #include "acyclic/io/problem_io.hpp"
 #include "acyclic/planner/planner.hpp"
@@ -60,15 +61,19 @@ void registerBench(CLI::App& app, Runner& run) {
       ContactOutcomeCounts outcomes;
       int solved = 0;
       std::map<std::string, int> statuses;
-      const Planner planner;
+      PlannerOptions po;
+      po.progress = true;  // core/progress.hpp: a line on a terminal, start/end with -v when piped
+      const Planner planner(po);
       // One set-up (limb volumes, sample databases) for every run: it depends on the robot only.
       const std::shared_ptr<const PlannerSetup> setup = planner.prepare(problem);
+      ProgressStage runProgress("bench " + problem.name + " runs", runs);
       int verified = 0;
       std::vector<std::uint64_t> invalidSeeds;
       nlohmann::ordered_json perRun = nlohmann::ordered_json::array();  // one record per run (distributions)
       for (int i = 0; i < runs; ++i) {
         problem.parameters.seed = seed + static_cast<std::uint64_t>(i);
         const PlanResult r = planner.solve(problem, *setup);
+        runProgress.update(i + 1);
         ++statuses[toString(r.status)];
         outcomes += r.diagnostics.outcomes;
         {
@@ -105,6 +110,7 @@ void registerBench(CLI::App& app, Runner& run) {
         cols["total"].add(total);
         cols["per_step"].add(total / static_cast<double>(std::max<std::size_t>(1, r.plan.states.size())));
       }
+      runProgress.finish();
       const double rate = 100.0 * solved / runs;
       std::printf("%s: %d runs from seed %llu, %d solved (%.1f %%)\n\n", problem.name.c_str(), runs,
                   static_cast<unsigned long long>(seed), solved, rate);

@@ -9,6 +9,7 @@
 #include "acyclic/contact/state.hpp"
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/log.hpp"
+#include "acyclic/core/progress.hpp"
 #include "acyclic/core/rng.hpp"
 #include "acyclic/core/se3.hpp"
 #include "acyclic/core/stopwatch.hpp"
@@ -84,8 +85,8 @@ CalibrationResult calibrate(const Problem& problem, const CalibrationOptions& op
     out.rows.push_back(row);
   }
   Rng rng(options.seed);
-  std::optional<Progress> progress;
-  if (options.progress) progress.emplace("calibrate " + problem.name, options.samples);
+  std::optional<ProgressStage> progress;
+  if (options.progress) progress.emplace("calibrate " + problem.name, static_cast<double>(options.samples));
   ContactResult cres;
   std::vector<LimbContact> contacts, withSupport;
   ContactSet cset;
@@ -178,7 +179,7 @@ CalibrationResult calibrate(const Problem& problem, const CalibrationOptions& op
         if (generated) ++(rres.trunkCollision ? row.generatedTrunkCollision : row.generatedNoLimbTouch);
       }
     }
-    if (progress && (i + 1) % 64 == 0) progress->update(i + 1);
+    if (progress && (i + 1) % 64 == 0) progress->update(static_cast<double>(i + 1));
   }
   progress.reset();
   out.seconds = clock.seconds();
