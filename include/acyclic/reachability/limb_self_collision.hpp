@@ -1,0 +1,83 @@
+#pragma once
+/// @file
+/// The sampling check of ROM and sample-database construction (paper App. A, Sec. V-C): does
+/// one limb, moved away from the reference posture while the rest of the robot stays in it,
+/// collide with the robot? Built once per limb, it is fast by design:
+/// - only the pairs the limb can change are tested: self-collision pairs of the robot's
+///   collision model (RobotCollisionModel::selfCollisionPairs: adjacent bodies and SRDF pairs
+///   already removed) with at least one geometry on the limb's subtree (the limb's bodies and
+///   everything below them), precomputed;
+/// - the geometries that do not move with the limb are placed once (reference posture) and
+///   their world bounding boxes computed once;
+/// - a mesh geometry is first tested through its convex hull (fcl::Convexd, a few hundred
+///   vertices instead of thousands of triangles): the hull contains the mesh, so hulls apart
+///   means meshes apart, which is the usual answer; only when the hulls touch are the meshes
+///   themselves tested (MeshTest::Exact: same verdict as the mesh-mesh test, only faster), or
+///   the sample is rejected at once (MeshTest::Hull: conservative, the kept samples are
+///   collision-free with the true meshes, a few free ones are lost).
+/// The model part is immutable; a LimbSelfCollisionData per thread holds the placed objects.
+/// Testing allocates nothing.
+#include <fcl/geometry/collision_geometry.h>
+#include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/collision_request.h>
+#include <fcl/narrowphase/collision_result.h>
+
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "acyclic/robot/robot_description.hpp"
+
+namespace acyclic {
+
+enum class MeshTest {
+  Exact,  ///< hulls first, meshes when the hulls touch (the mesh-mesh verdict)
+  Hull,   ///< hulls only (conservative)
+};
+
+class LimbSelfCollisionModel {
+ public:
+  /// @param reference the configuration of the rest of the robot (usually the default posture).
+  LimbSelfCollisionModel(const RobotDescription& description, int limb, const VecX& reference,
+                         MeshTest meshTest = MeshTest::Exact);
+
+  struct Geometry {
+    int id = -1;                                    ///< RobotCollisionModel geometry id
+    bool moving = false;                            ///< on the limb's subtree
+    bool mesh = false;                              ///< a mesh with a separate hull
+    std::shared_ptr<fcl::CollisionGeometryd> hull;  ///< Convexd of a mesh, else the geometry itself
+    Iso3 X_WG = Iso3::Identity();                   ///< reference placement (static geometries)
+  };
+  /// Geometries used by some pair, moving ones first.
+  const std::vector<Geometry>& geometries() const { return geometries_; }
+  /// Pairs to test, as indices into geometries() (first moving).
+  const std::vector<std::pair<int, int>>& pairs() const { return pairs_; }
+  /// Pairs of the robot's model involving the limb, i.e. pairs().size().
+  int pairCount() const { return static_cast<int>(pairs_.size()); }
+  MeshTest meshTest() const { return meshTest_; }
+  const RobotDescription& description() const { return *description_; }
+
+ private:
+  friend struct LimbSelfCollisionData;
+  const RobotDescription* description_;
+  std::vector<Geometry> geometries_;
+  std::vector<std::pair<int, int>> pairs_;
+  int moving_ = 0;
+  MeshTest meshTest_;
+};
+
+/// Per-thread scratch of a LimbSelfCollisionModel.
+struct LimbSelfCollisionData {
+  explicit LimbSelfCollisionData(const LimbSelfCollisionModel& model);
+  /// True when the limb collides with the robot at the placement of `kinematics` (forward
+  /// kinematics of a configuration equal to the model's reference outside the limb's subtree).
+  bool collides(const LimbSelfCollisionModel& model, const RobotData& kinematics);
+
+  std::vector<fcl::CollisionObjectd> hulls;   ///< per model geometry
+  std::vector<fcl::CollisionObjectd> meshes;  ///< per model geometry (the exact geometry)
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  long hullTests = 0, meshTests = 0;  ///< narrow-phase calls made (statistics)
+};
+
+}  // namespace acyclic
