@@ -4,7 +4,9 @@
 #include <filesystem>
 
 #include "acyclic/core/error.hpp"
+#include "acyclic/core/log.hpp"
 #include "acyclic/core/mesh.hpp"
+#include "acyclic/core/stopwatch.hpp"
 #include "acyclic/reachability/rom_builder.hpp"
 #include "acyclic/robot/robot_description.hpp"
 #include "commands.hpp"
@@ -22,9 +24,27 @@ void registerRom(CLI::App& app, Runner& run) {
   static long samples = 100000;
   static int faces = 38;
   static std::uint64_t seed = 0;
+  static double convergence = RomParameters().convergence;
+  static std::string meshTest = "exact";
+  static bool coverage = false;
+  static long referenceSamples = 1000000;
   sub->add_option("ROBOT", file, "robot description (ROBOT.yaml)")->required();
   sub->add_option("--limb", limbs, "limb to build (repeatable; default: every limb)");
-  sub->add_option("--samples", samples, "collision-free configurations sampled per limb")->capture_default_str();
+  sub->add_option("--samples", samples, "most collision-free configurations sampled per limb")->capture_default_str();
+  sub->add_option("--convergence", convergence,
+                  "stop sampling once the hull volume grew by less than this share between two checkpoints "
+                  "(4096 samples, then each doubling); 0: exactly --samples")
+      ->capture_default_str();
+  sub->add_option("--mesh-test", meshTest,
+                  "mesh geometries: hulls first then meshes when the hulls touch (exact), or hulls only (hull, "
+                  "conservative)")
+      ->check(CLI::IsMember({"exact", "hull"}))
+      ->capture_default_str();
+  sub->add_flag("--coverage", coverage,
+                "also report the share of a reference hull's volume (--reference-samples samples, exact tests, no "
+                "early stop) that each limb's hull covers");
+  sub->add_option("--reference-samples", referenceSamples, "samples of the --coverage reference")
+      ->capture_default_str();
   sub->add_option("--faces", faces, "most faces of each simplified volume (>= 4)")->capture_default_str();
   sub->add_option("--seed", seed, "seed of the sampling")->capture_default_str();
   sub->add_option("-o,--output", outDir, "output folder (created if needed)")->capture_default_str();
@@ -54,16 +74,35 @@ void registerRom(CLI::App& app, Runner& run) {
       p.samples = samples;
       p.faces = faces;
       p.seed = seed;
+      p.convergence = convergence;
+      p.meshTest = meshTest == "hull" ? MeshTest::Hull : MeshTest::Exact;
       p.progress = true;
+      if (!(convergence >= 0)) throw InputError("", "--convergence", "expected a share >= 0");
+      if (coverage && referenceSamples < 4) throw InputError("", "--reference-samples", "expected at least 4 samples");
       for (int k : which) {
         const RomBuildResult r = buildRom(d, k, p);
         const std::string out = (std::filesystem::path(outDir) / (r.limb + "." + format)).string();
         saveMesh(r.rom.mesh, out);
         std::printf(
-            "%s: %ld samples (%ld rejected for self-collision), hull %d faces %.4f m^3, rom %d faces %.4f m^3 "
-            "(%.0f%%), %.2f s -> %s\n",
-            r.limb.c_str(), static_cast<long>(r.points.size()), r.rejected, r.hull.faceCount(), r.hull.volume(),
-            r.rom.faceCount(), r.rom.volume(), 100.0 * r.rom.volume() / r.hull.volume(), r.seconds, out.c_str());
+            "%s: %ld samples%s (%ld of %ld draws rejected for self-collision, %d pairs), hull %d faces %.4f m^3, rom "
+            "%d faces %.4f m^3 (%.0f%%), %.2f s -> %s\n",
+            r.limb.c_str(), static_cast<long>(r.points.size()), r.converged ? " (converged)" : "", r.rejected,
+            r.attempts, r.pairs, r.hull.faceCount(), r.hull.volume(), r.rom.faceCount(), r.rom.volume(),
+            100.0 * r.rom.volume() / r.hull.volume(), r.seconds, out.c_str());
+        if (logEnabled(LogLevel::Info)) {
+          std::string cps;
+          for (const auto& [n, v] : r.checkpoints) cps += " " + std::to_string(n) + ":" + std::to_string(v);
+          ACYCLIC_INFO(r.limb << ": hull volume at the checkpoints (samples:m^3):" << cps << "; " << r.hullTests
+                              << " hull tests, " << r.meshTests << " mesh tests");
+        }
+        if (coverage) {
+          Stopwatch sw;
+          ConvexPolytope reference;
+          const double c = romCoverage(d, k, p, r, referenceSamples, &reference);
+          std::printf("%s: coverage %.2f %% of the %ld-sample reference hull (%.4f m^3), rom %.2f %% (%.1f s)\n",
+                      r.limb.c_str(), 100.0 * c, referenceSamples, reference.volume(),
+                      100.0 * hullCoverage(r.rom, reference), sw.seconds());
+        }
       }
       return 0;
     };

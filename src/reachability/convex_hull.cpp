@@ -191,4 +191,58 @@ ConvexPolytope simplifyConvexHull(const ConvexPolytope& hull, const HullSimplifi
   return current;
 }
 
+namespace {
+// Ends of `poly`'s edges clipped to the half-spaces of `other` (Cyrus-Beck), appended to out.
+void clippedEdges(const ConvexPolytope& poly, const ConvexPolytope& other, std::vector<Vec3>& out) {
+  std::vector<std::pair<int, int>> edges;
+  edges.reserve(3 * poly.mesh.triangles.size());
+  for (const auto& t : poly.mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int i = t[k], j = t[(k + 1) % 3];
+      edges.emplace_back(std::min(i, j), std::max(i, j));
+    }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  for (const auto& [i, j] : edges) {
+    const Vec3& p0 = poly.mesh.vertices[static_cast<std::size_t>(i)];
+    const Vec3& p1 = poly.mesh.vertices[static_cast<std::size_t>(j)];
+    double t0 = 0, t1 = 1;
+    bool inside = true;
+    for (const auto& h : other.planes) {
+      const double f0 = h.head<3>().dot(p0) - h[3], f1 = h.head<3>().dot(p1) - h[3];
+      if (f0 > 0 && f1 > 0) {
+        inside = false;
+        break;
+      }
+      if (f0 > 0) t0 = std::max(t0, f0 / (f0 - f1));
+      if (f1 > 0) t1 = std::min(t1, f0 / (f0 - f1));
+      if (t0 > t1) {
+        inside = false;
+        break;
+      }
+    }
+    if (!inside) continue;
+    out.push_back(p0 + t0 * (p1 - p0));
+    out.push_back(p0 + t1 * (p1 - p0));
+  }
+}
+}  // namespace
+
+ConvexPolytope intersectConvexPolytopes(const ConvexPolytope& a, const ConvexPolytope& b) {
+  std::vector<Vec3> points;
+  clippedEdges(a, b, points);
+  clippedEdges(b, a, points);
+  try {
+    return convexHull(points);
+  } catch (const Error&) {
+    return ConvexPolytope();  // no volume in common
+  }
+}
+
+double hullCoverage(const ConvexPolytope& hull, const ConvexPolytope& reference) {
+  const double v = reference.volume();
+  if (!(v > 0)) return 0.0;
+  return std::clamp(intersectConvexPolytopes(hull, reference).volume() / v, 0.0, 1.0);
+}
+
 }  // namespace acyclic

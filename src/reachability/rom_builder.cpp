@@ -1,15 +1,20 @@
 #include "acyclic/reachability/rom_builder.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/files.hpp"
 #include "acyclic/core/log.hpp"
 #include "acyclic/core/mesh.hpp"
+#include "acyclic/core/parallel.hpp"
+#include "acyclic/core/progress.hpp"
 #include "acyclic/core/rng.hpp"
 #include "acyclic/core/stopwatch.hpp"
 #include "acyclic/robot/kinematics.hpp"
@@ -24,6 +29,17 @@ constexpr double kPiRom = 3.14159265358979323846;
 void sampleRange(const Joint& j, double& lo, double& hi) {
   lo = std::isfinite(j.lower) ? j.lower : -kPiRom;
   hi = std::isfinite(j.upper) ? j.upper : kPiRom;
+}
+
+std::uint64_t fnv1a(const char* data, std::size_t n, std::uint64_t h = 1469598103934665603ULL) {
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= static_cast<unsigned char>(data[i]);
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+std::uint64_t fnv1a(const std::string& s, std::uint64_t h = 1469598103934665603ULL) {
+  return fnv1a(s.data(), s.size(), h);
 }
 
 // The cache file stores 9 significant digits (core saveMesh); a polytope that did not go
@@ -47,6 +63,8 @@ RomBuildResult buildRom(const RobotDescription& d, int limbIndex, const RomParam
   if (p.samples <= 0)
     throw InputError("", "samples", "expected a number of samples > 0, got " + std::to_string(p.samples));
   if (p.faces < 4) throw InputError("", "faces", "expected at least 4 faces, got " + std::to_string(p.faces));
+  if (!(p.convergence >= 0) || !std::isfinite(p.convergence))
+    throw InputError("", "convergence", "expected a relative volume growth >= 0, got " + std::to_string(p.convergence));
   const Limb& limb = d.limbs.at(static_cast<std::size_t>(limbIndex));
   const RobotModel& model = d.model;
   Stopwatch sw;
@@ -54,51 +72,142 @@ RomBuildResult buildRom(const RobotDescription& d, int limbIndex, const RomParam
   out.limb = limb.name;
 
   RobotData data(model);
-  RobotCollisionData cdata(d.collision);
   VecX q = d.defaultConfiguration();
-  // Every body below the limb's root joint moves with the limb (grippers, toes, ...).
-  const std::vector<int> geometries = d.collision.geometriesOfJoints(model.subtree(limb.rootJoint));
-  SelfCollisionRequest sreq;
-  sreq.geometries = &geometries;
-  SelfCollisionResult sres;
+  const LimbSelfCollisionModel collisionModel(d, limbIndex, q, p.meshTest);
+  LimbSelfCollisionData collision(collisionModel);
+  const bool checkCollision = p.selfCollision && collisionModel.pairCount() > 0;
+  out.pairs = checkCollision ? collisionModel.pairCount() : 0;
   std::vector<double> lo(limb.joints.size()), hi(limb.joints.size());
   for (std::size_t i = 0; i < limb.joints.size(); ++i) sampleRange(model.joint(limb.joints[i]), lo[i], hi[i]);
   const Joint& rootJoint = model.joint(limb.rootJoint);
 
   Rng rng(p.seed);
-  Progress progress("rom " + limb.name, p.samples);
+  std::optional<ProgressStage> progress;
+  if (p.progress) progress.emplace("rom " + limb.name, static_cast<double>(p.samples));
   const long maxAttempts = std::max<long>(p.samples, p.samples * std::max<long>(1, p.maxAttemptsFactor));
-  out.points.reserve(static_cast<std::size_t>(p.samples));
-  while (static_cast<long>(out.points.size()) < p.samples) {
+  const std::size_t nj = limb.joints.size();
+  const bool refine = p.convergence > 0;
+  out.points.reserve(static_cast<std::size_t>(std::min<long>(p.samples, refine ? 4 * p.firstCheckpoint : p.samples)));
+  std::vector<double> configs;  // limb joint values of each point (refinement only)
+  std::vector<double> ql(nj);
+  // One draw: `ql` set by the caller; true when collision-free (point appended).
+  auto tryConfiguration = [&]() {
     if (out.attempts >= maxAttempts) {
       throw Error(d.file + ": limb '" + limb.name + "': only " + std::to_string(out.points.size()) + " of " +
                   std::to_string(out.attempts) + " sampled configurations are free of self-collision (" +
                   std::to_string(p.samples) + " wanted)");
     }
+    if ((out.attempts & 15) == 0 && p.stop()) {
+      if (progress) progress->finish(false);
+      throw Interrupted("rom " + limb.name + ": stopped after " + std::to_string(out.points.size()) + " samples");
+    }
     ++out.attempts;
-    for (std::size_t i = 0; i < limb.joints.size(); ++i) q[limb.qIndices[i]] = rng.uniform(lo[i], hi[i]);
+    for (std::size_t i = 0; i < nj; ++i) q[limb.qIndices[i]] = ql[i];
     forwardKinematics(model, data, q);
-    if (p.selfCollision && !geometries.empty()) {
-      cdata.update(model, d.collision, data);
-      selfCollision(model, d.collision, cdata, sreq, sres);
-      if (sres.collision) {
-        ++out.rejected;
-        continue;
-      }
+    if (checkCollision && collision.collides(collisionModel, data)) {
+      ++out.rejected;
+      return false;
     }
     const Iso3 X_WL = data.X_WJ[static_cast<std::size_t>(rootJoint.parent)] * rootJoint.X_PJ;
     out.points.push_back(X_WL.inverse() * framePoint(data, limb.effectorFrame, limb.effectorOffset));
-    if (p.progress && out.points.size() % 1024 == 0) progress.update(static_cast<long>(out.points.size()));
+    if (refine) configs.insert(configs.end(), ql.begin(), ql.end());
+    const long n = static_cast<long>(out.points.size());
+    if (progress && (n & 255) == 0) progress->update(static_cast<double>(n));
+    return true;
+  };
+  // Phase 1: uniform within the joint limits (all of it when convergence is 0).
+  const long uniformTarget = refine ? std::min<long>(p.samples, std::max<long>(16, p.firstCheckpoint)) : p.samples;
+  while (static_cast<long>(out.points.size()) < uniformTarget) {
+    for (std::size_t i = 0; i < nj; ++i) ql[i] = rng.uniform(lo[i], hi[i]);
+    tryConfiguration();
   }
-  progress.finish();
-  try {
-    out.hull = convexHull(out.points);
-  } catch (const Error& e) {
-    throw Error(d.file + ": limb '" + limb.name + "': the effector points span no volume: " + e.what());
+  // Phase 2 (refinement): the hull's vertices are the extreme samples; configurations drawn
+  // around theirs (normal, sigma a share of each joint's range, shrinking each round) push the
+  // hull outwards far faster than uniform draws, whose hull grows as n^(-1/2) towards its
+  // limit. Rounds stop when the volume grew by less than `convergence` of itself.
+  if (refine) {
+    constexpr std::size_t kMaxSeeds = 512;
+    std::vector<Vec3> hullPoints;
+    std::vector<double> hullConfigs;
+    long hulled = 0;
+    double lastVolume = -1, sigma = 0.1;
+    for (int round = 0; round < 64; ++round) {
+      const long n = static_cast<long>(out.points.size());
+      hullPoints.insert(hullPoints.end(), out.points.begin() + hulled, out.points.end());
+      hullConfigs.insert(hullConfigs.end(), configs.begin() + hulled * static_cast<long>(nj), configs.end());
+      hulled = n;
+      double v = 0;
+      try {
+        out.hull = convexHull(hullPoints);
+        v = out.hull.volume();
+      } catch (const Error&) {
+        out.hull = ConvexPolytope();
+      }
+      out.checkpoints.emplace_back(n, v);
+      if (lastVolume > 0 && v > 0 && (v - lastVolume) < p.convergence * v) {
+        out.converged = true;
+        break;
+      }
+      if (n >= p.samples || !(v > 0)) break;
+      lastVolume = v;
+      // Keep only the hull's vertices (with their configurations) as seeds: convexHull copies
+      // its vertices exactly, found again by value.
+      std::vector<std::pair<std::array<double, 3>, std::size_t>> byValue;
+      byValue.reserve(hullPoints.size());
+      for (std::size_t i = 0; i < hullPoints.size(); ++i)
+        byValue.push_back({{hullPoints[i].x(), hullPoints[i].y(), hullPoints[i].z()}, i});
+      std::sort(byValue.begin(), byValue.end());
+      std::vector<Vec3> seeds;
+      std::vector<double> seedConfigs;
+      for (const Vec3& x : out.hull.mesh.vertices) {
+        const std::array<double, 3> key{x.x(), x.y(), x.z()};
+        const auto it = std::lower_bound(byValue.begin(), byValue.end(), std::make_pair(key, std::size_t(0)));
+        if (it == byValue.end() || it->first != key) continue;
+        seeds.push_back(x);
+        seedConfigs.insert(seedConfigs.end(), hullConfigs.begin() + static_cast<long>(it->second * nj),
+                           hullConfigs.begin() + static_cast<long>((it->second + 1) * nj));
+      }
+      hullPoints = seeds;
+      hullConfigs = seedConfigs;
+      // At most kMaxSeeds seeds a round, evenly spread over the vertices (in vertex order).
+      const std::size_t stride = (seeds.size() + kMaxSeeds - 1) / kMaxSeeds;
+      for (std::size_t s = 0; s < seeds.size() && static_cast<long>(out.points.size()) < p.samples; s += stride)
+        for (int k = 0; k < 4 && static_cast<long>(out.points.size()) < p.samples; ++k) {
+          for (std::size_t i = 0; i < nj; ++i)
+            ql[i] = std::clamp(seedConfigs[s * nj + i] + sigma * (hi[i] - lo[i]) * rng.normal(), lo[i], hi[i]);
+          tryConfiguration();
+        }
+      sigma = std::max(0.01, 0.7 * sigma);
+    }
+  }
+  if (progress) progress->finish();
+  out.hullTests = collision.hullTests;
+  out.meshTests = collision.meshTests;
+  if (!out.converged) {
+    try {
+      out.hull = convexHull(out.points);
+    } catch (const Error& e) {
+      throw Error(d.file + ": limb '" + limb.name + "': the effector points span no volume: " + e.what());
+    }
+    out.checkpoints.emplace_back(static_cast<long>(out.points.size()), out.hull.volume());
   }
   out.rom = simplifyConvexHull(out.hull, {p.faces});
   out.seconds = sw.seconds();
   return out;
+}
+
+double romCoverage(const RobotDescription& d, int limbIndex, const RomParameters& p, const RomBuildResult& built,
+                   long referenceSamples, ConvexPolytope* reference) {
+  RomParameters r = p;
+  r.samples = referenceSamples;
+  r.convergence = 0;
+  r.meshTest = MeshTest::Exact;
+  r.seed = p.seed ^ 0x5eed0f0e11ce5eedULL;  // an independent stream
+  r.maxAttemptsFactor = std::max<long>(p.maxAttemptsFactor, 50);
+  RomBuildResult ref = buildRom(d, limbIndex, r);
+  const double c = hullCoverage(built.hull, ref.hull);
+  if (reference) *reference = std::move(ref.hull);
+  return c;
 }
 
 ConvexPolytope loadRomMesh(const std::string& path) {
@@ -110,25 +219,38 @@ ConvexPolytope loadRomMesh(const std::string& path) {
   }
 }
 
+std::uint64_t robotContentHash(const RobotDescription& d) {
+  std::uint64_t h = fnv1a("acyclic-robot-content-v1\n");
+  h = fnv1a(readFile(d.urdfPath), h);
+  h = fnv1a(d.srdfPath.empty() ? std::string("-") : readFile(d.srdfPath), h);
+  for (const RobotGeometry& g : d.collision.geometries()) {
+    if (g.shape != GeometryShape::Mesh) continue;
+    const auto& v = g.mesh.vertices;
+    const auto& t = g.mesh.triangles;
+    h = fnv1a(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(Vec3), h);
+    for (const auto& tri : t) {
+      const int idx[3] = {tri[0], tri[1], tri[2]};
+      h = fnv1a(reinterpret_cast<const char*>(idx), sizeof idx, h);
+    }
+  }
+  return h;
+}
+
 std::string romCacheKey(const RobotDescription& d, int limbIndex, const RomParameters& p) {
   const Limb& limb = d.limbs.at(static_cast<std::size_t>(limbIndex));
   std::ostringstream os;
   os.precision(17);
-  os << "acyclic-rom-v1\n" << readFile(d.urdfPath) << '\n';
-  if (!d.srdfPath.empty()) os << readFile(d.srdfPath) << '\n';
-  os << limb.name << ' ' << d.model.joint(limb.rootJoint).name << ' ' << d.model.frame(limb.effectorFrame).name << ' '
+  os << "acyclic-rom-v2\n" << robotContentHash(d) << '\n';
+  os << d.model.joint(limb.rootJoint).name << ' ' << d.model.frame(limb.effectorFrame).name << ' '
      << limb.effectorOffset.transpose() << '\n';
   for (int j : limb.joints)
     os << d.model.joint(j).name << ' ' << d.model.joint(j).lower << ' ' << d.model.joint(j).upper << '\n';
   os << d.defaultConfiguration().transpose() << '\n';
-  os << p.samples << ' ' << p.seed << ' ' << p.faces << ' ' << p.selfCollision << '\n';
-  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a 64
-  for (unsigned char c : os.str()) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
+  os << p.samples << ' ' << p.seed << ' ' << p.faces << ' ' << p.selfCollision << ' ' << p.convergence << ' '
+     << p.firstCheckpoint << ' ' << static_cast<int>(p.meshTest) << ' ' << p.maxAttemptsFactor << '\n';
+  const std::string text = os.str();
   char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a(text)));
   return buf;
 }
 
@@ -141,14 +263,22 @@ std::string defaultRomCacheDir() {
   return (fs::temp_directory_path(ec) / "acyclic" / "roms").string();
 }
 
+std::string romCachePath(const RobotDescription& d, int limbIndex, const RomParameters& p,
+                         const std::string& cacheDir) {
+  namespace fs = std::filesystem;
+  const Limb& limb = d.limbs.at(static_cast<std::size_t>(limbIndex));
+  if (!limb.romPath.empty()) return "";
+  const std::string dir = cacheDir.empty() ? defaultRomCacheDir() : cacheDir;
+  return (fs::path(dir) / (romCacheKey(d, limbIndex, p) + ".obj")).string();
+}
+
 ConvexPolytope loadOrBuildRom(const RobotDescription& d, int limbIndex, const RomParameters& p,
                               const std::string& cacheDir) {
   namespace fs = std::filesystem;
   const Limb& limb = d.limbs.at(static_cast<std::size_t>(limbIndex));
   if (!limb.romPath.empty()) return loadRomMesh(limb.romPath);
-  const std::string dir = cacheDir.empty() ? defaultRomCacheDir() : cacheDir;
-  const std::string file =
-      (fs::path(dir) / (d.name + "_" + limb.name + "_" + romCacheKey(d, limbIndex, p) + ".obj")).string();
+  const std::string file = romCachePath(d, limbIndex, p, cacheDir);
+  const std::string dir = fs::path(file).parent_path().string();
   if (fileExists(file)) {
     try {
       ConvexPolytope rom = loadRomMesh(file);
@@ -160,11 +290,18 @@ ConvexPolytope loadOrBuildRom(const RobotDescription& d, int limbIndex, const Ro
       ACYCLIC_WARN("rom cache file " << file << " is unreadable, rebuilding: " << e.what());
     }
   }
-  ACYCLIC_INFO("rom " << limb.name << ": building (" << p.samples << " samples, " << p.faces << " faces)");
-  const RomBuildResult built = buildRom(d, limbIndex, p);
+  const RomBuildResult built = buildRom(d, limbIndex, p);  // Interrupted: nothing written
+  ACYCLIC_DEBUG("rom " << limb.name << ": " << built.points.size() << " samples (" << built.rejected << " rejected), "
+                       << (built.converged ? "converged" : "sample cap") << ", " << built.seconds << " s");
   std::error_code ec;
   fs::create_directories(dir, ec);
   try {
+    // The description first (for `acyclic cache list`), then the mesh: a mesh is never present
+    // without its description, and both are written atomically.
+    std::ostringstream meta;
+    meta << "kind rom\nrobot " << d.name << "\nlimb " << limb.name << "\nurdf " << d.urdfPath << "\nsamples "
+         << built.points.size() << "\nconverged " << built.converged << "\nfaces " << built.rom.faceCount() << "\n";
+    writeFileAtomic(fs::path(file).replace_extension(".meta").string(), meta.str());
     saveMesh(built.rom.mesh, file);
     return loadRomMesh(file);
   } catch (const Error& e) {
@@ -173,9 +310,11 @@ ConvexPolytope loadOrBuildRom(const RobotDescription& d, int limbIndex, const Ro
   }
 }
 
-ReachabilityVolumes loadOrBuildVolumes(const RobotDescription& d, const RomParameters& p, const std::string& cacheDir) {
-  std::vector<ConvexPolytope> roms;
-  for (std::size_t k = 0; k < d.limbs.size(); ++k) roms.push_back(loadOrBuildRom(d, static_cast<int>(k), p, cacheDir));
+ReachabilityVolumes loadOrBuildVolumes(const RobotDescription& d, const RomParameters& p, const std::string& cacheDir,
+                                       int threads) {
+  std::vector<ConvexPolytope> roms(d.limbs.size());
+  parallelFor(static_cast<int>(d.limbs.size()), threads,
+              [&](int k) { roms[static_cast<std::size_t>(k)] = loadOrBuildRom(d, k, p, cacheDir); });
   return ReachabilityVolumes(d, std::move(roms));
 }
 

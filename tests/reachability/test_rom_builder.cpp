@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 
@@ -33,6 +34,7 @@ std::string tempDir(const std::string& name) {
 TEST(RomBuilder, EverySampleInsideHullAndRomInsideHull) {
   RomParameters p;
   p.samples = 5000;
+  p.convergence = 0;  // uniform only: exactly `samples` valid configurations
   p.seed = 3;
   for (const RobotDescription* d : {&hyq(), &hrp2()}) {
     for (int k = 0; k < static_cast<int>(d->limbs.size()); ++k) {
@@ -55,7 +57,8 @@ TEST(RomBuilder, EverySampleInsideHullAndRomInsideHull) {
 
 TEST(RomBuilder, DeterministicForAFixedSeed) {
   RomParameters p;
-  p.samples = 3000;
+  p.samples = 6000;
+  p.firstCheckpoint = 1024;  // refinement rounds run too
   p.seed = 9;
   const RomBuildResult a = buildRom(hyq(), 0, p), b = buildRom(hyq(), 0, p);
   ASSERT_EQ(a.points.size(), b.points.size());
@@ -113,7 +116,7 @@ TEST(RomCache, BuildsThenHitsAndRebuildsCorruptOrStaleFiles) {
   p.seed = 4;
   const std::string key = romCacheKey(hyq(), 1, p);
   EXPECT_EQ(key.size(), 16u);
-  const std::string file = dir + "/hyq_rf_" + key + ".obj";
+  const std::string file = dir + "/" + key + ".obj";
   EXPECT_FALSE(fileExists(file));
   const ConvexPolytope built = loadOrBuildRom(hyq(), 1, p, dir);
   ASSERT_TRUE(fileExists(file));
@@ -138,8 +141,100 @@ TEST(RomCache, BuildsThenHitsAndRebuildsCorruptOrStaleFiles) {
   p2.faces = 38;
   EXPECT_NE(romCacheKey(hyq(), 1, p2), key);
   const ConvexPolytope other = loadOrBuildRom(hyq(), 1, p2, dir);
-  EXPECT_TRUE(fileExists(dir + "/hyq_rf_" + romCacheKey(hyq(), 1, p2) + ".obj"));
+  EXPECT_TRUE(fileExists(dir + "/" + romCacheKey(hyq(), 1, p2) + ".obj"));
+  // Each cached mesh has its description (kind, robot, limb) for `acyclic cache list`.
+  EXPECT_NE(readFile(dir + "/" + key + ".meta").find("kind rom\nrobot hyq\nlimb rf\n"), std::string::npos);
   std::filesystem::remove_all(dir);
+}
+
+TEST(RomBuilder, ConvergesBeforeTheSampleCapAndCoversTheReference) {
+  // The default (refinement until a round grows the hull by < 1 %) stops long before the cap
+  // and covers at least 97 % of a reference hull of many more uniform samples (10^6 in
+  // docs/reachability.md; 2 10^5 here to keep the test short).
+  RomParameters p;
+  for (const auto& [d, k] : {std::pair<const RobotDescription*, int>{&hyq(), 0}, {&hrp2(), 2}}) {
+    SCOPED_TRACE(d->name + " " + d->limbs[static_cast<std::size_t>(k)].name);
+    const RomBuildResult r = buildRom(*d, k, p);
+    EXPECT_TRUE(r.converged);
+    EXPECT_LT(static_cast<long>(r.points.size()), p.samples / 4);
+    for (std::size_t i = 1; i < r.checkpoints.size(); ++i) {
+      EXPECT_GT(r.checkpoints[i].first, r.checkpoints[i - 1].first);
+      EXPECT_GE(r.checkpoints[i].second, r.checkpoints[i - 1].second - 1e-12);
+    }
+    for (const auto& x : r.points) ASSERT_TRUE(r.hull.contains(x, 1e-9));
+    ConvexPolytope reference;
+    const double c = romCoverage(*d, k, p, r, 200000, &reference);
+    std::printf("%s: %zu samples, coverage %.4f of a 2e5-sample reference\n", r.limb.c_str(), r.points.size(), c);
+    EXPECT_GE(c, 0.97);
+    EXPECT_LE(c, 1.0);
+    // The measure itself: the reference covers itself, a hull of the first 500 uniform samples much less.
+    EXPECT_NEAR(hullCoverage(reference, reference), 1.0, 1e-9);
+    const std::vector<Vec3> few(r.points.begin(), r.points.begin() + 500);
+    EXPECT_LT(hullCoverage(convexHull(few), reference), 0.9);
+  }
+}
+
+TEST(RomBuilder, CoverageOfKnownPolytopes) {
+  const ConvexPolytope a = convexHull(makeBoxMesh(Vec3(1, 1, 1)).vertices);
+  TriangleMesh shifted = makeBoxMesh(Vec3(1, 1, 1));
+  shifted.transform(makeIso(Vec3(0.5, 0, 0)));
+  const ConvexPolytope b = convexHull(shifted.vertices);
+  EXPECT_NEAR(hullCoverage(a, b), 0.5, 1e-9);
+  EXPECT_NEAR(intersectConvexPolytopes(a, b).volume(), 0.5, 1e-9);
+  shifted.transform(makeIso(Vec3(2, 0, 0)));
+  EXPECT_EQ(hullCoverage(a, convexHull(shifted.vertices)), 0.0);
+  const ConvexPolytope small = convexHull(makeBoxMesh(Vec3(0.5, 0.5, 0.5)).vertices);
+  EXPECT_NEAR(hullCoverage(small, a), 0.125, 1e-9);
+  EXPECT_NEAR(hullCoverage(a, small), 1.0, 1e-9);
+}
+
+TEST(RomBuilder, AStoppedBuildThrowsInterruptedAndCachesNothing) {
+  const std::string dir = tempDir("stop");
+  RomParameters p;
+  p.samples = 50000;
+  p.convergence = 0;
+  std::atomic<int> polls{0};
+  p.stop = TerminationCondition([&polls]() { return ++polls > 100; });  // after ~1600 draws
+  try {
+    loadOrBuildRom(hyq(), 0, p, dir);
+    FAIL() << "not interrupted";
+  } catch (const Interrupted& e) {
+    EXPECT_NE(std::string(e.what()).find("rom lf: stopped after"), std::string::npos) << e.what();
+  }
+  // Nothing in the cache folder: no mesh, no description, no temporary file.
+  std::error_code ec;
+  if (std::filesystem::exists(dir, ec))
+    EXPECT_TRUE(std::filesystem::is_empty(dir, ec)) << std::filesystem::directory_iterator(dir)->path();
+  // A deadline in the past stops at once; without the condition the same build completes.
+  p.samples = 2000;
+  p.stop = TerminationCondition::after(0.0);
+  EXPECT_THROW(buildRom(hyq(), 0, p), Interrupted);
+  p.stop = TerminationCondition();
+  EXPECT_EQ(static_cast<long>(buildRom(hyq(), 0, p).points.size()), 2000);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RomCache, KeyedByContentNotByNames) {
+  RobotDescription renamed = hyq();
+  renamed.name = "another_name";
+  renamed.limbs[1].name = "front_right";
+  RomParameters p;
+  EXPECT_EQ(romCacheKey(renamed, 1, p), romCacheKey(hyq(), 1, p));
+  EXPECT_EQ(robotContentHash(renamed), robotContentHash(hyq()));
+  EXPECT_NE(robotContentHash(hrp2()), robotContentHash(hyq()));
+  // The limb definition and result-changing parameters are in the key.
+  renamed.limbs[1].effectorOffset.z() -= 0.01;
+  EXPECT_NE(romCacheKey(renamed, 1, p), romCacheKey(hyq(), 1, p));
+  RomParameters q = p;
+  q.convergence = 0.02;
+  EXPECT_NE(romCacheKey(hyq(), 1, q), romCacheKey(hyq(), 1, p));
+  q = p;
+  q.meshTest = MeshTest::Hull;
+  EXPECT_NE(romCacheKey(hyq(), 1, q), romCacheKey(hyq(), 1, p));
+  q = p;
+  q.progress = true;
+  q.stop = TerminationCondition::after(5.0);
+  EXPECT_EQ(romCacheKey(hyq(), 1, q), romCacheKey(hyq(), 1, p));
 }
 
 TEST(RomCache, UserMeshIsLoadedAsItsConvexHull) {

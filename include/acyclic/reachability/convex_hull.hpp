@@ -37,6 +37,16 @@ struct ConvexPolytope {
 /// has no volume), with qhull's reason.
 ConvexPolytope convexHull(const std::vector<Vec3>& points);
 
+/// The intersection of two convex polytopes (empty when they do not overlap with a volume):
+/// the hull of the vertices of each inside the other and of the points where the edges of each
+/// cross the other's boundary (each edge clipped by the other's half-spaces).
+ConvexPolytope intersectConvexPolytopes(const ConvexPolytope& a, const ConvexPolytope& b);
+
+/// Share of `reference`'s volume that `hull` covers: volume(hull ∩ reference) / volume(reference),
+/// in [0, 1]. The ROM quality measure (docs/reachability.md): a fast hull against the hull of
+/// many more samples.
+double hullCoverage(const ConvexPolytope& hull, const ConvexPolytope& reference);
+
 /// Options of simplifyConvexHull.
 struct HullSimplificationOptions {
   int maxFaces = 38;    ///< the paper uses 38 faces per HRP-2 limb; must be >= 4

@@ -10,31 +10,51 @@
 #include <string>
 #include <vector>
 
+#include "acyclic/core/termination.hpp"
 #include "acyclic/reachability/convex_hull.hpp"
+#include "acyclic/reachability/limb_self_collision.hpp"
 #include "acyclic/reachability/reachability_volumes.hpp"
 #include "acyclic/robot/robot_description.hpp"
 
 namespace acyclic {
 
 struct RomParameters {
-  long samples = 100000;      ///< valid (collision-free) limb configurations; the paper's ~100000
+  /// Most valid (collision-free) limb configurations; the paper's ~100000. With convergence 0
+  /// exactly this many are drawn, uniformly within the joint limits (the paper's method).
+  long samples = 100000;
+  /// > 0: firstCheckpoint uniform samples, then refinement rounds: 4 configurations drawn
+  /// around each of (at most 512, evenly spread) hull vertices' (normal, sigma 0.1 of each joint's range, x0.7 per
+  /// round, at least 0.01), until a round grows the hull volume by less than this share of it (docs/reachability.md:
+  /// the criterion and the coverage it gives). 0: uniform only.
+  double convergence = 0.01;
+  long firstCheckpoint = 4096;
   int faces = 38;             ///< face bound of the simplified hull; the paper's 38 for HRP-2
   std::uint64_t seed = 0;     ///< seeds the core Rng drawing the configurations
   bool selfCollision = true;  ///< reject samples where the limb hits the robot (reference posture)
+  /// How mesh geometries are tested (limb_self_collision.hpp): hulls first, meshes when the hulls
+  /// touch (Exact, the default) or hulls only (conservative).
+  MeshTest meshTest = MeshTest::Exact;
   /// Give up when fewer than samples valid configurations are found in maxAttemptsFactor *
   /// samples draws.
   long maxAttemptsFactor = 50;
-  bool progress = false;  ///< core Progress on a terminal
+  bool progress = false;  ///< core/progress.hpp stage "rom LIMB"
+  /// Polled while sampling; when it fires the build throws Interrupted (nothing is cached).
+  /// Not part of the cache key.
+  TerminationCondition stop;
 };
 
 struct RomBuildResult {
   std::string limb;
-  std::vector<Vec3> points;  ///< effector points in the limb-root frame (size = samples)
+  std::vector<Vec3> points;  ///< effector points in the limb-root frame (the valid samples drawn)
   ConvexPolytope hull;       ///< their convex hull
   ConvexPolytope rom;        ///< the simplified hull (inside `hull`)
   long attempts = 0;         ///< configurations drawn
   long rejected = 0;         ///< of which in self-collision
-  double seconds = 0;        ///< sampling + hull + simplification
+  bool converged = false;    ///< stopped by the convergence criterion before `samples`
+  std::vector<std::pair<long, double>> checkpoints;  ///< (valid samples, hull volume) before each refinement round
+  int pairs = 0;                                     ///< self-collision pairs tested per sample (limb's)
+  long hullTests = 0, meshTests = 0;                 ///< narrow-phase calls
+  double seconds = 0;                                ///< sampling + hull + simplification
 };
 
 /// Builds W^k of limb `limb` (index in description.limbs).
@@ -46,9 +66,20 @@ RomBuildResult buildRom(const RobotDescription& description, int limb, const Rom
 /// that is not convex is replaced by its hull). @throws InputError naming the file.
 ConvexPolytope loadRomMesh(const std::string& path);
 
-/// The cache key of a built ROM: a 64-bit FNV-1a hash of the URDF contents, the limb's
-/// description (root joint, effector frame and offset, joint limits), the reference
-/// posture, the samples, seed and faces; as 16 hex digits.
+/// ROM quality (docs/reachability.md): the share of the volume of a reference hull, built from
+/// `referenceSamples` configurations (exact mesh tests, no early stop, an independent seed),
+/// that `built.hull` covers (hullCoverage). Also returns the reference hull when asked.
+double romCoverage(const RobotDescription& description, int limb, const RomParameters& parameters,
+                   const RomBuildResult& built, long referenceSamples = 1000000, ConvexPolytope* reference = nullptr);
+
+/// 64-bit FNV-1a over the robot's content, not its names: the URDF and SRDF texts and every
+/// collision mesh as loaded (vertices after scaling, triangles). Part of the ROM and sample
+/// cache keys.
+std::uint64_t robotContentHash(const RobotDescription& description);
+
+/// The cache key of a built ROM: a 64-bit FNV-1a hash of robotContentHash, the limb's
+/// definition (root joint, effector frame and offset, joint limits; not its name), the reference
+/// posture, and every RomParameters field that changes the result; as 16 hex digits.
 std::string romCacheKey(const RobotDescription& description, int limb, const RomParameters& parameters);
 
 /// Default cache folder: $ACYCLIC_CACHE_DIR, else $XDG_CACHE_HOME/acyclic/roms, else
@@ -56,7 +87,8 @@ std::string romCacheKey(const RobotDescription& description, int limb, const Rom
 std::string defaultRomCacheDir();
 
 /// W^k of a limb for the planner: the user's mesh when the description gives `limbs[i].rom`;
-/// otherwise the cached `<cacheDir>/<robot>_<limb>_<key>.obj` when present and readable;
+/// otherwise the cached `<cacheDir>/<key>.obj` when present and readable (with `<key>.meta`, a
+/// text file naming the robot and limb for `acyclic cache list`);
 /// otherwise built with buildRom and written to the cache atomically (a missing, stale or
 /// corrupt cache file is rebuilt). The returned polytope is always the one read back from
 /// the file's vertices, so a fresh build and a cache hit give identical volumes.
@@ -64,8 +96,13 @@ std::string defaultRomCacheDir();
 ConvexPolytope loadOrBuildRom(const RobotDescription& description, int limb, const RomParameters& parameters,
                               const std::string& cacheDir = "");
 
-/// All limbs through loadOrBuildRom, then ReachabilityVolumes.
+/// All limbs through loadOrBuildRom (in parallel on `threads` threads, 0: the hardware's; the
+/// result does not depend on it), then ReachabilityVolumes.
 ReachabilityVolumes loadOrBuildVolumes(const RobotDescription& description, const RomParameters& parameters,
-                                       const std::string& cacheDir = "");
+                                       const std::string& cacheDir = "", int threads = 1);
+
+/// The ROM cache file of a limb (whether or not it exists); "" for a limb with a user mesh.
+std::string romCachePath(const RobotDescription& description, int limb, const RomParameters& parameters,
+                         const std::string& cacheDir = "");
 
 }  // namespace acyclic
