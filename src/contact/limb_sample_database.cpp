@@ -7,14 +7,17 @@
 #include <cstring>
 #include <filesystem>
 #include <numeric>
+#include <optional>
 #include <sstream>
 
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/files.hpp"
 #include "acyclic/core/log.hpp"
+#include "acyclic/core/progress.hpp"
 #include "acyclic/core/rng.hpp"
+#include "acyclic/reachability/limb_self_collision.hpp"
+#include "acyclic/reachability/rom_builder.hpp"
 #include "acyclic/robot/kinematics.hpp"
-#include "acyclic/robot/robot_collision.hpp"
 
 namespace acyclic {
 
@@ -113,13 +116,10 @@ LimbSampleDatabase LimbSampleDatabase::build(const RobotDescription& d, int limb
   db.nj_ = chain.size();
   chain.setBase(chain.X_PL().inverse());  // world = limb-root frame L
   RobotData data(model);
-  RobotCollisionData cdata(d.collision);
   VecX q = d.defaultConfiguration();
-  // Every body below the limb's root joint moves with the limb (grippers, toes, ...).
-  const std::vector<int> geometries = d.collision.geometriesOfJoints(model.subtree(limb.rootJoint));
-  SelfCollisionRequest sreq;
-  sreq.geometries = &geometries;
-  SelfCollisionResult sres;
+  const LimbSelfCollisionModel collisionModel(d, limbIndex, q, MeshTest::Exact);
+  LimbSelfCollisionData collision(collisionModel);
+  const bool checkCollision = p.selfCollision && collisionModel.pairCount() > 0;
   LimbVector lo(chain.size()), hi(chain.size()), ql(chain.size());
   for (int i = 0; i < chain.size(); ++i) {
     lo[i] = std::isfinite(chain.lower()[i]) ? chain.lower()[i] : -kPi;
@@ -132,7 +132,8 @@ LimbSampleDatabase LimbSampleDatabase::build(const RobotDescription& d, int limb
   db.manip_.reserve(N);
   db.jjt_.reserve(6 * N);
   Rng rng(p.seed);
-  Progress progress("samples " + d.name + "/" + limb.name, p.samples);
+  std::optional<ProgressStage> progress;
+  if (p.progress) progress.emplace("samples " + limb.name, static_cast<double>(p.samples));
   const long maxAttempts = std::max<long>(p.samples, p.samples * std::max<long>(1, p.maxAttemptsFactor));
   LimbJacobian J;
   while (db.manip_.size() < N) {
@@ -140,14 +141,16 @@ LimbSampleDatabase LimbSampleDatabase::build(const RobotDescription& d, int limb
       throw Error(d.file + ": limb '" + limb.name + "': only " + std::to_string(db.manip_.size()) + " of " +
                   std::to_string(db.attempts_) + " sampled configurations are free of self-collision (" +
                   std::to_string(p.samples) + " wanted)");
+    if ((db.attempts_ & 15) == 0 && p.stop()) {
+      if (progress) progress->finish(false);
+      throw Interrupted("samples " + limb.name + ": stopped after " + std::to_string(db.manip_.size()) + " samples");
+    }
     ++db.attempts_;
     for (int i = 0; i < chain.size(); ++i) ql[i] = rng.uniform(lo[i], hi[i]);
-    if (p.selfCollision && !geometries.empty()) {
+    if (checkCollision) {
       chain.set(ql, q);
       forwardKinematics(model, data, q);
-      cdata.update(model, d.collision, data);
-      selfCollision(model, d.collision, cdata, sreq, sres);
-      if (sres.collision) continue;
+      if (collision.collides(collisionModel, data)) continue;
     }
     chain.update(ql);
     chain.jacobian(J);
@@ -160,9 +163,9 @@ LimbSampleDatabase LimbSampleDatabase::build(const RobotDescription& d, int limb
     db.rot_.insert(db.rot_.end(), {r.x(), r.y(), r.z(), r.w()});
     db.manip_.push_back(std::sqrt(std::max(0.0, A.determinant())));
     db.jjt_.insert(db.jjt_.end(), {A(0, 0), A(0, 1), A(0, 2), A(1, 1), A(1, 2), A(2, 2)});
-    if (p.progress && db.manip_.size() % 256 == 0) progress.update(static_cast<long>(db.manip_.size()));
+    if (progress && (db.manip_.size() & 255) == 0) progress->update(static_cast<double>(db.manip_.size()));
   }
-  if (p.progress) progress.finish();
+  if (progress) progress->finish();
   db.sortByVoxel();
   db.index();
   return db;
@@ -455,9 +458,10 @@ std::uint64_t sampleDatabaseKey(const RobotDescription& d, int limbIndex, const 
   const Limb& limb = d.limbs.at(static_cast<std::size_t>(limbIndex));
   std::ostringstream os;
   os.precision(17);
-  os << "acyclic-samples-v" << kVersion << '\n' << readFile(d.urdfPath) << '\n';
-  if (!d.srdfPath.empty()) os << readFile(d.srdfPath) << '\n';
-  os << limb.name << ' ' << d.model.joint(limb.rootJoint).name << ' ' << d.model.frame(limb.effectorFrame).name << ' '
+  // Content, not names (robot and limb names are left out): robotContentHash covers the URDF,
+  // SRDF and collision meshes.
+  os << "acyclic-samples-v" << kVersion << "-content\n" << robotContentHash(d) << '\n';
+  os << d.model.joint(limb.rootJoint).name << ' ' << d.model.frame(limb.effectorFrame).name << ' '
      << limb.effectorOffset.transpose() << ' ' << limb.contactNormal.transpose() << ' '
      << contactTypeName(limb.contactType) << ' ' << limb.soleSize.transpose() << '\n';
   for (int j : limb.joints)
@@ -483,8 +487,8 @@ std::string sampleDatabaseCachePath(const RobotDescription& d, int limbIndex, co
   namespace fs = std::filesystem;
   const Limb& limb = d.limbs.at(static_cast<std::size_t>(limbIndex));
   const std::string dir = cacheDir.empty() ? defaultSampleCacheDir() : cacheDir;
-  return (fs::path(dir) / (d.name + "_" + limb.name + "_" + hex16(sampleDatabaseKey(d, limbIndex, p)) + ".samples"))
-      .string();
+  (void)limb;
+  return (fs::path(dir) / (hex16(sampleDatabaseKey(d, limbIndex, p)) + ".samples")).string();
 }
 
 LimbSampleDatabase loadOrBuildSampleDatabase(const RobotDescription& d, int limbIndex,
@@ -499,7 +503,11 @@ LimbSampleDatabase loadOrBuildSampleDatabase(const RobotDescription& d, int limb
   if (fileExists(st.path)) {
     try {
       LimbSampleDatabase db = LimbSampleDatabase::deserialize(readFile(st.path), key, st.path);
-      if (db.size() == p.samples && db.limbIndex() == limbIndex) {
+      if (db.size() == p.samples &&
+          db.jointCount() == static_cast<int>(d.limbs[static_cast<std::size_t>(limbIndex)].joints.size())) {
+        // Keyed by content: a renamed or reordered limb reuses the file under its current name.
+        db.limbName_ = d.limbs[static_cast<std::size_t>(limbIndex)].name;
+        db.limbIndex_ = limbIndex;
         st.fromCache = true;
         ACYCLIC_DEBUG("samples " << d.limbs[static_cast<std::size_t>(limbIndex)].name << ": cache hit " << st.path);
         return db;
@@ -514,6 +522,10 @@ LimbSampleDatabase loadOrBuildSampleDatabase(const RobotDescription& d, int limb
   std::error_code ec;
   fs::create_directories(fs::path(st.path).parent_path(), ec);
   try {
+    std::ostringstream meta;
+    meta << "kind samples\nrobot " << d.name << "\nlimb " << db.limbName() << "\nurdf " << d.urdfPath << "\nsamples "
+         << db.size() << "\nresolution " << p.resolution << "\n";
+    writeFileAtomic(fs::path(st.path).replace_extension(".meta").string(), meta.str());
     writeFileAtomic(st.path, db.serialize());
   } catch (const Error& e) {
     ACYCLIC_WARN("cannot cache the sample database of limb " << db.limbName() << ": " << e.what());

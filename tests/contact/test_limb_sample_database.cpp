@@ -2,6 +2,7 @@
 // the binary cache (round trip, stale and corrupt files rebuilt).
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 
@@ -223,4 +224,42 @@ TEST(SampleCache, KeyDependsOnEveryInput) {
   copy.limbs[0].effectorOffset.z() += 0.001;
   EXPECT_NE(sampleDatabaseKey(copy, 0, p), k);
   EXPECT_EQ(sampleDatabaseKey(d, 0, p), k);
+}
+
+TEST(SampleCache, KeyedByContentARenamedRobotOrLimbHitsTheCache) {
+  const std::string dir = tempDir("renamed");
+  const SampleDatabaseParameters p = small(300);
+  SampleCacheStatus st;
+  const LimbSampleDatabase built = loadOrBuildSampleDatabase(test::hyq(), 2, p, dir, &st);
+  EXPECT_FALSE(st.fromCache);
+  EXPECT_NE(readFile(fs::path(st.path).replace_extension(".meta").string()).find("kind samples\nrobot hyq\nlimb lh"),
+            std::string::npos);
+  RobotDescription renamed = loadRobotDescription(test::hyq().file);
+  renamed.name = "hyq_renamed";
+  renamed.limbs[2].name = "left_hind";
+  EXPECT_EQ(sampleDatabaseKey(renamed, 2, p), sampleDatabaseKey(test::hyq(), 2, p));
+  const LimbSampleDatabase hit = loadOrBuildSampleDatabase(renamed, 2, p, dir, &st);
+  EXPECT_TRUE(st.fromCache) << st.rebuildReason;
+  EXPECT_EQ(hit.limbName(), "left_hind");
+  EXPECT_EQ(hit.size(), built.size());
+  for (int i = 0; i < hit.size(); ++i) ASSERT_EQ(hit.position(i), built.position(i));
+  fs::remove_all(dir);
+}
+
+TEST(SampleCache, AnInterruptedBuildLeavesNothingInTheCache) {
+  const std::string dir = tempDir("interrupted");
+  SampleDatabaseParameters p = small(5000);
+  std::atomic<int> polls{0};
+  p.stop = TerminationCondition([&polls]() { return ++polls > 50; });
+  EXPECT_THROW(loadOrBuildSampleDatabase(test::hyq(), 0, p, dir), Interrupted);
+  std::error_code ec;
+  if (fs::exists(dir, ec)) EXPECT_TRUE(fs::is_empty(dir, ec));
+  // The next run (no condition) builds and caches it whole.
+  p.stop = TerminationCondition();
+  SampleCacheStatus st;
+  EXPECT_EQ(loadOrBuildSampleDatabase(test::hyq(), 0, p, dir, &st).size(), 5000);
+  EXPECT_FALSE(st.fromCache);
+  loadOrBuildSampleDatabase(test::hyq(), 0, p, dir, &st);
+  EXPECT_TRUE(st.fromCache);
+  fs::remove_all(dir);
 }

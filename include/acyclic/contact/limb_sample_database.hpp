@@ -18,7 +18,8 @@
 /// occupied nodes are also kept as a linear octree with the exact bounds of their samples
 /// (indexLevel). Candidate retrieval (candidate_retrieval.hpp) traverses it, never all samples.
 ///
-/// Cache files: binary, `<dir>/<robot>_<limb>_<key>.samples`, written atomically; see
+/// Cache files: binary, `<dir>/<key>.samples` (+ `<key>.meta`, robot and limb names for
+/// `acyclic cache list`), written atomically; see
 /// docs/contact-generation.md for the layout. Stale (key mismatch) and corrupt (bad magic,
 /// version, size or checksum, truncated) files are detected and rebuilt with a warning.
 #include <octomap/OcTree.h>
@@ -29,6 +30,7 @@
 #include <vector>
 
 #include "acyclic/contact/limb_kinematics.hpp"
+#include "acyclic/core/termination.hpp"
 #include "acyclic/core/types.hpp"
 #include "acyclic/robot/robot_description.hpp"
 
@@ -40,8 +42,13 @@ struct SampleDatabaseParameters {
   double resolution = 0.03;     ///< octree voxel size (m)
   bool selfCollision = true;    ///< reject samples where the limb hits the rest of the robot
   long maxAttemptsFactor = 50;  ///< give up after maxAttemptsFactor * samples draws
-  bool progress = true;         ///< core Progress on a terminal (shown only when stderr is one)
+  bool progress = true;         ///< core/progress.hpp stage "samples LIMB"
+  /// Polled while sampling; when it fires build() throws Interrupted (nothing is cached). Not
+  /// part of the key.
+  TerminationCondition stop;
 };
+
+struct SampleCacheStatus;
 
 /// Immutable after build/load; shared read-only by every thread.
 class LimbSampleDatabase {
@@ -138,6 +145,8 @@ class LimbSampleDatabase {
   bool operator==(const LimbSampleDatabase& other) const;
 
  private:
+  friend LimbSampleDatabase loadOrBuildSampleDatabase(const RobotDescription&, int, const SampleDatabaseParameters&,
+                                                      const std::string&, SampleCacheStatus*);
   void sortByVoxel();  // reorders the samples by voxel (build only)
   void index();        // octree + voxel table from the positions
 
@@ -161,10 +170,10 @@ class LimbSampleDatabase {
 /// from the root down, 3 bits per level; increasing codes = depth-first traversal order.
 std::uint64_t mortonCode(const octomap::OcTreeKey& key);
 
-/// 64-bit FNV-1a of everything the samples depend on: the URDF and SRDF contents, the limb
-/// description (name, root joint, effector frame and offset, contact normal and type, sole
-/// size, joint limits), the reference posture, N, seed, resolution, self-collision flag and
-/// the file format version.
+/// 64-bit FNV-1a of everything the samples depend on, by content and not by name:
+/// robotContentHash (URDF, SRDF, collision meshes), the limb definition (root joint, effector
+/// frame and offset, contact normal and type, sole size, joint limits; not the limb's name),
+/// the reference posture, N, seed, resolution, self-collision flag and the file format version.
 std::uint64_t sampleDatabaseKey(const RobotDescription& description, int limb,
                                 const SampleDatabaseParameters& parameters);
 
