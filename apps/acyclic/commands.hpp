@@ -22,6 +22,7 @@ void registerPlan(CLI::App& app, Runner& run);
 void registerBench(CLI::App& app, Runner& run);
 void registerView(CLI::App& app, Runner& run);
 void registerCalibrate(CLI::App& app, Runner& run);
+void registerCache(CLI::App& app, Runner& run);
 
 }  // namespace acyclic::cli
 

@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   cli::registerBench(app, run);
   cli::registerView(app, run);
   cli::registerCalibrate(app, run);
+  cli::registerCache(app, run);
 
   try {
     app.parse(argc, argv);
