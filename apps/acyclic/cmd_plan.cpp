@@ -4,10 +4,12 @@
 // exists), else `<problem name>.plan.json` in the current folder, which is never overwritten
 // silently (an existing file is an error unless --force). Exit 0 solved, 1 not solved
 // (diagnostics printed), 2 bad input.
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 
 #include "acyclic/core/error.hpp"
+#include "acyclic/core/termination.hpp"
 #include "acyclic/io/html_viewer.hpp"
 #include "acyclic/io/plan_io.hpp"
 #include "acyclic/io/problem_io.hpp"
@@ -44,6 +46,8 @@ void registerPlan(CLI::App& app, Runner& run) {
   sub->callback([&run, seedOpt, timeOpt, threadsOpt]() {
     const bool hasSeed = seedOpt->count() > 0, hasTime = timeOpt->count() > 0, hasThreads = threadsOpt->count() > 0;
     run = [hasSeed, hasTime, hasThreads]() {
+      // The run's clock starts before loading: the time limit and `total` include it.
+      const auto start = std::chrono::steady_clock::now();
       const std::string file = problemFile.empty() ? dataDir() + "/problems/hrp2_stairs.yaml" : problemFile;
       Problem problem = loadProblem(file);
       if (hasSeed) problem.parameters.seed = seed;
@@ -61,13 +65,31 @@ void registerPlan(CLI::App& app, Runner& run) {
             throw InputError(editPlanPath(out, static_cast<int>(i)), "output",
                              "exists; pass --force to overwrite it or -o to choose another file (nothing planned)");
       }
+      PlannerOptions po;
+      po.start = start;
+      po.progress = true;  // core/progress.hpp: a line on a terminal, start/end with -v when piped
+      const Planner planner(po);
       // With scene edits, one set-up (ROMs, sample databases) serves the first plan and every replan.
       std::shared_ptr<const PlannerSetup> setup;
-      if (!problem.edits.empty()) setup = Planner().prepare(problem);
-      PlanResult r = setup ? Planner().solve(problem, *setup) : Planner().solve(problem);
-      if (setup) {
-        r.plan.timings["setup"] = setup->seconds;
-        r.plan.timings["total"] += setup->seconds;
+      PlanResult r;
+      if (!problem.edits.empty()) {
+        auto since = [start]() {
+          return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        };
+        const double load = since();
+        try {
+          if (load >= problem.parameters.timeLimit) throw Interrupted("while loading");
+          setup = planner.prepare(problem, planner.timeLimitCondition(problem));
+        } catch (const Interrupted& e) {
+          r = timeLimitResult(problem, std::string("before planning (") + e.what() + ")", load, since() - load);
+        }
+        if (setup) {
+          r = planner.solve(problem, *setup);  // its time limit and total count from start
+          r.plan.timings["load"] = load;
+          r.plan.timings["setup"] = setup->seconds;
+        }
+      } else {
+        r = planner.solve(problem);
       }
       const Plan& plan = r.plan;
       int changes = 0;
@@ -81,9 +103,9 @@ void registerPlan(CLI::App& app, Runner& run) {
         return it == plan.timings.end() ? 0.0 : 1e3 * it->second;
       };
       std::printf(
-          "  time [ms]: total %.1f = setup %.1f + guide %.1f + contacts %.1f (generate %.1f, maintain %.1f, "
-          "state collision %.1f, state equilibrium %.1f)\n",
-          t("total"), t("setup"), t("guide"), t("contacts"), t("generate"), t("maintain"), t("collision"),
+          "  time [ms]: total %.1f = load %.1f + setup %.1f + guide %.1f + contacts %.1f (generate %.1f, maintain "
+          "%.1f, state collision %.1f, state equilibrium %.1f)\n",
+          t("total"), t("load"), t("setup"), t("guide"), t("contacts"), t("generate"), t("maintain"), t("collision"),
           t("equilibrium"));
       const ContactOutcomeCounts& o = r.diagnostics.outcomes;
       std::printf(

@@ -9,7 +9,9 @@
 #include "acyclic/contact/limb_sample_database.hpp"
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/log.hpp"
+#include "acyclic/core/parallel.hpp"
 #include "acyclic/core/stopwatch.hpp"
+#include "acyclic/core/termination.hpp"
 #include "acyclic/guide/guide_planner.hpp"
 #include "acyclic/reachability/reachability_checker.hpp"
 
@@ -87,7 +89,33 @@ bool PlannerSetup::fits(const Problem& problem) const {
   return true;
 }
 
-std::shared_ptr<const PlannerSetup> Planner::prepare(const Problem& problem) const {
+TerminationCondition Planner::timeLimitCondition(const Problem& problem) const {
+  return TerminationCondition::after(problem.parameters.timeLimit,
+                                     options_.start ? *options_.start : std::chrono::steady_clock::now());
+}
+
+PlanResult timeLimitResult(const Problem& problem, const std::string& where, double loadSeconds, double setupSeconds) {
+  PlanResult result;
+  result.status = PlanStatus::TimeLimit;
+  result.message = "time limit of " + std::to_string(problem.parameters.timeLimit) + " s reached " + where;
+  result.diagnostics.reason = result.message;
+  Plan& plan = result.plan;
+  plan.problem = problem.name;
+  plan.problemFile = problem.file;
+  if (problem.robot) plan.robot = problem.robot->model.name();
+  plan.seed = problem.parameters.seed;
+  plan.status = toString(PlanStatus::TimeLimit);
+  plan.timings["load"] = loadSeconds;
+  plan.timings["setup"] = setupSeconds;
+  plan.timings["guide"] = 0;
+  plan.timings["contacts"] = 0;
+  plan.timings["total"] = loadSeconds + setupSeconds;
+  plan.counters["guides"] = 0;
+  plan.counters["states"] = 0;
+  return result;
+}
+
+std::shared_ptr<const PlannerSetup> Planner::prepare(const Problem& problem, const TerminationCondition& stop) const {
   if (!problem.robot) throw InputError(problem.file, "robot", "the problem has no robot");
   Stopwatch clock;
   const RobotDescription& robot = *problem.robot;
@@ -96,42 +124,71 @@ std::shared_ptr<const PlannerSetup> Planner::prepare(const Problem& problem) con
   setup->limbs = problem.limbs;
   setup->samples = problem.parameters.samples;
   setup->octreeResolution = problem.parameters.octreeResolution;
-  setup->volumes = loadOrBuildVolumes(robot, options_.rom, options_.romCacheDir);
-  setup->storage.resize(robot.limbs.size());
-  setup->databases.assign(robot.limbs.size(), nullptr);
+  for (int k : problem.limbs)
+    if (k < 0 || k >= static_cast<int>(robot.limbs.size()))
+      throw InputError(problem.file, "limbs", "no limb " + std::to_string(k));
+  RomParameters rp = options_.rom;
+  rp.stop = stop;
+  rp.progress = rp.progress || options_.progress;
   SampleDatabaseParameters dp;
   dp.samples = problem.parameters.samples;
   dp.seed = options_.databaseSeed;
   dp.resolution = problem.parameters.octreeResolution;
   dp.progress = options_.progress;
-  for (int k : problem.limbs) {
-    if (k < 0 || k >= static_cast<int>(robot.limbs.size()))
-      throw InputError(problem.file, "limbs", "no limb " + std::to_string(k));
-    const auto L = static_cast<std::size_t>(k);
-    setup->storage[L] = loadOrBuildSampleDatabase(robot, k, dp, options_.sampleCacheDir);
-    setup->databases[L] = &setup->storage[L];
-  }
+  dp.stop = stop;
+  // One job per limb ROM and per planned limb's database, independent (own seeded streams),
+  // run on setupThreads threads: the set-up does not depend on the thread count.
+  const std::size_t L = robot.limbs.size();
+  std::vector<ConvexPolytope> roms(L);
+  setup->storage.resize(L);
+  setup->databases.assign(L, nullptr);
+  std::vector<int> dbLimbs;
+  for (int k : problem.limbs)
+    if (std::find(dbLimbs.begin(), dbLimbs.end(), k) == dbLimbs.end()) dbLimbs.push_back(k);
+  const int jobs = static_cast<int>(L + dbLimbs.size());
+  parallelFor(jobs, options_.setupThreads, [&](int j) {
+    if (j < static_cast<int>(L)) {
+      roms[static_cast<std::size_t>(j)] = loadOrBuildRom(robot, j, rp, options_.romCacheDir);
+    } else {
+      const int k = dbLimbs[static_cast<std::size_t>(j) - L];
+      setup->storage[static_cast<std::size_t>(k)] = loadOrBuildSampleDatabase(robot, k, dp, options_.sampleCacheDir);
+    }
+  });
+  setup->volumes = ReachabilityVolumes(robot, std::move(roms));
+  for (int k : dbLimbs) setup->databases[static_cast<std::size_t>(k)] = &setup->storage[static_cast<std::size_t>(k)];
   setup->seconds = clock.seconds();
   return setup;
 }
 
 PlanResult Planner::solve(const Problem& problem) const {
-  const std::shared_ptr<const PlannerSetup> setup = prepare(problem);
-  return solve(problem, *setup, setup->seconds);
+  const double load =
+      options_.start ? std::chrono::duration<double>(std::chrono::steady_clock::now() - *options_.start).count() : 0.0;
+  if (load >= problem.parameters.timeLimit) return timeLimitResult(problem, "while loading", load, 0.0);
+  Stopwatch clock;
+  std::shared_ptr<const PlannerSetup> setup;
+  try {
+    setup = prepare(problem, timeLimitCondition(problem));
+  } catch (const Interrupted& e) {
+    return timeLimitResult(problem, std::string("during set-up (") + e.what() + ")", load, clock.seconds());
+  }
+  return solve(problem, *setup, setup->seconds, load);
 }
 
 PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup) const {
-  return solve(problem, setup, 0.0);
+  const double load =
+      options_.start ? std::chrono::duration<double>(std::chrono::steady_clock::now() - *options_.start).count() : 0.0;
+  return solve(problem, setup, 0.0, load);
 }
 
-PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, double setupSeconds) const {
-  // The time limit counts the set-up when solve did it (setupSeconds already spent).
+PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, double setupSeconds,
+                          double loadSeconds) const {
+  // The time limit counts the loading (options.start) and the set-up when solve did it.
   Stopwatch clock;
   struct Elapsed {
     const Stopwatch& clock;
     double before;
     double seconds() const { return before + clock.seconds(); }
-  } total{clock, setupSeconds};
+  } total{clock, loadSeconds + setupSeconds};
   if (!problem.robot || !problem.scene) throw InputError(problem.file, "robot", "the problem has no robot or scene");
   if (!setup.fits(problem))
     throw InputError(problem.file, "setup",
@@ -160,6 +217,7 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
     result.message = std::move(message);
     plan.status = toString(status);
     result.diagnostics.outcomes = p2.outcomes;
+    plan.timings["load"] = loadSeconds;
     plan.timings["setup"] = setupSeconds;
     plan.timings["guide"] = guideSeconds;
     plan.timings["contacts"] = contactSeconds;

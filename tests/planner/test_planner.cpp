@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "acyclic/contact/limb_sample_database.hpp"
+#include "acyclic/core/files.hpp"
 #include "acyclic/core/se3.hpp"
 #include "acyclic/planner/planner.hpp"
 #include "acyclic/planner/verify.hpp"
@@ -237,5 +239,65 @@ TEST(PlanCli, DefaultProblemOutputPolicyAndByteStablePlans) {
   r = cli(dir, "plan " + stairs + " --time-limit 0.000001 -o c.json");
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_NE(r.out.find("time_limit"), std::string::npos) << r.out;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(PlannerSetup, SameForAnyNumberOfSetupThreads) {
+  // Limbs are built in parallel; each from its own seeded stream, so the set-up (volumes and
+  // databases) is the same for 1 and 2 threads.
+  Problem problem = hyqFlat(0.8, 0);
+  problem.parameters.samples = 800;
+  std::vector<std::shared_ptr<const PlannerSetup>> setups;
+  for (int threads : {1, 2}) {
+    const std::string dir = ::testing::TempDir() + "/acyclic_setup_threads_" + std::to_string(threads);
+    std::filesystem::remove_all(dir);
+    PlannerOptions o;
+    o.setupThreads = threads;
+    o.romCacheDir = dir + "/roms";
+    o.sampleCacheDir = dir + "/samples";
+    o.rom.samples = 6000;
+    setups.push_back(Planner(o).prepare(problem));
+    std::filesystem::remove_all(dir);
+  }
+  for (std::size_t k = 0; k < problem.robot->limbs.size(); ++k) {
+    const ConvexPolytope& a = setups[0]->volumes.limbs()[k].rom;
+    const ConvexPolytope& b = setups[1]->volumes.limbs()[k].rom;
+    ASSERT_EQ(a.mesh.vertices.size(), b.mesh.vertices.size());
+    for (std::size_t i = 0; i < a.mesh.vertices.size(); ++i) EXPECT_EQ(a.mesh.vertices[i], b.mesh.vertices[i]);
+    EXPECT_TRUE(*setups[0]->databases[k] == *setups[1]->databases[k]);
+  }
+}
+
+TEST(PlannerSetup, TimeLimitHoldsDuringSetUp) {
+  // A cold cache and a time limit shorter than the set-up: time_limit, no plan, nothing cached.
+  Problem problem = hyqFlat(0.8, 0);
+  problem.parameters.timeLimit = 0.05;
+  const std::string dir = ::testing::TempDir() + "/acyclic_setup_time_limit";
+  std::filesystem::remove_all(dir);
+  PlannerOptions o;
+  o.romCacheDir = dir + "/roms";
+  o.sampleCacheDir = dir + "/samples";
+  o.rom.convergence = 0;  // 100000 uniform samples per limb: far longer than 0.05 s
+  o.start = std::chrono::steady_clock::now();
+  const PlanResult r = Planner(o).solve(problem);
+  EXPECT_EQ(r.status, PlanStatus::TimeLimit);
+  EXPECT_NE(r.message.find("during set-up"), std::string::npos) << r.message;
+  EXPECT_TRUE(r.plan.states.empty());
+  EXPECT_EQ(r.plan.status, "time_limit");
+  EXPECT_TRUE(r.plan.timings.count("load"));
+  EXPECT_GE(r.plan.timings.at("total"), r.plan.timings.at("setup"));
+  // Whatever is in the cache is complete (a job that finished before the limit): no temporary
+  // file, and every data file loads.
+  for (const char* sub : {"/roms", "/samples"}) {
+    std::error_code ec;
+    if (!std::filesystem::exists(dir + sub, ec)) continue;
+    for (const auto& e : std::filesystem::directory_iterator(dir + sub)) {
+      const std::string name = e.path().filename().string();
+      EXPECT_EQ(name.find(".tmp"), std::string::npos) << name;
+      if (e.path().extension() == ".obj") EXPECT_NO_THROW(loadRomMesh(e.path().string())) << name;
+      if (e.path().extension() == ".samples")
+        EXPECT_NO_THROW(LimbSampleDatabase::deserialize(readFile(e.path().string()), 0, name)) << name;
+    }
+  }
   std::filesystem::remove_all(dir);
 }

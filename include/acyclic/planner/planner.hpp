@@ -10,8 +10,10 @@
 /// ROM cache) and the limb sample databases (contact/limb_sample_database.hpp, sample cache). Deterministic: the same
 /// problem and seed give the same Plan, apart from Plan::timings (and apart from runs stopped by
 /// the time limit).
+#include <chrono>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,7 +51,14 @@ struct PlannerOptions {
   std::string romCacheDir;         ///< "" : defaultRomCacheDir()
   std::string sampleCacheDir;      ///< "" : defaultSampleCacheDir()
   std::uint64_t databaseSeed = 0;  ///< the sample databases are offline data: one seed for all problems
-  bool progress = false;           ///< progress of database builds on a terminal
+  bool progress = false;           ///< progress of ROM and database builds (core/progress.hpp)
+  /// Threads building the limbs' ROMs and sample databases (0: the hardware's). The set-up is
+  /// the same for any value: each limb's samples come from its own seeded stream.
+  int setupThreads = 0;
+  /// When the run started: the time limit (parameters.time_limit) counts from here, and the
+  /// plan's timings["load"] is the time from here to solve() (the CLI sets it before loading
+  /// the problem, so `total` includes loading). Unset: from the start of solve().
+  std::optional<std::chrono::steady_clock::time_point> start;
 };
 
 /// What a solve needs besides the scene and that depends on the robot only: the limb volumes W^k
@@ -76,20 +85,27 @@ class Planner {
   /// Plans `problem`. Planning failures are statuses; bad input (inconsistent problem built in
   /// code) throws InputError.
   PlanResult solve(const Problem& problem) const;
-  /// The set-up of `problem` (ROM and sample caches, as solve).
-  std::shared_ptr<const PlannerSetup> prepare(const Problem& problem) const;
+  /// The set-up of `problem` (ROM and sample caches, as solve), limbs built in parallel.
+  /// @throws Interrupted when `stop` fires first (nothing partial is cached).
+  std::shared_ptr<const PlannerSetup> prepare(const Problem& problem, const TerminationCondition& stop = {}) const;
+  /// The termination condition of `problem`'s time limit counted from options().start (or now).
+  TerminationCondition timeLimitCondition(const Problem& problem) const;
   /// Plans `problem` with a set-up from prepare (timings["setup"] = 0). @throws InputError when
   /// the set-up does not fit the problem (PlannerSetup::fits).
   PlanResult solve(const Problem& problem, const PlannerSetup& setup) const;
   const PlannerOptions& options() const { return options_; }
 
  private:
-  PlanResult solve(const Problem& problem, const PlannerSetup& setup, double setupSeconds) const;
+  PlanResult solve(const Problem& problem, const PlannerSetup& setup, double setupSeconds, double loadSeconds) const;
   PlannerOptions options_;
 };
 
 /// One P2 state as a plan state (limb and obstacle names, contacts, broke/made).
 PlanState toPlanState(const RobotDescription& robot, const Scene& scene, const State& state);
+
+/// The result of a run stopped by its time limit before planning (during loading or set-up):
+/// status time_limit, no states, timings load / setup / total.
+PlanResult timeLimitResult(const Problem& problem, const std::string& where, double loadSeconds, double setupSeconds);
 
 /// P2's stage timings (generate, maintain, collision, equilibrium) and counters (intermediate
 /// states, Table III outcome counts) into plan.timings / plan.counters.
