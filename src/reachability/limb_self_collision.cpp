@@ -108,18 +108,6 @@ bool LimbSelfCollisionData::collides(const LimbSelfCollisionModel& m, const Robo
     // The exact geometries (mesh BVHs need their world AABB for FCL's traversal set-up).
     meshes[ua].computeAABB();
     meshes[ub].computeAABB();
-    // Two meshes: each mesh against the other's hull first (a mesh lies inside its hull, so
-    // either free means the meshes are apart), cheaper than mesh against mesh.
-    if (geometries[ua].mesh && geometries[ub].mesh) {
-      result.clear();
-      ++meshTests;
-      fcl::collide(&hulls[ua], &meshes[ub], request, result);
-      if (!result.isCollision()) continue;
-      result.clear();
-      ++meshTests;
-      fcl::collide(&meshes[ua], &hulls[ub], request, result);
-      if (!result.isCollision()) continue;
-    }
     result.clear();
     ++meshTests;
     fcl::collide(&meshes[ua], &meshes[ub], request, result);

@@ -2,7 +2,9 @@
 // delay, one final line per shown stage), piped mode with -v (start and end lines), quiet.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <thread>
 
