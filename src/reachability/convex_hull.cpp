@@ -209,7 +209,11 @@ void clippedEdges(const ConvexPolytope& poly, const ConvexPolytope& other, std::
     double t0 = 0, t1 = 1;
     bool inside = true;
     for (const auto& h : other.planes) {
-      const double f0 = h.head<3>().dot(p0) - h[3], f1 = h.head<3>().dot(p1) - h[3];
+      // Points on a plane (within rounding) count as inside: a polytope intersected with
+      // itself keeps all of its volume.
+      double f0 = h.head<3>().dot(p0) - h[3], f1 = h.head<3>().dot(p1) - h[3];
+      if (f0 > 0 && f0 < 1e-10) f0 = 0;
+      if (f1 > 0 && f1 < 1e-10) f1 = 0;
       if (f0 > 0 && f1 > 0) {
         inside = false;
         break;

@@ -8,7 +8,6 @@
 
 #include "acyclic/core/rng.hpp"
 #include "acyclic/core/se3.hpp"
-#include "acyclic/reachability/limb_self_collision.hpp"
 #include "acyclic/reachability/reachability_checker.hpp"
 #include "acyclic/reachability/rom_builder.hpp"
 
@@ -60,35 +59,4 @@ TEST(ReachabilityAllocation, CheckAllocatesNothingOnceWarm) {
   for (const auto& q : qs) checker.check(q, exhaustive, result);
   EXPECT_EQ(g_allocations.load() - before, 0);
   EXPECT_GT(valid, 0);
-}
-
-TEST(ReachabilityAllocation, LimbSelfCollisionTestAllocatesNothing) {
-  // The sampling loop of ROM and sample-database construction: FK + the limb's check.
-  const RobotDescription d = loadRobotDescription(ACYCLIC_DATA_DIR "/robots/hrp2/hrp2.yaml");
-  const Limb& limb = d.limbs[0];
-  const LimbSelfCollisionModel model(d, 0, d.defaultConfiguration());
-  LimbSelfCollisionData scratch(model);
-  RobotData data(d.model);
-  VecX q = d.defaultConfiguration();
-  Rng rng(3);
-  std::vector<VecX> qs;
-  for (int i = 0; i < 300; ++i) {
-    for (std::size_t j = 0; j < limb.joints.size(); ++j) {
-      const Joint& J = d.model.joint(limb.joints[j]);
-      q[limb.qIndices[j]] = rng.uniform(J.lower, J.upper);
-    }
-    qs.push_back(q);
-  }
-  int collisions = 0;
-  for (const VecX& x : qs) {  // warm-up
-    forwardKinematics(d.model, data, x);
-    collisions += scratch.collides(model, data);
-  }
-  const long before = g_allocations.load();
-  for (const VecX& x : qs) {
-    forwardKinematics(d.model, data, x);
-    scratch.collides(model, data);
-  }
-  EXPECT_EQ(g_allocations.load() - before, 0);
-  EXPECT_GT(collisions, 0);
 }

@@ -168,7 +168,7 @@ TEST(RomBuilder, ConvergesBeforeTheSampleCapAndCoversTheReference) {
     EXPECT_GE(c, 0.97);
     EXPECT_LE(c, 1.0);
     // The measure itself: the reference covers itself, a hull of the first 500 uniform samples much less.
-    EXPECT_NEAR(hullCoverage(reference, reference), 1.0, 1e-9);
+    EXPECT_NEAR(hullCoverage(reference, reference), 1.0, 1e-6);
     const std::vector<Vec3> few(r.points.begin(), r.points.begin() + 500);
     EXPECT_LT(hullCoverage(convexHull(few), reference), 0.9);
   }

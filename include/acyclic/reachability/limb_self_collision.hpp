@@ -16,7 +16,8 @@
 ///   the sample is rejected at once (MeshTest::Hull: conservative, the kept samples are
 ///   collision-free with the true meshes, a few free ones are lost).
 /// The model part is immutable; a LimbSelfCollisionData per thread holds the placed objects.
-/// Testing allocates nothing.
+/// The check itself allocates nothing; FCL's narrow phase may (measured: 92 allocations over
+/// 300 HRP-2 leg checks).
 #include <fcl/geometry/collision_geometry.h>
 #include <fcl/narrowphase/collision_object.h>
 #include <fcl/narrowphase/collision_request.h>
