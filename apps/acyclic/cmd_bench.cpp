@@ -25,6 +25,7 @@
 
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/files.hpp"
+#include "acyclic/core/progress.hpp"
 #include "acyclic/io/plan_io.hpp"
 #include "acyclic/io/problem_io.hpp"
 #include "acyclic/planner/planner.hpp"
@@ -282,14 +283,18 @@ void registerBench(CLI::App& app, Runner& run) {
       Problem problem = loadProblem(problemFile);
       int shardIndex = 0, shardCount = 1;
       const bool sharded = !shard.empty() && parseShard(shard, shardIndex, shardCount);
-      const Planner planner;
+      PlannerOptions po;
+      po.progress = true;  // core/progress.hpp: a line on a terminal, start/end with -v when piped
+      const Planner planner(po);
       // One set-up (limb volumes, sample databases) for every run: it depends on the robot only.
       const std::shared_ptr<const PlannerSetup> setup = planner.prepare(problem);
+      ProgressStage runProgress("bench " + problem.name + " runs", (runs - shardIndex + shardCount - 1) / shardCount);
       std::vector<Json> records;
       std::string lines;  // --shard -o: the shard's JSON lines, written at the end (atomically)
       for (int k = shardIndex; k < runs; k += shardCount) {
         problem.parameters.seed = seed + static_cast<std::uint64_t>(k);
         const PlanResult r = planner.solve(problem, *setup);
+        runProgress.update(static_cast<long>(records.size()) + 1);
         VerifyReport report;
         if (verify && r.solved()) {
           const Plan emitted = readPlanFromString(planToJson(r.plan, problem.robot->model),
@@ -310,6 +315,7 @@ void registerBench(CLI::App& app, Runner& run) {
           }
         }
       }
+      runProgress.finish();
       if (sharded && output.empty()) {  // stdout holds the JSON lines only; the exit code tells
         int code = 0;
         for (const Json& rec : records)
