@@ -288,7 +288,8 @@ void registerBench(CLI::App& app, Runner& run) {
       const Planner planner(po);
       // One set-up (limb volumes, sample databases) for every run: it depends on the robot only.
       const std::shared_ptr<const PlannerSetup> setup = planner.prepare(problem);
-      ProgressStage runProgress("bench " + problem.name + " runs", (runs - shardIndex + shardCount - 1) / shardCount);
+      ProgressStage runProgress("bench " + problem.name + " runs",
+                                std::max(1, (runs - shardIndex + shardCount - 1) / shardCount));
       std::vector<Json> records;
       std::string lines;  // --shard -o: the shard's JSON lines, written at the end (atomically)
       for (int k = shardIndex; k < runs; k += shardCount) {
