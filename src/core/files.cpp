@@ -1,29 +1,108 @@
 #include "acyclic/core/files.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <new>
 
 #include "acyclic/core/error.hpp"
+#include "acyclic/core/limits.hpp"
 
 namespace acyclic {
 namespace fs = std::filesystem;
 
-std::string readFile(const std::string& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError(path, "", "file not found");
-  if (fs::is_directory(path, ec)) throw InputError(path, "", "is a directory, expected a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+namespace {
+std::string megabytes(std::size_t bytes) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f MB", static_cast<double>(bytes) / 1e6);
+  return buf;
+}
+}  // namespace
+
+std::string whyNotReadable(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return errno == ENOENT || errno == ENOTDIR ? "not found" : std::strerror(errno);
+  if (S_ISDIR(st.st_mode)) return "is a directory, expected a file";
+  if (!S_ISREG(st.st_mode)) return "is not a regular file (a FIFO, device or socket): only regular files are read";
+  return "";
+}
+
+std::string readFile(const std::string& path, std::size_t maxBytes) {
+  // O_NONBLOCK: opening a FIFO without a writer must not block; fstat() then rejects it.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    const int e = errno;
+    if (e == ENOENT || e == ENOTDIR) throw InputError(path, "", "file not found");
+    throw InputError(path, "", std::string("cannot open: ") + std::strerror(e));
+  }
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    const int e = errno;
+    ::close(fd);
+    throw InputError(path, "", std::string("cannot open: ") + std::strerror(e));
+  }
+  if (S_ISDIR(st.st_mode)) {
+    ::close(fd);
+    throw InputError(path, "", "is a directory, expected a file");
+  }
+  if (!S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw InputError(path, "", "is not a regular file (a FIFO, device or socket): only regular files are read");
+  }
+  const auto size = static_cast<std::size_t>(st.st_size);
+  if (size > maxBytes) {
+    ::close(fd);
+    throw InputError(path, "",
+                     "file is " + megabytes(size) + ", above the limit of " + megabytes(maxBytes) +
+                         " for this kind of file (resource policy, docs/reliability.md)");
+  }
+  std::string out;
+  try {
+    out.resize(size);
+  } catch (const std::bad_alloc&) {
+    ::close(fd);
+    throw Error(path + ": out of memory reading " + megabytes(size));
+  }
+  std::size_t got = 0;
+  for (;;) {
+    if (got == out.size()) {
+      if (out.size() >= maxBytes + 1) break;  // grew past the limit while being read
+      out.resize(std::min(maxBytes + 1, std::max<std::size_t>(4096, 2 * out.size())));
+    }
+    const ssize_t n = ::read(fd, &out[got], out.size() - got);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int e = errno;
+      ::close(fd);
+      throw InputError(path, "", std::string("cannot read: ") + std::strerror(e));
+    }
+    if (n == 0) break;
+    got += static_cast<std::size_t>(n);
+  }
+  ::close(fd);
+  if (got > maxBytes)
+    throw InputError(path, "",
+                     "file is above the limit of " + megabytes(maxBytes) +
+                         " for this kind of file (resource policy, docs/reliability.md)");
+  out.resize(got);
+  return out;
+}
+
+std::string readFile(const std::string& path) { return readFile(path, limits::kMaxInputFileBytes); }
+
+void checkFileSize(const std::string& path, std::size_t maxBytes) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return;  // reported by the reader
+  if (static_cast<std::size_t>(st.st_size) > maxBytes)
+    throw InputError(path, "",
+                     "file is " + megabytes(static_cast<std::size_t>(st.st_size)) + ", above the limit of " +
+                         megabytes(maxBytes) + " for this kind of file (resource policy, docs/reliability.md)");
 }
 
 namespace {
@@ -89,6 +168,29 @@ void writeFileAtomic(const std::string& path, const std::string& contents) {
     ::unlink(tmp.c_str());
     writeFailed(path, e);
   }
+}
+
+void checkWritable(const std::string& path, const std::string& field) {
+  auto fail = [&](const std::string& why) { throw InputError(path, field, why + " (nothing done)"); };
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) {
+    if (S_ISDIR(st.st_mode)) fail("is a directory, expected a file to write");
+    if (!S_ISREG(st.st_mode)) fail("is not a regular file (a FIFO, device or socket): cannot write it");
+  }
+  std::string dir = fs::path(path).parent_path().string();
+  if (dir.empty()) dir = ".";
+  if (::stat(dir.c_str(), &st) != 0) fail("cannot write: folder '" + dir + "' does not exist");
+  if (!S_ISDIR(st.st_mode)) fail("cannot write: '" + dir + "' is not a folder");
+  // The probe is the temporary file writeFileAtomic() would create, then removed: the only
+  // test that holds for root, read-only mounts and pseudo file systems (/proc) alike.
+  const std::string probe = path + ".tmp." + std::to_string(::getpid());
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0) {
+    if (errno == EEXIST) return;  // left by a killed run with this pid: writeFileAtomic replaces it
+    fail(std::string("cannot write in folder '") + dir + "': " + std::strerror(errno));
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
 }
 
 std::string resolveRelativeTo(const std::string& referencingFile, const std::string& relative) {

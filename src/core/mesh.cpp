@@ -13,6 +13,7 @@
 
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/files.hpp"
+#include "acyclic/core/limits.hpp"
 
 namespace acyclic {
 
@@ -62,7 +63,9 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
 }  // namespace
 
 TriangleMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
-  if (!fileExists(path)) throw InputError(path, "", "mesh file not found");
+  if (const std::string why = whyNotReadable(path); !why.empty())
+    throw InputError(path, "", why == "not found" ? "mesh file not found" : "mesh file " + why);
+  checkFileSize(path, limits::kMaxMeshFileBytes);
   Assimp::Importer importer;
   // Keep the file's vertices (no JoinIdenticalVertices: it would reorder nothing but costs
   // time); triangulate polygons, drop points/lines.
@@ -80,6 +83,13 @@ TriangleMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
   for (auto& v : mesh.vertices) {
     v = v.cwiseProduct(options.scale);
     if (!v.allFinite()) throw InputError(path, "", "mesh has a non-finite vertex coordinate");
+    // Scaled vertices far beyond any scene (a scale of 1e300) break the geometry code
+    // (Eigen's eigen solvers stop converging): bad input.
+    if (v.cwiseAbs().maxCoeff() > limits::kMaxCoordinate)
+      throw InputError(path, "",
+                       "mesh vertex coordinate " + formatNumber(v.cwiseAbs().maxCoeff()) + " beyond +-" +
+                           formatNumber(limits::kMaxCoordinate) +
+                           " m after scaling (resource policy, docs/reliability.md)");
   }
   return mesh;
 }

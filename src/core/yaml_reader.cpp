@@ -3,19 +3,111 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <sstream>
+
+#include <yaml-cpp/eventhandler.h>
 
 #include "acyclic/core/files.hpp"
+#include "acyclic/core/limits.hpp"
 #include "acyclic/core/se3.hpp"
 
 namespace acyclic {
 
+namespace {
+
+// Streaming pre-pass over the events of a YAML text, before yaml-cpp builds its tree: bounds
+// the node count (the tree costs ~1 KB a node: the parser's memory budget), refuses duplicate
+// keys (yaml-cpp keeps the first silently) and a second document (ignored by YAML::Load).
+class PrePass : public YAML::EventHandler {
+ public:
+  explicit PrePass(const std::string& name) : name_(name) {}
+  int documents = 0;
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents > 1)
+      throw InputError(name_, "line " + std::to_string(mark.line + 1),
+                       "a second YAML document ('---'): one document a file");
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override {
+    static const std::string null = "~";
+    leaf(mark, &null);
+  }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
+    leaf(mark, static_cast<const std::string*>(nullptr));
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string& value) override {
+    leaf(mark, &value);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    open(mark, false);
+  }
+  void OnSequenceEnd() override { close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    open(mark, true);
+  }
+  void OnMapEnd() override { close(); }
+
+ private:
+  struct Frame {
+    bool map = false, expectKey = true;
+    std::vector<std::string> keys;  // sorted
+  };
+  void count(const YAML::Mark& mark) {
+    if (++nodes_ > limits::kMaxYamlNodes)
+      throw InputError(
+          name_, "line " + std::to_string(mark.line + 1),
+          "more than " + std::to_string(limits::kMaxYamlNodes) + " YAML nodes (resource policy, docs/reliability.md)");
+  }
+  void key(const YAML::Mark& mark, const std::string& k) {
+    Frame& f = stack_.back();
+    const auto it = std::lower_bound(f.keys.begin(), f.keys.end(), k);
+    if (it != f.keys.end() && *it == k) {
+      std::string shown = k.size() > 80 ? k.substr(0, 80) + "..." : k;
+      throw InputError(name_, "line " + std::to_string(mark.line + 1),
+                       "duplicate key '" + shown + "' (each key at most once in a map)");
+    }
+    f.keys.insert(it, k);
+  }
+  void leaf(const YAML::Mark& mark, const std::string* value) {
+    count(mark);
+    if (!stack_.empty() && stack_.back().map && stack_.back().expectKey && value) key(mark, *value);
+    done();
+  }
+  void open(const YAML::Mark& mark, bool map) {
+    count(mark);
+    stack_.push_back(Frame{map, true, {}});
+  }
+  void close() {
+    stack_.pop_back();
+    done();
+  }
+  // A node is complete: in a map, keys and values alternate.
+  void done() {
+    if (!stack_.empty() && stack_.back().map) stack_.back().expectKey = !stack_.back().expectKey;
+  }
+
+  const std::string& name_;
+  std::size_t nodes_ = 0;
+  std::vector<Frame> stack_;
+};
+
+}  // namespace
+
 YamlReader YamlReader::fromFile(const std::string& path) {
-  const std::string text = readFile(path);
+  const std::string text = readFile(path, limits::kMaxYamlFileBytes);
   return fromString(text, path);
 }
 
 YamlReader YamlReader::fromString(const std::string& text, const std::string& name) {
   try {
+    {
+      std::istringstream in(text);
+      YAML::Parser parser(in);
+      PrePass pass(name);
+      while (parser.HandleNextDocument(pass)) {
+      }
+    }
     YAML::Node n = YAML::Load(text);
     return YamlReader(n, name, "");
   } catch (const YAML::Exception& e) {
@@ -173,6 +265,9 @@ Vec3 YamlReader::asVec3() const {
 Iso3 YamlReader::asPose() const {
   checkKeys({"xyz", "rpy", "quaternion"});
   const Vec3 p = has("xyz") ? getVec3("xyz") : Vec3::Zero();
+  if (p.cwiseAbs().maxCoeff() > limits::kMaxCoordinate)
+    (*this)["xyz"].fail("expected coordinates within +-" + formatNumber(limits::kMaxCoordinate) +
+                        " m (resource policy, docs/reliability.md)");
   if (has("rpy") && has("quaternion")) fail("give either rpy or quaternion, not both");
   Mat3 R = Mat3::Identity();
   if (has("rpy")) R = rotationFromRpy(getVec3("rpy"));

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "acyclic/core/error.hpp"
+#include "acyclic/core/limits.hpp"
 #include "core/yaml_reader.hpp"
 
 using namespace acyclic;
@@ -75,4 +76,34 @@ TEST(YamlReader, NonScalarKeysAreInputErrors) {
     EXPECT_NE(errorOf([&] { n.checkKeys({"xyz"}); }).find("as a key"), std::string::npos);
     EXPECT_NE(errorOf([&] { n.keys(); }).find("as a key"), std::string::npos);
   }
+}
+
+TEST(YamlReader, DuplicateKeysAreRefusedAtTheirLine) {
+  EXPECT_EQ(errorOf([] { YamlReader::fromString("a: 1\nb: 2\na: 3\n", "p.yaml"); }),
+            "p.yaml: line 3: duplicate key 'a' (each key at most once in a map)");
+  EXPECT_EQ(errorOf([] { YamlReader::fromString("m: {x: 1, y: {x: 2}, x: 3}\n", "p.yaml"); }),
+            "p.yaml: line 1: duplicate key 'x' (each key at most once in a map)");
+  // The same key in different maps, or as a value, is fine.
+  EXPECT_NO_THROW(YamlReader::fromString("a: {a: a}\nb: [{a: 1}, {a: 2}]\n", "p.yaml"));
+}
+
+TEST(YamlReader, ASecondDocumentIsRefused) {
+  EXPECT_EQ(errorOf([] { YamlReader::fromString("a: 1\n---\nb: 2\n", "p.yaml"); }),
+            "p.yaml: line 2: a second YAML document ('---'): one document a file");
+  EXPECT_NO_THROW(YamlReader::fromString("---\na: 1\n...\n", "p.yaml"));
+  EXPECT_NO_THROW(YamlReader::fromString("", "p.yaml"));
+}
+
+TEST(YamlReader, NodeBudgetBoundsTheParser) {
+  std::string text = "a: [";
+  for (std::size_t i = 0; i <= limits::kMaxYamlNodes; ++i) text += "1,";
+  text += "1]\n";
+  EXPECT_EQ(errorOf([&] { YamlReader::fromString(text, "p.yaml"); }),
+            "p.yaml: line 1: more than 100000 YAML nodes (resource policy, docs/reliability.md)");
+}
+
+TEST(YamlReader, PosesStayWithinTheWorld) {
+  auto r = YamlReader::fromString("p: {xyz: [1e300, 0, 0]}\n", "p.yaml");
+  EXPECT_EQ(errorOf([&] { r["p"].asPose(); }),
+            "p.yaml: p.xyz (line 1): expected coordinates within +-10000 m (resource policy, docs/reliability.md)");
 }

@@ -33,4 +33,12 @@ class InputError : public Error {
   std::string file_, field_, message_;
 };
 
+/// The shortest text that reads back as the same double ("0.1", "1e+308", "nan"): numbers
+/// in messages, never the 309 digits std::to_string gives for the largest double.
+std::string formatNumber(double v);
+
+/// `text` cut to at most `max` characters ("..." and the original length appended): for
+/// quoting user-given values (names, paths) in messages.
+std::string quoteCapped(const std::string& text, std::size_t max = 200);
+
 }  // namespace acyclic
