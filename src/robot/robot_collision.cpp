@@ -8,11 +8,11 @@
 #include <fcl/narrowphase/collision.h>
 
 #include <algorithm>
-#include <regex>
 #include <set>
 
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/files.hpp"
+#include "core/xml_scan.hpp"
 
 namespace acyclic {
 
@@ -31,31 +31,27 @@ std::shared_ptr<fcl::CollisionGeometryd> makeBvh(const TriangleMesh& mesh) {
   return bvh;
 }
 
-// SRDF: only <disable_collisions link1=".." link2=".."/> is read. A small scanner instead of
-// an XML library: comments are stripped, every disable_collisions tag must name both links.
+// SRDF: only <disable_collisions link1=".." link2=".."/> is read, from a file checked to be
+// well-formed XML with a <robot> root (core/xml_scan.hpp: a malformed SRDF is refused, not
+// half-read); every disable_collisions element must name two links of the robot.
 std::vector<std::pair<std::string, std::string>> readSrdf(const std::string& path, const RobotModel& model) {
-  std::string text = readFile(path);
-  if (text.find("<robot") == std::string::npos) throw InputError(path, "", "not an SRDF file (no <robot> element)");
-  for (std::size_t a = text.find("<!--"); a != std::string::npos; a = text.find("<!--", a)) {
-    const std::size_t b = text.find("-->", a);
-    if (b == std::string::npos) throw InputError(path, "", "malformed XML: unterminated comment");
-    text.erase(a, b + 3 - a);
-  }
+  const std::vector<XmlElement> elements = scanXml(readFile(path), path);
+  if (elements.front().name != "robot")
+    throw InputError(
+        path, "line " + std::to_string(elements.front().line),
+        "not an SRDF file (the root element is <" + quoteCapped(elements.front().name, 60) + ">, expected <robot>)");
   std::vector<std::pair<std::string, std::string>> out;
-  static const std::regex tag(R"(<disable_collisions\b([^>]*)>)");
-  static const std::regex link1(R"(\blink1\s*=\s*["']([^"']*)["'])");
-  static const std::regex link2(R"(\blink2\s*=\s*["']([^"']*)["'])");
   int k = 0;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), tag); it != std::sregex_iterator(); ++it, ++k) {
-    const std::string attrs = (*it)[1];
-    std::smatch m1, m2;
-    const std::string field = "disable_collisions[" + std::to_string(k) + "]";
-    if (!std::regex_search(attrs, m1, link1) || !std::regex_search(attrs, m2, link2))
-      throw InputError(path, field, "expected attributes link1 and link2");
-    for (const std::string& name : {m1[1].str(), m2[1].str()})
-      if (!model.hasFrame(name))
-        throw InputError(path, field, "unknown link '" + name + "' in robot '" + model.name() + "'");
-    out.emplace_back(m1[1].str(), m2[1].str());
+  for (const XmlElement& e : elements) {
+    if (e.name != "disable_collisions") continue;
+    const std::string field = "disable_collisions[" + std::to_string(k++) + "] (line " + std::to_string(e.line) + ")";
+    const std::string* l1 = e.attribute("link1");
+    const std::string* l2 = e.attribute("link2");
+    if (!l1 || !l2) throw InputError(path, field, "expected attributes link1 and link2");
+    for (const std::string* name : {l1, l2})
+      if (!model.hasFrame(*name))
+        throw InputError(path, field, "unknown link '" + quoteCapped(*name, 100) + "' in robot '" + model.name() + "'");
+    out.emplace_back(*l1, *l2);
   }
   return out;
 }

@@ -34,7 +34,8 @@ namespace {
 std::string resolveExisting(const YamlReader& r, const std::string& file) {
   const std::string rel = r.asString();
   const std::string p = resolveRelativeTo(file, rel);
-  if (!fileExists(p)) r.fail("file not found: " + p);
+  if (const std::string why = whyNotReadable(p); !why.empty())
+    r.fail(why == "not found" ? "file not found: " + p : p + ": " + why);
   return p;
 }
 
@@ -149,6 +150,11 @@ RobotDescription parse(const YamlReader& y, const std::string& path) {
   uo.packageDirs = d.packageDirs;
   uo.floatingBase = y.getBool("floating_base", true);
   d.model = RobotModel::fromUrdf(d.urdfPath, uo);
+  // A robot to plan for stands in static equilibrium: it needs a positive total mass (the
+  // LP's gravity term); a URDF without <inertial> masses is reported here, at load.
+  if (!(d.model.totalMass() > 0) || !std::isfinite(d.model.totalMass()))
+    y["urdf"].fail("the robot's total mass is " + formatNumber(d.model.totalMass()) + " kg (URDF " + d.urdfPath +
+                   "): expected > 0, from the links' <inertial><mass>");
   d.name = y.getString("name", d.model.name());
   CollisionModelOptions co;
   co.srdfPath = d.srdfPath;

@@ -12,6 +12,7 @@
 
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/files.hpp"
+#include "acyclic/core/limits.hpp"
 #include "acyclic/core/se3.hpp"
 
 namespace acyclic {
@@ -40,9 +41,14 @@ namespace {
 class CapturingHandler : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first.empty()) first = text;
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR) return;
+    if (first.empty()) {
+      first = text;
+    } else if (context.empty() && text.find('[') != std::string::npos) {
+      context = text;  // urdfdom's next message names the element ("... for joint [j1]")
+    }
   }
-  std::string first;
+  std::string first, context;
 };
 std::mutex& parserMutex() {
   static std::mutex m;
@@ -64,6 +70,8 @@ std::vector<std::string> splitPath(const char* env) {
     if (!item.empty()) out.push_back(item);
   return out;
 }
+
+std::string num(double v) { return formatNumber(v); }
 
 bool isFile(const fs::path& p) {
   std::error_code ec;
@@ -91,7 +99,11 @@ class RobotModelBuilder {
     m_.joints_.push_back(j0);
     nq_ = j0.nq;
     nv_ = j0.nv;
-    addLink(*root, 0, Iso3::Identity(), -1, "");
+    if (urdf.links_.size() > static_cast<std::size_t>(limits::kMaxLinks))
+      throw InputError(file_, "link",
+                       std::to_string(urdf.links_.size()) + " links, above the limit of " +
+                           std::to_string(limits::kMaxLinks) + " (resource policy, docs/reliability.md)");
+    addTree(*root);
     m_.nq_ = nq_;
     m_.nv_ = nv_;
     finishInertias();
@@ -112,7 +124,43 @@ class RobotModelBuilder {
   }
 
  private:
-  void addLink(const urdf::Link& link, int body, const Iso3& X_JF, int parentFrame, const std::string& parentJoint) {
+  // One link to add: its frame hangs off `body` at X_JF, below frame `parentFrame`; `joint` is
+  // the URDF joint that leads to it (null for the root), a new model joint unless fixed.
+  struct Pending {
+    const urdf::Link* link = nullptr;
+    const urdf::Joint* joint = nullptr;
+    int body = 0, parentFrame = -1;
+    Iso3 X_JF = Iso3::Identity();
+  };
+
+  // Depth-first over the tree, children in name order, with an explicit stack (no recursion
+  // over user data: a chain of kMaxLinks links must not overflow the call stack). The visiting
+  // order, hence every joint and frame index, is that of the recursive pre-order walk.
+  void addTree(const urdf::Link& root) {
+    std::vector<Pending> stack;
+    stack.push_back(Pending{&root, nullptr, 0, -1, Iso3::Identity()});
+    while (!stack.empty()) {
+      Pending p = stack.back();
+      stack.pop_back();
+      int body = p.body;
+      Iso3 X_JF = p.X_JF;
+      if (p.joint && p.joint->type != urdf::Joint::FIXED) {
+        body = addJoint(*p.joint, body, X_JF);
+        X_JF = Iso3::Identity();
+      }
+      const int frameId = addFrame(*p.link, body, X_JF, p.parentFrame, p.joint ? p.joint->name : std::string());
+      std::vector<urdf::JointSharedPtr> children(p.link->child_joints.begin(), p.link->child_joints.end());
+      std::sort(children.begin(), children.end(), [](const auto& a, const auto& b) { return a->name < b->name; });
+      for (auto it = children.rbegin(); it != children.rend(); ++it) {
+        const urdf::Joint& uj = **it;
+        const urdf::Link& child = *findChild(*p.link, uj.child_link_name);
+        const Iso3 X_LJ = toIso(uj.parent_to_joint_origin_transform);
+        stack.push_back(Pending{&child, &uj, body, frameId, X_JF * X_LJ});
+      }
+    }
+  }
+
+  int addFrame(const urdf::Link& link, int body, const Iso3& X_JF, int parentFrame, const std::string& parentJoint) {
     Frame f;
     f.name = link.name;
     f.joint = body;
@@ -127,72 +175,73 @@ class RobotModelBuilder {
       Mat3 I;
       I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
       if (!I.allFinite()) throw InputError(file_, "link '" + link.name + "' inertial", "inertia must be finite");
+      if (!X_FI.matrix().allFinite())
+        throw InputError(file_, "link '" + link.name + "' inertial origin", "expected finite numbers");
       f.mass = in.mass;
       f.com = X_FI.translation();
       f.inertia = X_FI.linear() * I * X_FI.linear().transpose();
     }
+    if (!X_JF.matrix().allFinite())
+      throw InputError(file_, "link '" + link.name + "'", "its placement (joint origins) is not finite");
     const int frameId = static_cast<int>(m_.frames_.size());
     m_.frames_.push_back(f);
     addCollisions(link, frameId);
+    return frameId;
+  }
 
-    std::vector<urdf::JointSharedPtr> children(link.child_joints.begin(), link.child_joints.end());
-    std::sort(children.begin(), children.end(), [](const auto& a, const auto& b) { return a->name < b->name; });
-    for (const auto& uj : children) {
-      auto child = findChild(link, uj->child_link_name);
-      const Iso3 X_LJ = toIso(uj->parent_to_joint_origin_transform);
-      if (uj->type == urdf::Joint::FIXED) {
-        addLink(*child, body, X_JF * X_LJ, frameId, uj->name);
-        continue;
-      }
-      Joint j;
-      j.name = uj->name;
-      j.parent = body;
-      j.X_PJ = X_JF * X_LJ;
-      switch (uj->type) {
-        case urdf::Joint::REVOLUTE:
-          j.type = JointType::Revolute;
-          break;
-        case urdf::Joint::CONTINUOUS:
-          j.type = JointType::Continuous;
-          break;
-        case urdf::Joint::PRISMATIC:
-          j.type = JointType::Prismatic;
-          break;
-        case urdf::Joint::FLOATING:
-          throw InputError(file_, "joint '" + uj->name + "'",
-                           "floating joints inside the tree are not supported (only the root may float)");
-        case urdf::Joint::PLANAR:
-          throw InputError(file_, "joint '" + uj->name + "'", "planar joints are not supported");
-        default:
-          throw InputError(file_, "joint '" + uj->name + "'", "unknown joint type");
-      }
-      const Vec3 axis = toVec(uj->axis);
-      if (!(axis.norm() > 1e-9) || !axis.allFinite())
-        throw InputError(file_, "joint '" + uj->name + "' axis", "axis must be a non-zero vector");
-      j.axis = axis.normalized();
-      j.idxQ = nq_;
-      j.idxV = nv_;
-      j.nq = j.nv = 1;
-      ++nq_;
-      ++nv_;
-      if (uj->limits) {
-        if (j.type != JointType::Continuous) {
-          j.lower = uj->limits->lower;
-          j.upper = uj->limits->upper;
-          if (!(j.lower <= j.upper))
-            throw InputError(file_, "joint '" + uj->name + "' limit",
-                             "lower limit " + std::to_string(j.lower) + " exceeds upper " + std::to_string(j.upper));
-        }
-        if (uj->limits->velocity > 0) j.velocityLimit = uj->limits->velocity;
-        if (uj->limits->effort > 0) j.effortLimit = uj->limits->effort;
-      } else if (j.type != JointType::Continuous) {
-        throw InputError(file_, "joint '" + uj->name + "' limit", "revolute and prismatic joints need <limit>");
-      }
-      const int id = static_cast<int>(m_.joints_.size());
-      j.childFrame = static_cast<int>(m_.frames_.size());
-      m_.joints_.push_back(j);
-      addLink(*child, id, Iso3::Identity(), frameId, uj->name);
+  // A movable joint below `body`, its origin at X_PJ in the body's frame. @return its index.
+  int addJoint(const urdf::Joint& uj, int body, const Iso3& X_PJ) {
+    Joint j;
+    j.name = uj.name;
+    j.parent = body;
+    j.X_PJ = X_PJ;
+    switch (uj.type) {
+      case urdf::Joint::REVOLUTE:
+        j.type = JointType::Revolute;
+        break;
+      case urdf::Joint::CONTINUOUS:
+        j.type = JointType::Continuous;
+        break;
+      case urdf::Joint::PRISMATIC:
+        j.type = JointType::Prismatic;
+        break;
+      case urdf::Joint::FLOATING:
+        throw InputError(file_, "joint '" + uj.name + "'",
+                         "floating joints inside the tree are not supported (only the root may float)");
+      case urdf::Joint::PLANAR:
+        throw InputError(file_, "joint '" + uj.name + "'", "planar joints are not supported");
+      default:
+        throw InputError(file_, "joint '" + uj.name + "'", "unknown joint type");
     }
+    const Vec3 axis = toVec(uj.axis);
+    if (!(axis.norm() > 1e-9) || !axis.allFinite())
+      throw InputError(file_, "joint '" + uj.name + "' axis", "axis must be a non-zero vector");
+    j.axis = axis.normalized();
+    j.idxQ = nq_;
+    j.idxV = nv_;
+    j.nq = j.nv = 1;
+    ++nq_;
+    ++nv_;
+    if (uj.limits) {
+      if (j.type != JointType::Continuous) {
+        j.lower = uj.limits->lower;
+        j.upper = uj.limits->upper;
+        if (!std::isfinite(j.lower) || !std::isfinite(j.upper))
+          throw InputError(file_, "joint '" + uj.name + "' limit",
+                           "lower and upper must be finite numbers, got " + num(j.lower) + " and " + num(j.upper));
+        if (!(j.lower <= j.upper))
+          throw InputError(file_, "joint '" + uj.name + "' limit",
+                           "lower limit " + num(j.lower) + " exceeds upper " + num(j.upper));
+      }
+      if (uj.limits->velocity > 0 && std::isfinite(uj.limits->velocity)) j.velocityLimit = uj.limits->velocity;
+      if (uj.limits->effort > 0 && std::isfinite(uj.limits->effort)) j.effortLimit = uj.limits->effort;
+    } else if (j.type != JointType::Continuous) {
+      throw InputError(file_, "joint '" + uj.name + "' limit", "revolute and prismatic joints need <limit>");
+    }
+    const int id = static_cast<int>(m_.joints_.size());
+    j.childFrame = static_cast<int>(m_.frames_.size());
+    m_.joints_.push_back(j);
+    return id;
   }
 
   urdf::LinkConstSharedPtr findChild(const urdf::Link& link, const std::string& name) const {
@@ -239,6 +288,10 @@ class RobotModelBuilder {
           e.shape = GeometryShape::Mesh;
           e.meshUri = me.filename;
           e.scale = toVec(me.scale);
+          if (!e.scale.allFinite() || !(e.scale.minCoeff() > 0) || e.scale.maxCoeff() > 1e3)
+            throw InputError(file_, where + " scale",
+                             "expected 3 finite factors in (0, 1000], got " + num(e.scale.x()) + " " +
+                                 num(e.scale.y()) + " " + num(e.scale.z()));
           e.meshPath = resolveUri(me.filename, link.name);
           break;
         }
@@ -334,8 +387,11 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml, const std::string&
     }
     console_bridge::useOutputHandler(previous);
     parserMessage = handler.first;
+    if (!handler.context.empty()) parserMessage += " (" + handler.context + ")";
   }
-  if (!urdf)
+  // urdfdom logs some errors and still returns a model (a mass "nan" becomes 0, the inertial
+  // dropped): any logged error is a malformed URDF, not a silent default.
+  if (!urdf || !parserMessage.empty())
     throw InputError(name, "",
                      "malformed URDF: " + (parserMessage.empty() ? std::string("parser failed") : parserMessage));
   RobotModel model;

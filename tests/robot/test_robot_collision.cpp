@@ -86,7 +86,7 @@ TEST(RobotCollision, SrdfWithUnknownLinkNamesIt) {
   CollisionModelOptions o;
   o.srdfPath = path;
   EXPECT_EQ(errorOf([&] { RobotCollisionModel::build(m, o); }),
-            path + ": disable_collisions[0]: unknown link 'wheel' in robot 'vendor'");
+            path + ": disable_collisions[0] (line 1): unknown link 'wheel' in robot 'vendor'");
 }
 
 TEST(RobotCollision, UnreadableMeshNamesLinkAndUrdf) {

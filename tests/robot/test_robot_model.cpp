@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "acyclic/core/limits.hpp"
 #include "acyclic/robot/kinematics.hpp"
 #include "acyclic/robot/robot_model.hpp"
 #include "robot/robot_test_utils.hpp"
@@ -188,4 +189,52 @@ TEST(RobotModel, FileUriAndAbsolutePaths) {
   ASSERT_EQ(m.collisionElements().size(), 1u);
   EXPECT_EQ(m.collisionElements()[0].meshPath, mesh);
   EXPECT_EQ(m.collisionElements()[0].meshUri, "file://" + mesh);
+}
+
+namespace {
+// A serial chain of `links` links (links - 1 revolute joints, some fixed), each with a mass.
+std::string chainUrdf(int links) {
+  std::string s = "<robot name='chain'>\n";
+  for (int i = 0; i < links; ++i)
+    s += "<link name='l" + std::to_string(i) +
+         "'><inertial><mass value='1'/><inertia ixx='1' ixy='0' ixz='0' iyy='1' iyz='0' izz='1'/></inertial></link>\n";
+  for (int i = 1; i < links; ++i)
+    s +=
+        "<joint name='j" + std::to_string(i) + "' type='" + (i % 5 == 0 ? "fixed" : "revolute") + "'><parent link='l" +
+        std::to_string(i - 1) + "'/><child link='l" + std::to_string(i) +
+        "'/><origin xyz='0 0 0.01'/><axis xyz='0 0 1'/><limit lower='-1' upper='1' effort='1' velocity='1'/></joint>\n";
+  return s + "</robot>\n";
+}
+}  // namespace
+
+TEST(RobotModel, LongChainsBuildWithoutRecursion) {
+  // 7000 links overflowed the stack (one recursive call per link); the limit is 10000.
+  const RobotModel m = RobotModel::fromUrdfString(chainUrdf(limits::kMaxLinks), "chain.urdf");
+  EXPECT_EQ(m.nframes(), limits::kMaxLinks);
+  EXPECT_EQ(m.njoints(), 1 + (limits::kMaxLinks - 1) - (limits::kMaxLinks - 1) / 5);
+  EXPECT_DOUBLE_EQ(m.totalMass(), limits::kMaxLinks);
+  // Depth-first order: joint k is the k-th movable joint down the chain.
+  EXPECT_EQ(m.joint(1).name, "j1");
+  EXPECT_EQ(m.joint(5).name, "j6");
+  EXPECT_EQ(m.frame(m.frameId("l5")).joint, m.jointId("j4"));
+  EXPECT_EQ(errorOf([] { RobotModel::fromUrdfString(chainUrdf(limits::kMaxLinks + 1), "chain.urdf"); }),
+            "chain.urdf: link: 10001 links, above the limit of 10000 (resource policy, docs/reliability.md)");
+}
+
+TEST(RobotModel, NonFiniteAndDegenerateValuesNameTheirElement) {
+  auto urdf = [](const std::string& limit, const std::string& scale) {
+    return "<robot name='r'><link name='a'><collision><geometry><mesh filename='" + robotData("") +
+           "../meshes/cube.obj' scale='" + scale +
+           "'/></geometry></collision></link><link name='b'/><joint name='j1' type='revolute'><parent link='a'/>"
+           "<child link='b'/><axis xyz='0 0 1'/><limit " +
+           limit + " effort='1' velocity='1'/></joint></robot>";
+  };
+  EXPECT_THAT(errorOf([&] { RobotModel::fromUrdfString(urdf("lower='nan' upper='1'", "1 1 1"), "r.urdf"); }),
+              HasSubstr("r.urdf: malformed URDF: lower value (nan) is not a valid float (Could not parse limit element for joint [j1])"));
+  EXPECT_THAT(errorOf([&] { RobotModel::fromUrdfString(urdf("lower='-1' upper='1'", "0 0 0"), "r.urdf"); }),
+              HasSubstr("r.urdf: link 'a' collision 0 scale: expected 3 finite factors in (0, 1000], got 0 0 0"));
+  EXPECT_THAT(errorOf([&] { RobotModel::fromUrdfString(urdf("lower='-1' upper='1'", "1e300 1 1"), "r.urdf"); }),
+              HasSubstr("got 1e+300 1 1"));
+  EXPECT_THAT(errorOf([&] { RobotModel::fromUrdfString(urdf("lower='2' upper='1'", "1 1 1"), "r.urdf"); }),
+              HasSubstr("r.urdf: joint 'j1' limit: lower limit 2 exceeds upper 1"));
 }
