@@ -11,6 +11,7 @@
 
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/files.hpp"
+#include "acyclic/core/limits.hpp"
 #include "acyclic/core/log.hpp"
 #include "acyclic/core/rng.hpp"
 #include "acyclic/robot/kinematics.hpp"
@@ -498,7 +499,8 @@ LimbSampleDatabase loadOrBuildSampleDatabase(const RobotDescription& d, int limb
   const std::uint64_t key = sampleDatabaseKey(d, limbIndex, p);
   if (fileExists(st.path)) {
     try {
-      LimbSampleDatabase db = LimbSampleDatabase::deserialize(readFile(st.path), key, st.path);
+      LimbSampleDatabase db =
+          LimbSampleDatabase::deserialize(readFile(st.path, limits::kMaxCacheFileBytes), key, st.path);
       if (db.size() == p.samples && db.limbIndex() == limbIndex) {
         st.fromCache = true;
         ACYCLIC_DEBUG("samples " << d.limbs[static_cast<std::size_t>(limbIndex)].name << ": cache hit " << st.path);

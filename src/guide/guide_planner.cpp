@@ -15,6 +15,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -158,10 +159,16 @@ class ResolutionMotionValidator : public ob::MotionValidator {
       : ob::MotionValidator(si), resolution_(resolution), tmp_(si->allocState()) {}
   ~ResolutionMotionValidator() override { si_->freeState(tmp_); }
 
+  // A motion not fully checked by the deadline is refused (never accepted unchecked): the
+  // number of checks of one segment grows with its length / resolution, an input.
+  void setDeadline(std::chrono::steady_clock::time_point t) { deadline_ = t; }
+
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
     if (!si_->isValid(s2)) return invalid();
     const int n = segments(s1, s2);
+    if (n < 0) return invalid();
     for (int i = 1; i < n; ++i) {
+      if (expired(i)) return invalid();
       si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(i) / n, tmp_);
       if (!si_->isValid(tmp_)) return invalid();
     }
@@ -170,7 +177,17 @@ class ResolutionMotionValidator : public ob::MotionValidator {
   }
   bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& lastValid) const override {
     const int n = segments(s1, s2);
+    if (n < 0) {
+      lastValid.second = 0;
+      if (lastValid.first) si_->copyState(lastValid.first, s1);
+      return invalid();
+    }
     for (int i = 1; i <= n; ++i) {
+      if (expired(i)) {
+        lastValid.second = static_cast<double>(i - 1) / n;
+        if (lastValid.first) si_->getStateSpace()->interpolate(s1, s2, lastValid.second, lastValid.first);
+        return invalid();
+      }
       const double t = static_cast<double>(i) / n;
       si_->getStateSpace()->interpolate(s1, s2, t, tmp_);
       if (!si_->isValid(tmp_)) {
@@ -182,12 +199,19 @@ class ResolutionMotionValidator : public ob::MotionValidator {
     ++valid_;
     return true;
   }
+  // Segments of the motion, -1 when their count is not finite or beyond kMaxSegments (the
+  // double -> int conversion of a huge count would be undefined: a check that skips the
+  // segment's interior, as validation_resolution 1e-300 once did).
   int segments(const ob::State* s1, const ob::State* s2) const {
-    const double d = si_->distance(s1, s2);
-    return std::max(1, static_cast<int>(std::ceil(d / resolution_)));
+    const double n = std::ceil(si_->distance(s1, s2) / resolution_);
+    if (!(n <= kMaxSegments)) return -1;
+    return std::max(1, static_cast<int>(n));
   }
 
  private:
+  static constexpr double kMaxSegments = 1e9;
+  bool expired(int i) const { return (i & 63) == 0 && std::chrono::steady_clock::now() > deadline_; }
+  std::chrono::steady_clock::time_point deadline_ = std::chrono::steady_clock::time_point::max();
   bool invalid() const {
     ++invalid_;
     return false;
@@ -223,6 +247,7 @@ struct GuidePlanner::Impl {
   std::shared_ptr<ob::CompoundStateSpace> space;
   ob::SpaceInformationPtr si;
   std::shared_ptr<SeededRRTConnect> planner;
+  std::shared_ptr<ResolutionMotionValidator> validator;
   mutable RootConfiguration scratch;
   mutable long checks = 0;
 };
@@ -308,7 +333,8 @@ GuidePlanner::GuidePlanner(RootValidityFn validity, const GuideParameters& param
     toRoot(s, impl->scratch);
     return self->isValid(impl->scratch);
   });
-  m.si->setMotionValidator(std::make_shared<ResolutionMotionValidator>(m.si.get(), parameters_.validationResolution));
+  m.validator = std::make_shared<ResolutionMotionValidator>(m.si.get(), parameters_.validationResolution);
+  m.si->setMotionValidator(m.validator);
   m.si->setup();
 }
 
@@ -383,7 +409,11 @@ GuideResult GuidePlanner::plan(const RootConfiguration& start, const RootConfigu
   if (parameters_.range > 0) m.planner->setRange(parameters_.range);
   m.planner->setProblemDefinition(pdef);
   m.planner->setup();
+  const auto now = std::chrono::steady_clock::now();
+  m.validator->setDeadline(now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                     std::chrono::duration<double>(parameters_.timeLimit)));
   const ob::PlannerStatus st = m.planner->solve(ob::timedPlannerTerminationCondition(parameters_.timeLimit));
+  m.validator->setDeadline(std::chrono::steady_clock::time_point::max());
   std::string closest;  // where the search got stuck: the start tree's state nearest the goal
   {
     ob::PlannerData data(m.si);
@@ -424,6 +454,9 @@ GuideResult GuidePlanner::plan(const RootConfiguration& start, const RootConfigu
 
   if (parameters_.simplify) {
     Stopwatch ssw;
+    m.validator->setDeadline(std::chrono::steady_clock::now() +
+                             std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                 std::chrono::duration<double>(parameters_.simplifyTimeLimit)));
     SeededSimplifier simplifier(m.si, ompl32(parameters_.seed, 2));
     for (int pass = 0; pass < parameters_.simplifyPasses && ssw.seconds() < parameters_.simplifyTimeLimit; ++pass) {
       bool changed = simplifier.reduceVertices(geometric);
@@ -432,6 +465,7 @@ GuideResult GuidePlanner::plan(const RootConfiguration& start, const RootConfigu
       if (!changed) break;
     }
     res.simplifySeconds = ssw.seconds();
+    m.validator->setDeadline(std::chrono::steady_clock::time_point::max());
   }
 
   RootConfiguration q;
@@ -460,7 +494,7 @@ GuideResult GuidePlanner::plan(const RootConfiguration& start, const RootConfigu
       const double d = rootDistance(a, b, w);
       const double da = rootDistance(a, key, w), db = rootDistance(key, b, w);
       if (d <= 0 || std::abs(da + db - d) > 1e-9 * (1 + d)) continue;
-      const int n = std::max(1, static_cast<int>(std::ceil(d / parameters_.validationResolution)));
+      const int n = static_cast<int>(std::clamp(std::ceil(d / parameters_.validationResolution), 1.0, 1e9));
       const double t = da / d;
       const int lo = static_cast<int>(std::floor(t * n)), hi = lo + 1;
       for (int k : {(t * n - lo < 0.5 ? lo : hi), (t * n - lo < 0.5 ? hi : lo)}) {

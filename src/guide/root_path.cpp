@@ -5,6 +5,7 @@
 #include <string>
 
 #include "acyclic/core/error.hpp"
+#include "acyclic/core/limits.hpp"
 
 namespace acyclic {
 
@@ -46,6 +47,14 @@ std::vector<RootConfiguration> RootPath::discretize(double step, const RootDista
   }
   std::vector<RootConfiguration> keys;
   if (waypoints.empty()) return keys;
+  // The key count is length / step: bounded before any is made (a tiny step on a long path
+  // would otherwise fill the memory; below ~1e-16 of the length, `next += step` stalls).
+  const double count = length(w) / step;
+  if (!(count <= limits::kMaxKeyConfigurations))
+    throw InputError("", "parameters.step",
+                     "a step of " + formatNumber(step) + " on a guide path of length " + formatNumber(length(w)) +
+                         " makes more than " + std::to_string(limits::kMaxKeyConfigurations) +
+                         " key configurations (resource policy, docs/reliability.md)");
   keys.push_back(waypoints.front());
   double next = step;  // arc length of the next key
   double s0 = 0;       // arc length at the start of segment i

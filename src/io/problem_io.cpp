@@ -5,7 +5,9 @@
 
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/files.hpp"
+#include "acyclic/core/limits.hpp"
 #include "acyclic/core/se3.hpp"
+#include "acyclic/guide/root_path.hpp"
 #include "acyclic/robot/kinematics.hpp"
 #include "acyclic/scene/scene_io.hpp"
 #include "core/yaml_reader.hpp"
@@ -91,8 +93,8 @@ RootConfiguration readRoot(const YamlReader& node, const RobotDescription& robot
         const Joint& jt = robot.model.joint(robot.model.jointId(name));
         const double value = v.asDouble();
         if (value < jt.lower - 1e-9 || value > jt.upper + 1e-9)
-          v.fail("value " + std::to_string(value) + " outside the joint limits [" + std::to_string(jt.lower) + ", " +
-                 std::to_string(jt.upper) + "]");
+          v.fail("value " + formatNumber(value) + " outside the joint limits [" + formatNumber(jt.lower) + ", " +
+                 formatNumber(jt.upper) + "]");
         q[jt.idxQ] = value;
       }
     }
@@ -121,18 +123,25 @@ void checkInBounds(const YamlReader& node, const RootConfiguration& r, const Pro
                 fmt(p.rpyUpper));
 }
 
-double positive(const YamlReader& params, const char* key, double def) {
+// A number in [lo, hi] (lo excluded when `open`): every parameter has a documented range
+// (docs/problem-format.md), so that no value can make a loop or an allocation unbounded or a
+// derived count overflow (resource policy, docs/reliability.md).
+double ranged(const YamlReader& params, const char* key, double def, double lo, double hi, bool open = true) {
   if (!params.has(key)) return def;
   const double v = params.getDouble(key);
-  if (v <= 0) params[key].fail("expected a positive number, got " + std::to_string(v));
+  if ((open ? !(v > lo) : !(v >= lo)) || v > hi)
+    params[key].fail("expected a number in " + std::string(open ? "(" : "[") + formatNumber(lo) + ", " +
+                     formatNumber(hi) + "], got " + formatNumber(v));
   return v;
 }
 
-int positiveInt(const YamlReader& params, const char* key, int def, int minimum = 1) {
+int rangedInt(const YamlReader& params, const char* key, int def, int minimum, int maximum) {
   if (!params.has(key)) return def;
-  const int v = params.getInt(key);
-  if (v < minimum) params[key].fail("expected an integer >= " + std::to_string(minimum) + ", got " + std::to_string(v));
-  return v;
+  const long long v = params[key].asInt64();
+  if (v < minimum || v > maximum)
+    params[key].fail("expected an integer in [" + std::to_string(minimum) + ", " + std::to_string(maximum) + "], got " +
+                     std::to_string(v));
+  return static_cast<int>(v);
 }
 
 void readParameters(const YamlReader& n, ProblemParameters& p) {
@@ -141,26 +150,26 @@ void readParameters(const YamlReader& n, ProblemParameters& p) {
                "validation_resolution"});
   p.scale = n.getDouble("scale", p.scale);
   if (p.scale < 1.0)
-    n["scale"].fail("expected s >= 1 (s = 1 is the necessary condition), got " + std::to_string(p.scale));
-  p.step = positive(n, "step", p.step);
-  p.friction = positive(n, "friction", p.friction);
-  p.robustness = n.getDouble("robustness", p.robustness);
-  if (p.robustness < 0) n["robustness"].fail("expected a threshold >= 0 newtons, got " + std::to_string(p.robustness));
-  p.samples = positiveInt(n, "samples", p.samples);
-  p.octreeResolution = positive(n, "octree_resolution", p.octreeResolution);
-  p.epsilon = positive(n, "epsilon", p.epsilon);
-  p.maxTries = positiveInt(n, "max_tries", p.maxTries);
-  p.timeLimit = positive(n, "time_limit", p.timeLimit);
-  p.guideTimeLimit = positive(n, "guide_time_limit", p.guideTimeLimit);
-  p.maxReplans = positiveInt(n, "max_replans", p.maxReplans, 0);
+    n["scale"].fail("expected s >= 1 (s = 1 is the necessary condition), got " + formatNumber(p.scale));
+  if (p.scale > 10.0) n["scale"].fail("expected s <= 10 (paper: 1 to 1.5), got " + formatNumber(p.scale));
+  p.step = ranged(n, "step", p.step, 1e-3, 10.0);
+  p.friction = ranged(n, "friction", p.friction, 0.0, 100.0);
+  p.robustness = ranged(n, "robustness", p.robustness, 0.0, 1e6, false);
+  p.samples = rangedInt(n, "samples", p.samples, 1, limits::kMaxSamples);
+  p.octreeResolution = ranged(n, "octree_resolution", p.octreeResolution, 1e-3, 1.0, false);
+  p.epsilon = ranged(n, "epsilon", p.epsilon, 0.0, 1.0);
+  p.maxTries = rangedInt(n, "max_tries", p.maxTries, 1, limits::kMaxTries);
+  p.timeLimit = ranged(n, "time_limit", p.timeLimit, 0.0, limits::kMaxTimeLimit);
+  p.guideTimeLimit = ranged(n, "guide_time_limit", p.guideTimeLimit, 0.0, limits::kMaxTimeLimit);
+  p.maxReplans = rangedInt(n, "max_replans", p.maxReplans, 0, limits::kMaxReplans);
   if (n.has("seed")) {
     const long long s = n["seed"].asInt64();
     if (s < 0) n["seed"].fail("expected a seed >= 0, got " + std::to_string(s));
     p.seed = static_cast<std::uint64_t>(s);
   }
-  p.threads = positiveInt(n, "threads", p.threads);
+  p.threads = rangedInt(n, "threads", p.threads, 1, limits::kMaxThreads);
   p.simplifyGuide = n.getBool("simplify_guide", p.simplifyGuide);
-  p.validationResolution = positive(n, "validation_resolution", p.validationResolution);
+  p.validationResolution = ranged(n, "validation_resolution", p.validationResolution, 1e-4, 1.0, false);
 }
 
 // `edits`: a list of {name, at: {state: K} | {x: X}, remove: [NAME...], move: [{name, pose}...],
@@ -169,6 +178,8 @@ void readParameters(const YamlReader& n, ProblemParameters& p) {
 void readEdits(const YamlReader& list, const std::string& baseDir, Problem& p) {
   Scene scene = p.scene->clone();
   int index = 0;
+  if (list.size() > static_cast<std::size_t>(limits::kMaxSceneEdits))
+    list.fail("more than " + std::to_string(limits::kMaxSceneEdits) + " edits (resource policy, docs/reliability.md)");
   for (const YamlReader& item : list.sequence()) {
     ++index;
     item.checkKeys({"name", "at", "remove", "move", "add"});
@@ -217,10 +228,19 @@ Problem parse(const YamlReader& top, const std::string& file) {
   Problem p;
   p.file = file;
   p.name = top.getString("name", std::filesystem::path(file).stem().string());
+  // The name makes the default output file name (<name>.plan.json) and appears in messages.
+  if (top.has("name")) {
+    if (p.name.size() > limits::kMaxNameLength)
+      top["name"].fail("a name of " + std::to_string(p.name.size()) + " characters, expected at most " +
+                       std::to_string(limits::kMaxNameLength));
+    if (p.name.empty() || p.name.find_first_of("/\\") != std::string::npos || p.name.find('\0') != std::string::npos)
+      top["name"].fail("expected a non-empty name without '/' (it names the output file)");
+  }
 
   const YamlReader robotNode = top["robot"];
   const std::string robotPath = resolveRelativeTo(file, robotNode.asString());
-  if (!fileExists(robotPath)) robotNode.fail("robot description '" + robotPath + "' not found");
+  if (const std::string why = whyNotReadable(robotPath); !why.empty())
+    robotNode.fail("robot description '" + robotPath + "' " + why);
   p.robot = std::make_shared<const RobotDescription>(loadRobotDescription(robotPath));
   const RobotDescription& robot = *p.robot;
 
@@ -228,7 +248,8 @@ Problem parse(const YamlReader& top, const std::string& file) {
   if (top.has("scene")) {
     const YamlReader s = top["scene"];
     p.sceneFile = resolveRelativeTo(file, s.asString());
-    if (!fileExists(p.sceneFile)) s.fail("scene file '" + p.sceneFile + "' not found");
+    if (const std::string why = whyNotReadable(p.sceneFile); !why.empty())
+      s.fail("scene file '" + p.sceneFile + "' " + why);
     p.scene = std::make_shared<Scene>(loadScene(p.sceneFile));
   } else {
     p.scene = std::make_shared<Scene>();
@@ -299,6 +320,9 @@ Problem parse(const YamlReader& top, const std::string& file) {
       pos->checkKeys({"min", "max"});
       const Vec3 lo = pos->getVec3("min"), hi = pos->getVec3("max");
       if ((lo.array() >= hi.array()).any()) pos->fail("expected min < max on every axis");
+      if (lo.cwiseAbs().maxCoeff() > limits::kMaxCoordinate || hi.cwiseAbs().maxCoeff() > limits::kMaxCoordinate)
+        pos->fail("expected coordinates within +-" + formatNumber(limits::kMaxCoordinate) +
+                  " m (resource policy, docs/reliability.md)");
       p.positionBounds = Eigen::AlignedBox3d(lo, hi);
     }
     if (auto rpy = b->child("rpy")) {
@@ -320,6 +344,13 @@ Problem parse(const YamlReader& top, const std::string& file) {
   p.goal = readRoot(goal, robot, nullptr);
   checkInBounds(start, p.start, p);
   checkInBounds(goal, p.goal, p);
+  // Derived count: a guide is at least as long as the straight start-goal segment, so its key
+  // configurations (length / step) are at least this many (the guide checks the real count).
+  const double keys = rootDistance(p.start, p.goal) / (RootDistanceWeights{}.translation * p.parameters.step);
+  if (!(keys <= limits::kMaxKeyConfigurations))
+    top.fail("parameters.step " + formatNumber(p.parameters.step) + " makes more than " +
+             std::to_string(limits::kMaxKeyConfigurations) +
+             " key configurations from start to goal (resource policy, docs/reliability.md)");
   if (auto e = top.child("edits")) readEdits(*e, std::filesystem::path(file).parent_path().string(), p);
   return p;
 }

@@ -5,6 +5,7 @@
 
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/files.hpp"
+#include "acyclic/core/limits.hpp"
 #include "acyclic/core/mesh.hpp"
 #include "scene/scene_yaml.hpp"
 
@@ -21,14 +22,15 @@ double positive(const YamlReader& node, const std::string& key) {
   const YamlReader v = node[key];
   const double x = v.asDouble();
   if (!(x > 0)) v.fail("expected a positive number, got " + v.asString());
+  if (x > limits::kMaxCoordinate) v.fail("expected at most 1e4 m, got " + v.asString());
   return x;
 }
 
 Vec3 positiveVec3(const YamlReader& v) {
   const Vec3 x = v.asVec3();
-  if (!(x.array() > 0).all())
-    v.fail("expected three positive numbers, got [" + std::to_string(x.x()) + ", " + std::to_string(x.y()) + ", " +
-           std::to_string(x.z()) + "]");
+  if (!(x.array() > 0).all() || x.maxCoeff() > limits::kMaxCoordinate)
+    v.fail("expected three positive numbers up to 1e4, got [" + formatNumber(x.x()) + ", " + formatNumber(x.y()) +
+           ", " + formatNumber(x.z()) + "]");
   return x;
 }
 }  // namespace

@@ -78,7 +78,7 @@ TEST(ProblemIo, ErrorsNameFileFieldAndExpectation) {
             0u);
   EXPECT_NE(errorOf([&] {
               loadProblemFromString(problemText("parameters: {step: 0}\n"), f);
-            }).find("parameters.step (line 5): expected a positive number"),
+            }).find("parameters.step (line 5): expected a number in (0.001, 10], got 0"),
             std::string::npos);
   EXPECT_NE(
       errorOf([&] { loadProblemFromString(problemText("parameters: {scale: 0.9}\n"), f); }).find("expected s >= 1"),

@@ -115,8 +115,7 @@ TEST(SceneIo, ErrorsNameTheFileAndTheField) {
   EXPECT_EQ(errorOf("obstacles:\n  - {name: a, box: {size: [1, 1, 1]}}\n  - {name: a, box: {size: [1, 1, 1]}}\n"),
             "s.yaml: obstacles[1].name (line 3): duplicate obstacle name 'a' (names must be unique in a scene)");
   EXPECT_EQ(errorOf("obstacles:\n  - {name: a, box: {size: [1, -1, 1]}}\n"),
-            "s.yaml: obstacles[0].box.size (line 2): expected three positive numbers, got [1.000000, -1.000000, "
-            "1.000000]");
+            "s.yaml: obstacles[0].box.size (line 2): expected three positive numbers up to 1e4, got [1, -1, 1]");
   EXPECT_EQ(errorOf("obstacles:\n  - {name: a, cylinder: {radius: 0, length: 1}}\n"),
             "s.yaml: obstacles[0].cylinder.radius (line 2): expected a positive number, got 0");
   EXPECT_EQ(errorOf("obstacles:\n  - {name: a, cylinder: {radius: 1}}\n"),
@@ -139,8 +138,7 @@ TEST(SceneIo, ErrorsNameTheFileAndTheField) {
   EXPECT_EQ(errorOf("obstacles:\n  - {name: a, box: {size: [1, 1, 1]}, scale: [1, 1, 1]}\n"),
             "s.yaml: obstacles[0].scale (line 2): scale applies to mesh obstacles only");
   EXPECT_EQ(errorOf("obstacles:\n  - {name: a, mesh: cube.obj, scale: [1, 0, 1]}\n"),
-            "s.yaml: obstacles[0].scale (line 2): expected three positive numbers, got [1.000000, 0.000000, "
-            "1.000000]");
+            "s.yaml: obstacles[0].scale (line 2): expected three positive numbers up to 1e4, got [1, 0, 1]");
   EXPECT_EQ(errorOf("obstacles:\n  - {name: a, box: {size: [1, 1, 1]}, friction: -1}\n"),
             "s.yaml: obstacles[0].friction (line 2): expected a friction coefficient >= 0, got -1");
   EXPECT_EQ(errorOf("obstacles:\n  - {name: a, box: {size: [1, 1, 1]}, contact: maybe}\n"),
