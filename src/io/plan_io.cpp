@@ -6,6 +6,7 @@
 
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/files.hpp"
+#include "acyclic/core/limits.hpp"
 #include "acyclic/core/se3.hpp"
 #include "acyclic/robot/kinematics.hpp"
 
@@ -212,6 +213,12 @@ Plan readPlanFromString(const std::string& text, const std::string& name, const 
   const Reader r(j, name, "");
   if (!j.is_object()) r.fail("expected a plan object");
   if (!r.has("format") || r["format"].string() != "acyclic-plan") r.fail("not an acyclic plan (format field)");
+  // Version 1 is the only format there is: a plan of another version is not read as one.
+  if (r.has("version")) {
+    const Json& v = r["version"].json();
+    if (!v.is_number_integer() || v.get<long long>() != 1)
+      r["version"].fail("unsupported plan format version " + quoteCapped(v.dump(), 40) + ", expected 1");
+  }
   Plan p;
   p.problem = r["problem"].string();
   p.problemFile = r.has("problem_file") ? r["problem_file"].string() : "";
@@ -226,6 +233,9 @@ Plan readPlanFromString(const std::string& text, const std::string& name, const 
   p.status = r["status"].string();
   const Reader states = r["states"];
   if (!states.isArray()) states.fail("expected an array of states");
+  if (states.arraySize() > static_cast<std::size_t>(limits::kMaxPlanStates))
+    states.fail("more than " + std::to_string(limits::kMaxPlanStates) +
+                " states (resource policy, docs/reliability.md)");
   for (std::size_t i = 0; i < states.arraySize(); ++i) {
     const Reader s = states.at(i);
     PlanState st;
@@ -245,6 +255,24 @@ Plan readPlanFromString(const std::string& text, const std::string& name, const 
       pc.obstacle = c.has("obstacle") ? c["obstacle"].string() : "";
       st.contacts.push_back(pc);
     });
+    // effectors_in_contact repeats the keys of contact_patches: a plan where they disagree
+    // (a limb listed without a patch, or twice) is not a plan acyclic wrote.
+    if (s.has("effectors_in_contact")) {
+      const Reader list = s["effectors_in_contact"];
+      std::vector<std::string> names;
+      for (std::size_t k = 0; k < list.arraySize(); ++k) {
+        const std::string name = list.at(k).string();
+        for (const std::string& seen : names)
+          if (seen == name) list.at(k).fail("limb '" + quoteCapped(name, 100) + "' listed twice");
+        bool patch = false;
+        for (const PlanContact& c : st.contacts) patch |= c.limb == name;
+        if (!patch) list.at(k).fail("limb '" + quoteCapped(name, 100) + "' has no entry in contact_patches");
+        names.push_back(name);
+      }
+      if (names.size() != st.contacts.size())
+        list.fail("lists " + std::to_string(names.size()) + " limbs, contact_patches has " +
+                  std::to_string(st.contacts.size()));
+    }
     st.broke = s.has("broke") ? s["broke"].string() : "";
     st.made = s.has("made") ? s["made"].string() : "";
     p.states.push_back(std::move(st));
@@ -282,6 +310,28 @@ Plan readPlan(const std::string& path, const Problem& problem) {
     check(plan.guide.waypoints[i], "guide.waypoints[" + std::to_string(i) + "]");
   for (std::size_t i = 0; i < plan.keyConfigurations.size(); ++i)
     check(plan.keyConfigurations[i], "guide.key_configurations[" + std::to_string(i) + "]");
+  // Every limb named by a state is one of the robot's limbs.
+  auto isLimb = [&](const std::string& name) {
+    for (const Limb& l : problem.robot->limbs)
+      if (l.name == name) return true;
+    return false;
+  };
+  std::string names;
+  for (const Limb& l : problem.robot->limbs) names += (names.empty() ? "" : ", ") + l.name;
+  for (std::size_t i = 0; i < plan.states.size(); ++i) {
+    const PlanState& s = plan.states[i];
+    const std::string at = "states[" + std::to_string(i) + "]";
+    for (const PlanContact& c : s.contacts)
+      if (!isLimb(c.limb))
+        throw InputError(path, at + ".effectors_in_contact",
+                         "unknown limb '" + quoteCapped(c.limb, 100) + "' of robot " + problem.robot->name +
+                             " (limbs: " + names + ")");
+    for (const auto& [field, name] : {std::pair<const char*, const std::string*>{"broke", &s.broke}, {"made", &s.made}})
+      if (!name->empty() && !isLimb(*name))
+        throw InputError(path, at + "." + field,
+                         "unknown limb '" + quoteCapped(*name, 100) + "' of robot " + problem.robot->name +
+                             " (limbs: " + names + ")");
+  }
   return plan;
 }
 

@@ -54,6 +54,18 @@ std::pair<double, double> distanceToGuide(const RootPath& guide, const RootConfi
   return {best, where};
 }
 
+// What a plan names must exist in its problem: every contact's obstacle is an obstacle of the
+// scene (with the edits the plan was made after applied). Checked before anything else.
+void checkReferences(const Problem& problem, const Plan& plan, VerifyReport& report) {
+  const Scene& scene = *problem.scene;
+  for (std::size_t i = 0; i < plan.states.size(); ++i)
+    for (const PlanContact& c : plan.states[i].contacts)
+      if (!c.obstacle.empty() && !scene.contains(c.obstacle))
+        report.violations.push_back(
+            {static_cast<int>(i), "contact",
+             c.limb + ": contact on obstacle '" + quoteCapped(c.obstacle, 100) + "', which is not in the scene"});
+}
+
 }  // namespace
 
 VerifyReport verifyPlan(const Problem& problem, const Plan& plan, const VerifyOptions& o) {
@@ -70,6 +82,7 @@ VerifyReport verifyPlan(const Problem& problem, const Plan& plan, const VerifyOp
     fail(-1, "plan", "the plan has no state");
     return report;
   }
+  checkReferences(problem, plan, report);
 
   RobotData data(model);
   RobotCollisionData collision(robot.collision);
