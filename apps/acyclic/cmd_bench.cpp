@@ -45,8 +45,8 @@ void registerBench(CLI::App& app, Runner& run) {
   static int runs = 10;
   static std::uint64_t seed = 0;
   sub->add_option("PROBLEM", problemFile, "problem file (YAML)")->required();
-  sub->add_option("--runs", runs, "number of runs")->capture_default_str()->check(CLI::PositiveNumber);
-  sub->add_option("--seed", seed, "seed of the first run")->capture_default_str();
+  sub->add_option("--runs", runs, "number of runs")->capture_default_str()->check(CLI::Range(1, 1000000));
+  sub->add_option("--seed", seed, "seed of the first run")->capture_default_str()->check(SeedValidator());
   sub->add_option("-o,--output", output, "also write the results as JSON to this file");
   static bool verify = false;
   sub->add_flag("--verify", verify,
@@ -55,6 +55,7 @@ void registerBench(CLI::App& app, Runner& run) {
   sub->callback([&run]() {
     run = []() {
       Problem problem = loadProblem(problemFile);
+      if (!output.empty()) checkWritable(output, "-o");
       const char* names[] = {"guide", "equilibrium", "collision", "ik", "total", "per_step"};
       std::map<std::string, Column> cols;
       ContactOutcomeCounts outcomes;

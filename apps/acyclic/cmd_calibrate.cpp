@@ -28,8 +28,8 @@ void registerCalibrate(CLI::App& app, Runner& run) {
   sub->add_option("--scales", scales, "comma-separated values of s, each >= 1")->capture_default_str();
   sub->add_option("--samples", samples, "root configurations drawn uniformly in the problem's bounds (paper: 10000)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--seed", seed, "seed of the root configurations")->capture_default_str();
+      ->check(CLI::Range(1, 1000000));
+  sub->add_option("--seed", seed, "seed of the root configurations")->capture_default_str()->check(SeedValidator());
   sub->add_option("--json", jsonFile, "also write the results as JSON to this file");
   sub->footer(
       "Ground truth per configuration: reference posture at the root, trunk collision-free, and GenerateContact "
@@ -40,6 +40,7 @@ void registerCalibrate(CLI::App& app, Runner& run) {
       "See docs/reachability.md.");
   sub->callback([&run]() {
     run = []() {
+      if (!jsonFile.empty()) checkWritable(jsonFile, "--json");
       CalibrationOptions options;
       options.scales.clear();
       std::size_t at = 0;

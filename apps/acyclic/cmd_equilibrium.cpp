@@ -77,7 +77,12 @@ int runEquilibrium(const std::string& file, const std::string& backendName) {
     if (c.contains("generators_per_contact")) {
       if (!c["generators_per_contact"].is_number_integer())
         r.fail(f + ".generators_per_contact", "expected an integer");
-      generators = c["generators_per_contact"].get<int>();
+      // Range-checked as a 64-bit value: get<int>() would wrap 4294967300 to 4.
+      const json& g = c["generators_per_contact"];
+      const long long v =
+          g.is_number_unsigned() && g.get<std::uint64_t>() > 1000000ULL ? 1000000LL : g.get<long long>();
+      if (v < 3 || v > 64) r.fail(f + ".generators_per_contact", "expected an integer in [3, 64], got " + g.dump());
+      generators = static_cast<int>(v);
     }
     const json& contacts = r.member(c, "contacts", f);
     if (!contacts.is_array()) r.fail(f + ".contacts", "expected an array of {p, n}");

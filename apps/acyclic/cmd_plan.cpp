@@ -8,6 +8,8 @@
 #include <filesystem>
 
 #include "acyclic/core/error.hpp"
+#include "acyclic/core/files.hpp"
+#include "acyclic/core/limits.hpp"
 #include "acyclic/io/html_viewer.hpp"
 #include "acyclic/io/plan_io.hpp"
 #include "acyclic/io/problem_io.hpp"
@@ -33,14 +35,15 @@ void registerPlan(CLI::App& app, Runner& run) {
   sub->add_flag("--force", force, "overwrite the default output file when it exists");
   static std::string html;
   sub->add_option("--html", html, "also write the plan as a self-contained HTML viewer page (see 'acyclic view')");
-  auto* seedOpt = sub->add_option("--seed", seed, "seed (overrides the problem's parameters.seed)");
-  auto* timeOpt =
-      sub->add_option("--time-limit", timeLimit, "whole planning time limit in s (overrides parameters.time_limit)")
-          ->check(CLI::PositiveNumber);
+  auto* seedOpt = sub->add_option("--seed", seed, "seed in [0, 2^64 - 1] (overrides the problem's parameters.seed)")
+                      ->check(SeedValidator());
+  auto* timeOpt = sub->add_option("--time-limit", timeLimit,
+                                  "whole planning time limit in s, in (0, 604800] (overrides parameters.time_limit)")
+                      ->check(FinitePositive(limits::kMaxTimeLimit));
   auto* threadsOpt = sub->add_option("--threads", threads,
                                      "independently seeded attempts run in parallel, the first success in attempt "
-                                     "order kept (overrides parameters.threads)")
-                         ->check(CLI::PositiveNumber);
+                                     "order kept, 1 to 256 (overrides parameters.threads)")
+                         ->check(CLI::Range(1, limits::kMaxThreads));
   sub->callback([&run, seedOpt, timeOpt, threadsOpt]() {
     const bool hasSeed = seedOpt->count() > 0, hasTime = timeOpt->count() > 0, hasThreads = threadsOpt->count() > 0;
     run = [hasSeed, hasTime, hasThreads]() {
@@ -61,10 +64,21 @@ void registerPlan(CLI::App& app, Runner& run) {
             throw InputError(editPlanPath(out, static_cast<int>(i)), "output",
                              "exists; pass --force to overwrite it or -o to choose another file (nothing planned)");
       }
+      // Every output is checked writable before any planning (a missing folder, a directory,
+      // /proc/version): bad input, reported at once rather than after minutes of planning.
+      checkWritable(out, "-o");
+      for (std::size_t i = 1; i <= problem.edits.size(); ++i)
+        checkWritable(editPlanPath(out, static_cast<int>(i)), "-o");
+      if (!html.empty()) checkWritable(html, "--html");
       // With scene edits, one set-up (ROMs, sample databases) serves the first plan and every replan.
       std::shared_ptr<const PlannerSetup> setup;
-      if (!problem.edits.empty()) setup = Planner().prepare(problem);
-      PlanResult r = setup ? Planner().solve(problem, *setup) : Planner().solve(problem);
+      PlanResult r;
+      try {
+        if (!problem.edits.empty()) setup = Planner().prepare(problem);
+        r = setup ? Planner().solve(problem, *setup) : Planner().solve(problem);
+      } catch (const InputError& e) {  // a derived count over its limit (parameters.step): name the problem file
+        throw e.withFile(file);
+      }
       if (setup) {
         r.plan.timings["setup"] = setup->seconds;
         r.plan.timings["total"] += setup->seconds;

@@ -21,10 +21,10 @@ void registerVerify(CLI::App& app, Runner& run) {
   sub->add_option("--contact-tolerance", options.contactTolerance,
                   "m: contact point to surface, effector to contact placement, sole corners")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(FinitePositive(1.0));
   sub->add_option("--normal-tolerance", options.normalTolerance, "degrees: normals alignment")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(FinitePositive(90.0));
   sub->add_flag("-q,--quiet", quiet, "Print nothing; the exit code tells");
   static int editCount = 0;
   auto* editsOpt = sub->add_option("--edits", editCount,

@@ -3,6 +3,7 @@
 // the page cannot be made (three.js missing, output not writable).
 #include <cstdio>
 
+#include "acyclic/core/error.hpp"
 #include "acyclic/core/files.hpp"
 #include "acyclic/io/html_viewer.hpp"
 #include "acyclic/io/plan_io.hpp"
@@ -30,6 +31,12 @@ void registerView(CLI::App& app, Runner& run) {
   sub->add_flag("-q,--quiet", quiet, "Print nothing");
   sub->callback([&run]() {
     run = []() {
+      // Bad input, reported before any work: a named three.js that is not there, an output
+      // that cannot be written.
+      if (!options.threeJsPath.empty())
+        if (const std::string why = whyNotReadable(options.threeJsPath); !why.empty())
+          throw InputError(options.threeJsPath, "--three", "three.js " + why);
+      checkWritable(output, "-o");
       const Problem problem = loadProblem(problemFile);
       const Plan plan = readPlan(planFile, problem);
       options.frictionCones = !noCones;
