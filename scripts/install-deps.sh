@@ -41,5 +41,8 @@ fi
 
 echo "install-deps: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# On a fresh machine an automatic apt run (unattended-upgrades, cloud-init) often holds the
+# dpkg lock: wait for it (up to ACYCLIC_APT_LOCK_TIMEOUT s, default 600) instead of failing.
+LOCK_TIMEOUT="${ACYCLIC_APT_LOCK_TIMEOUT:-600}"
+$SUDO apt-get -o DPkg::Lock::Timeout="$LOCK_TIMEOUT" update -qq
+$SUDO apt-get -o DPkg::Lock::Timeout="$LOCK_TIMEOUT" install -y -qq --no-install-recommends "${missing[@]}"
