@@ -3,6 +3,7 @@
 // collision is a planning failure (exit 1) that says why; `verify` of a plan that does not
 // match its problem (another robot, missing joints, wrong extra root joints) is bad input too.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <array>
 #include <cstdio>
@@ -44,8 +45,10 @@ struct Output {
 };
 
 // Runs the CLI in `dir` with stdout and stderr captured separately.
-Output runIn(const std::string& dir, const std::string& args, const std::string& errFile) {
-  const std::string cmd = "cd '" + dir + "' && " + ACYCLIC_CLI_PATH + " " + args + " 2>'" + errFile + "'";
+// `args` follow the CLI, or are the whole command when `cli` is false.
+Output runIn(const std::string& dir, const std::string& args, const std::string& errFile, bool cli = true) {
+  const std::string cmd = "cd '" + dir + "' && " + (cli ? std::string(ACYCLIC_CLI_PATH) + " " : std::string()) + args +
+                          " 2>'" + errFile + "'";
   const acyclic::test::ShellRun r = acyclic::test::runShell(cmd);
   std::ifstream e(errFile);
   std::stringstream err;
@@ -77,11 +80,63 @@ TEST(BadInputs, CorpusGivesOneLineErrorsAndExitCode2) {
       EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
       EXPECT_TRUE(r.err.find(".yaml") != std::string::npos || r.err.find(".urdf") != std::string::npos ||
                   r.err.find(".stl") != std::string::npos || r.err.find(".obj") != std::string::npos ||
-                  r.err.find(".json") != std::string::npos)
+                  r.err.find(".json") != std::string::npos || r.err.find(".srdf") != std::string::npos)
           << "the message names no file: " << r.err;
       EXPECT_FALSE(std::filesystem::exists(planOut)) << "bad input must not write a plan";
     } else {
       EXPECT_NE((r.out + r.err).find(c.expected), std::string::npos) << r.out << r.err;
     }
   }
+}
+
+// Command-line flags and special files (issue 20): each refused with exit 2 and one line
+// before any planning, under `timeout` so that a regression to blocking shows as a failure.
+TEST(BadInputs, FlagsOutputsAndSpecialFilesAreBadInput) {
+  const auto tmp = std::filesystem::temp_directory_path() / "acyclic_test_bad_flags";
+  std::filesystem::create_directories(tmp);
+  const std::string dir = tmp.string();
+  const std::string problem = std::string(ACYCLIC_DATA_DIR) + "/problems/hrp2_stairs.yaml";
+  const std::string plan = std::string(ACYCLIC_TEST_DATA_DIR) + "/bad/hrp2_plan.json";
+  const std::string fifo = (tmp / "fifo.yaml").string();
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string errFile = (tmp / "stderr.txt").string();
+  const std::string out = (tmp / "out.json").string();
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"plan " + problem + " -o " + out + " --time-limit nan", "--time-limit: expected a finite number in (0, 604800]"},
+      {"plan " + problem + " -o " + out + " --time-limit 1e9", "--time-limit"},
+      {"plan " + problem + " -o " + out + " --seed -5", "expected a seed: an integer in [0, 18446744073709551615]"},
+      {"plan " + problem + " -o " + out + " --seed 99999999999999999999", "above 18446744073709551615"},
+      {"plan " + problem + " -o " + out + " --threads 100000", "--threads"},
+      {"verify " + problem + " " + plan + " --contact-tolerance nan", "--contact-tolerance: expected a finite number"},
+      {"verify " + problem + " " + plan + " --normal-tolerance inf", "--normal-tolerance"},
+      {"view " + problem + " " + plan + " -o " + dir + "/v.html --three /nonexistent.js",
+       "/nonexistent.js: --three: three.js not found"},
+      {"view " + problem + " " + plan + " -o /nonexistent/v.html",
+       "cannot write: folder '/nonexistent' does not exist"},
+      {"plan " + problem + " -o /nonexistent/plan.json", "/nonexistent/plan.json: -o: cannot write: folder"},
+      {"plan " + problem + " -o /proc/version", "/proc/version: -o: cannot write in folder '/proc'"},
+      {"plan " + problem + " -o " + dir, "-o: is a directory"},
+      {"plan " + problem + " -o " + out + " --html /nonexistent/p.html", "--html: cannot write"},
+      {"teleport", "unknown subcommand 'teleport' (expected one of: info, "},
+      {"plan " + fifo, "fifo.yaml: is not a regular file"},
+      {"info " + fifo, "fifo.yaml: is not a regular file"},
+      {"verify " + problem + " " + fifo, "fifo.yaml: is not a regular file"},
+      {"plan /dev/zero -o " + out, "/dev/zero: is not a regular file"},
+      {"verify " + problem + " /dev/zero", "/dev/zero: is not a regular file"},
+      {"rom " + fifo + " -o " + dir, "fifo.yaml: is not a regular file"},
+      {"rom " + problem + " --samples 100000000000 -o " + dir, "--samples"},
+  };
+  for (const auto& [args, expected] : cases) {
+    SCOPED_TRACE(args);
+    std::filesystem::remove(out);
+    const Output r = runIn(dir, "timeout 30 " + std::string(ACYCLIC_CLI_PATH) + " " + args, errFile, false);
+    EXPECT_EQ(r.code, 2) << r.out << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("acyclic: error: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+    EXPECT_EQ(r.out.find("states"), std::string::npos) << "planned before refusing: " << r.out;
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
+  std::filesystem::remove(fifo);
 }

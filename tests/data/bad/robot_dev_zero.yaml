@@ -1,0 +1,4 @@
+robot: /dev/zero
+scene: ../../../data/scenes/stairs.yaml
+start: {root: {xyz: [0, 0, 0.6487]}}
+goal: {root: {xyz: [2.1, 0, 1.0987]}}

@@ -1,0 +1,8 @@
+urdf: tiny.urdf
+srdf: malformed.srdf
+limbs:
+  - name: l
+    root_joint: j1
+    effector_frame: b
+reference_postures:
+  ref: {}

@@ -1,0 +1,2 @@
+obstacles:
+  - {name: a, box: {size: [1e300, 1, 1]}}
