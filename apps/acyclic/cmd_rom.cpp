@@ -24,12 +24,8 @@ void registerRom(CLI::App& app, Runner& run) {
   static std::uint64_t seed = 0;
   sub->add_option("ROBOT", file, "robot description (ROBOT.yaml)")->required();
   sub->add_option("--limb", limbs, "limb to build (repeatable; default: every limb)");
-  sub->add_option("--samples", samples, "collision-free configurations sampled per limb")
-      ->capture_default_str()
-      ->check(CLI::Range(1L, 10000000L));
-  sub->add_option("--faces", faces, "most faces of each simplified volume (>= 4)")
-      ->capture_default_str()
-      ->check(CLI::Range(4, 100000));
+  sub->add_option("--samples", samples, "collision-free configurations sampled per limb")->capture_default_str();
+  sub->add_option("--faces", faces, "most faces of each simplified volume (>= 4)")->capture_default_str();
   sub->add_option("--seed", seed, "seed of the sampling")->capture_default_str()->check(SeedValidator());
   sub->add_option("-o,--output", outDir, "output folder (created if needed)")->capture_default_str();
   sub->add_option("--format", format, "mesh format")->check(CLI::IsMember({"obj", "stl"}))->capture_default_str();
@@ -38,6 +34,10 @@ void registerRom(CLI::App& app, Runner& run) {
       if (samples <= 0)
         throw InputError("", "--samples", "expected a number of samples > 0, got " + std::to_string(samples));
       if (faces < 4) throw InputError("", "--faces", "expected at least 4 faces, got " + std::to_string(faces));
+      if (samples > 10000000L)
+        throw InputError("", "--samples", "expected at most 10000000 samples, got " + std::to_string(samples));
+      if (faces > 100000)
+        throw InputError("", "--faces", "expected at most 100000 faces, got " + std::to_string(faces));
       const RobotDescription d = loadRobotDescription(file);
       std::vector<int> which;
       for (const auto& name : limbs) {

@@ -230,7 +230,8 @@ TEST(RobotModel, NonFiniteAndDegenerateValuesNameTheirElement) {
            limit + " effort='1' velocity='1'/></joint></robot>";
   };
   EXPECT_THAT(errorOf([&] { RobotModel::fromUrdfString(urdf("lower='nan' upper='1'", "1 1 1"), "r.urdf"); }),
-              HasSubstr("r.urdf: malformed URDF: lower value (nan) is not a valid float (Could not parse limit element for joint [j1])"));
+              HasSubstr("r.urdf: malformed URDF: lower value (nan) is not a valid float (Could not parse limit element "
+                        "for joint [j1])"));
   EXPECT_THAT(errorOf([&] { RobotModel::fromUrdfString(urdf("lower='-1' upper='1'", "0 0 0"), "r.urdf"); }),
               HasSubstr("r.urdf: link 'a' collision 0 scale: expected 3 finite factors in (0, 1000], got 0 0 0"));
   EXPECT_THAT(errorOf([&] { RobotModel::fromUrdfString(urdf("lower='-1' upper='1'", "1e300 1 1"), "r.urdf"); }),
