@@ -253,8 +253,8 @@ void registerBench(CLI::App& app, Runner& run) {
   static std::uint64_t seed = 0;
   static std::vector<std::string> mergeParts;
   sub->add_option("PROBLEM", problemFile, "problem file (YAML); not with --merge");
-  sub->add_option("--runs", runs, "number of runs")->capture_default_str()->check(CLI::PositiveNumber);
-  sub->add_option("--seed", seed, "seed of the first run")->capture_default_str();
+  sub->add_option("--runs", runs, "number of runs")->capture_default_str()->check(CLI::Range(1, 1000000));
+  sub->add_option("--seed", seed, "seed of the first run")->capture_default_str()->check(SeedValidator());
   sub->add_option("-o,--output", output,
                   "also write the results as JSON to this file (with --shard: the shard's JSON lines, one per run)");
   static bool verify = false;
@@ -281,6 +281,7 @@ void registerBench(CLI::App& app, Runner& run) {
     if (problemFile.empty()) throw CLI::RequiredError("PROBLEM");
     run = []() {
       Problem problem = loadProblem(problemFile);
+      if (!output.empty()) checkWritable(output, "-o");
       int shardIndex = 0, shardCount = 1;
       const bool sharded = !shard.empty() && parseShard(shard, shardIndex, shardCount);
       PlannerOptions po;

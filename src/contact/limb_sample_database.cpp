@@ -12,6 +12,7 @@
 
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/files.hpp"
+#include "acyclic/core/limits.hpp"
 #include "acyclic/core/log.hpp"
 #include "acyclic/core/progress.hpp"
 #include "acyclic/core/rng.hpp"
@@ -502,7 +503,7 @@ LimbSampleDatabase loadOrBuildSampleDatabase(const RobotDescription& d, int limb
   const std::uint64_t key = sampleDatabaseKey(d, limbIndex, p);
   if (fileExists(st.path)) {
     try {
-      LimbSampleDatabase db = LimbSampleDatabase::deserialize(readFile(st.path), key, st.path);
+      LimbSampleDatabase db = LimbSampleDatabase::deserialize(readFile(st.path, limits::kMaxCacheFileBytes), key, st.path);
       if (db.size() == p.samples &&
           db.jointCount() == static_cast<int>(d.limbs[static_cast<std::size_t>(limbIndex)].joints.size())) {
         // Keyed by content: a renamed or reordered limb reuses the file under its current name.
