@@ -76,10 +76,43 @@ inline void ccdTriangleCenter(const void* obj, ccd_vec3_t* out) {
   out->v[0] = w.x(), out->v[1] = w.y(), out->v[2] = w.z();
 }
 
-/// First triangle of `bvh` (placed at X_WO) intersecting `shape` (placed at X_WS), -1 if none.
-/// `stack` is reused scratch (no allocation once grown).
+/// A node's OBB (in the obstacle frame) for libccd, its extents widened by a margin.
+struct CcdObb {
+  Mat3 axis;
+  Vec3 centre, extent;
+};
+inline void ccdObbSupport(const void* obj, const ccd_vec3_t* dir, ccd_vec3_t* out) {
+  const auto& b = *static_cast<const CcdObb*>(obj);
+  const Vec3 d(dir->v[0], dir->v[1], dir->v[2]);
+  Vec3 w = b.centre;
+  for (int k = 0; k < 3; ++k) w += (b.axis.col(k).dot(d) >= 0 ? b.extent[k] : -b.extent[k]) * b.axis.col(k);
+  out->v[0] = w.x(), out->v[1] = w.y(), out->v[2] = w.z();
+}
+inline void ccdObbCenter(const void* obj, ccd_vec3_t* out) {
+  const auto& b = *static_cast<const CcdObb*>(obj);
+  out->v[0] = b.centre.x(), out->v[1] = b.centre.y(), out->v[2] = b.centre.z();
+}
+
+/// Accepts every triangle (the default leaf filter of firstIntersectingTriangle).
+struct AnyTriangle {
+  bool operator()(int) const { return true; }
+};
+
+/// Below this many triangles a node's OBB is not tested against the shape itself (the shape's
+/// bounding box test only): the MPR test costs about as much as a triangle's.
+constexpr int kShapeNodeTestMin = 16;
+
+/// First triangle of `bvh` (placed at X_WO) intersecting `shape` (placed at X_WS) and accepted
+/// by `accept(triangle)`, -1 if none. `stack` is reused scratch (no allocation once grown).
+/// `shapeNodeTests`: nodes of at least kShapeNodeTestMin triangles whose OBB meets the
+/// shape's box are also tested against the shape itself (MPR, OBB widened by 1e-5 m, ten
+/// times libccd's tolerance), so that a large mesh under a large shape costs what the
+/// triangles near the shape's surface cost, not what the triangles in its box cost. The
+/// pruned subtrees hold no intersecting triangle: the first one found is the same either way.
+template <class Accept = AnyTriangle>
 inline int firstIntersectingTriangle(const fcl::BVHModel<fcl::OBBRSSd>& bvh, const Iso3& X_WO, CcdShape& shape,
-                                     const Iso3& X_WS, const ShapeBox& box, std::vector<int>& stack) {
+                                     const Iso3& X_WS, const ShapeBox& box, std::vector<int>& stack,
+                                     const Accept& accept = Accept(), bool shapeNodeTests = false) {
   if (bvh.num_tris <= 0) return -1;
   const Iso3 X_OS = X_WO.inverse() * X_WS;
   shape.R = X_OS.linear();
@@ -95,6 +128,10 @@ inline int firstIntersectingTriangle(const fcl::BVHModel<fcl::OBBRSSd>& bvh, con
   ccd.max_iterations = 500;  // FCL's libccd solver settings
   ccd.mpr_tolerance = 1e-6;
   CcdTriangle tri;
+  ccd_t nodeCcd = ccd;
+  nodeCcd.support2 = ccdObbSupport;
+  nodeCcd.center2 = ccdObbCenter;
+  CcdObb nodeBox;
   stack.clear();
   stack.push_back(0);
   while (!stack.empty()) {
@@ -109,12 +146,19 @@ inline int firstIntersectingTriangle(const fcl::BVHModel<fcl::OBBRSSd>& bvh, con
     if (fcl::obbDisjoint<double>(B, T, obb.extent, box.halfExtent)) continue;
     if (node.isLeaf()) {
       const int t = node.primitiveId();
+      if (!accept(t)) continue;
       const fcl::Triangle& ids = bvh.tri_indices[t];
       tri.a = bvh.vertices[ids[0]];
       tri.b = bvh.vertices[ids[1]];
       tri.c = bvh.vertices[ids[2]];
       if (ccdMPRIntersect(&shape, &tri, &ccd)) return t;
     } else {
+      if (shapeNodeTests && node.num_primitives >= kShapeNodeTestMin) {
+        nodeBox.axis = obb.axis;
+        nodeBox.centre = obb.To;
+        nodeBox.extent = obb.extent.array() + 1e-5;
+        if (!ccdMPRIntersect(&shape, &nodeBox, &nodeCcd)) continue;
+      }
       stack.push_back(node.rightChild());
       stack.push_back(node.leftChild());
     }

@@ -8,7 +8,12 @@
 
 namespace acyclic {
 
-namespace {}  // namespace
+namespace {
+// Contact obstacles of more triangles are not copied into the merged surfaces of a filter
+// (a copy, and a BVH build, per checker and filter: linear in the scene) but tested in place
+// with the filter applied per triangle.
+constexpr std::size_t kMergeMaxTriangles = 4096;
+}  // namespace
 
 std::string ReachabilityResult::reason() const {
   if (valid) return "valid";
@@ -82,6 +87,10 @@ std::unique_ptr<ReachabilityChecker::FilteredSurfaces> ReachabilityChecker::merg
   for (std::size_t o = 0; o < scene_.size(); ++o) {
     const Obstacle& ob = scene_.obstacle(o);
     if (contactOnly && !ob.contact()) continue;
+    if (ob.triangleCount() > kMergeMaxTriangles) {  // tested in place, filtered per triangle
+      f->large.push_back(static_cast<int>(o));
+      continue;
+    }
     const auto& normals = ob.worldNormals();
     const auto& world = ob.worldMesh();
     for (std::size_t t = 0; t < normals.size(); ++t) {
@@ -111,24 +120,45 @@ bool ReachabilityChecker::limbTest(int limb, const Iso3& X_WR, const RootConfigu
   const auto k = static_cast<std::size_t>(limb);
   if (!lastSurfaces_[k] || lastSurfaces_[k]->filter != filter) lastSurfaces_[k] = &surfaces(filter);
   const FilteredSurfaces& fs = *lastSurfaces_[k];
-  if (fs.scene.empty()) return false;
+  if (fs.scene.empty() && fs.large.empty()) return false;
   const LimbVolume& v = volumes_.limbs()[k];
   const Iso3 X_WL = X_WR * v.limbRootInRoot(q0.extraJoints);
   const detail::ShapeBox& sb = limbBounds_[k];
   const Vec3 reach = X_WL.linear().cwiseAbs() * sb.halfExtent;
   const Vec3 centre = X_WL * sb.center;
-  const Obstacle& surfaces = fs.scene.obstacle(0);
-  if (!surfaces.bounds().intersects(Eigen::AlignedBox3d(centre - reach, centre + reach))) return false;
+  const Eigen::AlignedBox3d aabb(centre - reach, centre + reach);
   detail::CcdShape cs;
   cs.points = v.rom.mesh.vertices.data();
   cs.count = v.rom.vertexCount();
   cs.centerS = limbCentres_[k];
-  const int t = detail::firstIntersectingTriangle(*surfaces.bvh(), surfaces.pose(), cs, X_WL, sb, stack_);
-  if (t < 0) return false;
-  const auto& src = fs.source[static_cast<std::size_t>(t)];
-  obstacle = src.first;
-  triangle = src.second;
-  return true;
+  if (!fs.scene.empty()) {
+    const Obstacle& surfaces = fs.scene.obstacle(0);
+    if (surfaces.bounds().intersects(aabb)) {
+      const int t = detail::firstIntersectingTriangle(*surfaces.bvh(), surfaces.pose(), cs, X_WL, sb, stack_);
+      if (t >= 0) {
+        const auto& src = fs.source[static_cast<std::size_t>(t)];
+        obstacle = src.first;
+        triangle = src.second;
+        return true;
+      }
+    }
+  }
+  const Vec3 up = filter.up.normalized();
+  const double cosMax = std::cos(filter.maxAngle);
+  const bool any = filter.maxAngle >= 3.14159265358979323846;
+  for (const int o : fs.large) {
+    const Obstacle& ob = scene_.obstacle(static_cast<std::size_t>(o));
+    if (!ob.bounds().intersects(aabb)) continue;
+    const std::vector<Vec3>& normals = ob.worldNormals();
+    const auto accept = [&](int t) { return any || normals[static_cast<std::size_t>(t)].dot(up) >= cosMax; };
+    const int t = detail::firstIntersectingTriangle(*ob.bvh(), ob.pose(), cs, X_WL, sb, stack_, accept, true);
+    if (t >= 0) {
+      obstacle = o;
+      triangle = t;
+      return true;
+    }
+  }
+  return false;
 }
 
 int ReachabilityChecker::trunkHit(int box, const Iso3& X_WB) {

@@ -293,3 +293,74 @@ TEST(ReachabilityChecker, AgreesWithFclSceneQueries) {
   EXPECT_GT(touching, 500);
   EXPECT_GT(colliding, 100);
 }
+
+// A terrain of more than 4096 triangles is tested in place (filter per triangle, limb volume
+// against inner nodes) instead of being merged: the answers equal those on the same triangles
+// cut into small tiles (merged path), with and without a surface filter, and FCL's collide().
+TEST(ReachabilityChecker, LargeTerrainInPlaceAgreesWithMergedTiles) {
+  const Robot& r = hrp2();
+  const int n = 80;  // 2 n^2 = 12800 triangles over 4 m x 4 m
+  const double step = 4.0 / n;
+  auto z = [](double x, double y) { return 0.25 * std::sin(3 * x) * std::cos(2 * y) + 0.1 * std::sin(7 * y); };
+  TriangleMesh whole;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i)
+      whole.vertices.emplace_back(-1 + step * i, -2 + step * j, z(-1 + step * i, -2 + step * j));
+  Scene tiles;
+  TriangleMesh tile;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
+      whole.triangles.emplace_back(a, b, c);
+      whole.triangles.emplace_back(a, c, d);
+      for (const Vec3i& t : {Vec3i(a, b, c), Vec3i(a, c, d)}) {
+        const int base = static_cast<int>(tile.vertices.size());
+        for (int k = 0; k < 3; ++k) tile.vertices.push_back(whole.vertices[static_cast<std::size_t>(t[k])]);
+        tile.triangles.emplace_back(base, base + 1, base + 2);
+      }
+    }
+    if (j % 8 == 7) {  // 8 rows: 1280 triangles per tile
+      tiles.add(Obstacle("tile" + std::to_string(j / 8), tile));
+      tile = TriangleMesh();
+    }
+  }
+  Scene terrain;
+  terrain.add(Obstacle("terrain", whole));
+  ASSERT_GT(terrain.obstacle(0).triangleCount(), 4096u);
+  ReachabilityChecker inPlace(r.v, terrain), merged(r.v, tiles);
+  SceneQueryData data;
+  CollisionRequest contactOnly;
+  contactOnly.filter.contactOnly = true;
+  CollisionResult res;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> roms;
+  for (const auto& l : r.v.limbs()) {
+    auto vertices =
+        std::make_shared<std::vector<fcl::Vector3d>>(l.rom.mesh.vertices.begin(), l.rom.mesh.vertices.end());
+    auto faces = std::make_shared<std::vector<int>>();
+    for (const auto& t : l.rom.mesh.triangles) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+    roms.push_back(
+        std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Convexd>(vertices, l.rom.faceCount(), faces)));
+  }
+  const SurfaceFilter steepOnly{0.35};  // 20 deg of vertical: part of the bumps only
+  Rng rng(91);
+  int touching = 0, filteredOut = 0;
+  for (int i = 0; i < 600; ++i) {
+    const RootConfiguration q =
+        standing(r, Vec3(rng.uniform(-0.5, 2.5), rng.uniform(-1.5, 1.5), rng.uniform(0.3, 1.4)), rng.uniform(-3, 3));
+    for (int k = 0; k < r.v.limbCount(); ++k) {
+      const bool any = inPlace.limbTouches(k, q);
+      ASSERT_EQ(any, merged.limbTouches(k, q)) << "limb " << k << " at " << q.position.transpose();
+      const bool steep = inPlace.limbTouches(k, q, steepOnly);
+      ASSERT_EQ(steep, merged.limbTouches(k, q, steepOnly)) << "limb " << k << " at " << q.position.transpose();
+      auto& o = *roms[static_cast<std::size_t>(k)];
+      o.setTransform(fcl::Transform3d(r.v.limbRootPlacement(k, q).matrix()));
+      o.computeAABB();
+      res.clear();
+      ASSERT_EQ(any, collide(terrain, o, contactOnly, res, data)) << "limb " << k;
+      touching += any;
+      filteredOut += any && !steep;
+    }
+  }
+  EXPECT_GT(touching, 300);
+  EXPECT_GT(filteredOut, 50);
+}

@@ -110,13 +110,15 @@ class ReachabilityChecker {
   std::vector<detail::ShapeBox> limbBounds_;  // their boxes in that frame
   std::vector<Vec3> limbCentres_;             // vertex centroids (interior points)
   // The contact surfaces a filter accepts, as a scene of their own: one obstacle holding the
-  // accepted triangles of every contact obstacle (world frame). One collision query against
+  // accepted triangles of every small contact obstacle (world frame; the large ones are
+  // tested in place, `large`). One collision query against
   // it, stopping at the first hit, is exact (no hit on a rejected triangle can hide an
   // accepted one). Built on first use of a filter and after refresh().
   struct FilteredSurfaces {
     SurfaceFilter filter;
     Scene scene;
     std::vector<std::pair<int, int>> source;  ///< merged triangle -> (scene obstacle, triangle)
+    std::vector<int> large;                   ///< large contact obstacles, tested in place
   };
   std::unique_ptr<FilteredSurfaces> merge(const SurfaceFilter& filter, bool contactOnly) const;
   const FilteredSurfaces& surfaces(const SurfaceFilter& filter);
