@@ -151,6 +151,58 @@ struct Traversal {
   }
 };
 
+// Obstacles with at most this many triangles, or mostly inside the box, are scanned whole:
+// their BVH would cost more.
+constexpr std::size_t kScanTriangles = 64;
+
+// The triangles of `ob` whose world AABB may intersect boxW, increasing (a superset of those
+// whose AABB does: the caller tests each one exactly). Large obstacles descend their BVH
+// (OBBRSS in the obstacle frame): an inner node is kept when the bounding sphere of its OBB
+// (widened by a rounding slack) meets boxW, so the cost follows the triangles near the box,
+// not the mesh; leaves are kept untested (the caller's exact test follows). Sorting keeps the
+// scan order of the whole-mesh loop, hence the same ties and results.
+void trianglesNear(const Obstacle& ob, const Eigen::AlignedBox3d& boxW, std::vector<int>& out,
+                   std::vector<int>& stack) {
+  out.clear();
+  const std::size_t n = ob.triangleCount();
+  // The part of the obstacle's bounds the box covers (axes thinner than 1 cm count whole):
+  // above 1/32 so many triangles are kept that the scan's quick rejects cost less than the
+  // descent and the sort (10^5-triangle terrain under a HyQ leg: +17 % instructions).
+  double covered = 1;
+  const Eigen::AlignedBox3d& b = ob.bounds();
+  for (int a = 0; a < 3; ++a) {
+    const double len = b.max()[a] - b.min()[a];
+    if (len < 0.01) continue;
+    covered *= std::max(0.0, std::min(b.max()[a], boxW.max()[a]) - std::max(b.min()[a], boxW.min()[a])) / len;
+  }
+  if (n <= kScanTriangles || covered > 1.0 / 32) {
+    for (std::size_t t = 0; t < n; ++t) out.push_back(static_cast<int>(t));
+    return;
+  }
+  const ObstacleBvh& bvh = *ob.bvh();
+  const Mat3 R = ob.pose().linear();
+  const Vec3 p = ob.pose().translation();
+  const Vec3 lo = boxW.min(), hi = boxW.max();
+  stack.clear();
+  stack.push_back(0);
+  while (!stack.empty()) {
+    const int i = stack.back();
+    stack.pop_back();
+    const auto& node = bvh.getBV(i);
+    if (node.isLeaf()) {
+      out.push_back(node.primitiveId());
+      continue;
+    }
+    const fcl::OBBd& obb = node.bv.obb;
+    const Vec3 c = R * obb.To + p;
+    const double r = obb.extent.norm() * (1 + 1e-12) + 1e-9 * (1 + c.cwiseAbs().maxCoeff());
+    if (((c.array() - r) > hi.array()).any() || ((c.array() + r) < lo.array()).any()) continue;
+    stack.push_back(node.rightChild());
+    stack.push_back(node.leftChild());
+  }
+  std::sort(out.begin(), out.end());
+}
+
 }  // namespace
 
 void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, const Iso3& X_WL,
@@ -181,7 +233,9 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
     if (!request.filter.accepts(ob) || !ob.bounds().intersects(boxW)) continue;
     const TriangleMesh& mesh = ob.worldMesh();
     const std::vector<Vec3>& normals = ob.worldNormals();
-    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    trianglesNear(ob, boxW, data.nearTriangles, data.bvhStack);
+    for (const int ti : data.nearTriangles) {
+      const auto t = static_cast<std::size_t>(ti);
       const Vec3i& tri = mesh.triangles[t];
       const Vec3& a = mesh.vertices[static_cast<std::size_t>(tri[0])];
       const Vec3& b = mesh.vertices[static_cast<std::size_t>(tri[1])];

@@ -261,3 +261,48 @@ TEST(CandidateRetrieval, OctreeQueryEqualsBruteForceOnAFineTerrain) {
   }
   EXPECT_GE(nonEmpty, 8);
 }
+
+// On a terrain much larger than a limb's reach the triangles near the database come from a
+// BVH query instead of a scan of the mesh (docs/contact-generation.md, step 1): the result
+// still equals the brute-force scan, with the terrain posed (rotated, shifted) in the world.
+TEST(CandidateRetrieval, OctreeQueryEqualsBruteForceOnALargeTerrain) {
+  TriangleMesh terrain;
+  const int n = 120;  // 12 m x 12 m, 10 cm cells: 28 800 triangles
+  const double step = 0.1;
+  Rng rng(47);
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) terrain.vertices.emplace_back(-6 + step * i, -6 + step * j, rng.uniform(-0.03, 0.03));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const int a = i * (n + 1) + j, b = a + (n + 1);
+      terrain.triangles.emplace_back(a, b, b + 1);
+      terrain.triangles.emplace_back(a, b + 1, a + 1);
+    }
+  Scene scene;
+  scene.add(Obstacle("terrain", terrain,
+                     makeIso(Vec3(0.1, -0.2, 0.01), Quat(Eigen::AngleAxisd(0.4, Vec3::UnitZ())) *
+                                                        Quat(Eigen::AngleAxisd(0.03, Vec3::UnitX())))));
+  CandidateResult r;
+  CandidateQueryData data;
+  CandidateRequest req;
+  int nonEmpty = 0;
+  Rng poses(8);
+  for (const auto& [d, limb] : {std::pair{&test::hyq(), "lf"}, std::pair{&test::hrp2(), "rleg"}}) {
+    const LimbSampleDatabase& db = test::database(*d, limb);
+    for (int k = 0; k < 6; ++k) {
+      VecX q = d->defaultConfiguration();
+      const double h = d == &test::hyq() ? 0.55 : 0.65;
+      setRootPlacement(d->model, q,
+                       makeIso(Vec3(poses.uniform(-3, 3), poses.uniform(-3, 3), h + poses.uniform(0, 0.1)),
+                               Quat(Eigen::AngleAxisd(poses.uniform(-3, 3), Vec3::UnitZ()))));
+      const Iso3 X_WL = limbRoot(*d, limb, q);
+      req.epsilon = k % 2 ? 0.03 : 0.01;
+      findCandidates(db, scene, X_WL, req, r, data);
+      // The BVH query, not the scan, gave the near triangles: far fewer than the mesh's.
+      EXPECT_LT(data.nearTriangles.size(), scene.triangleCount() / 16);
+      expectSameSets(resolveCandidates(db, X_WL, r, data), bruteForceFiltered(db, scene, X_WL, req));
+      nonEmpty += r.candidates.size() > 50 ? 1 : 0;
+    }
+  }
+  EXPECT_GE(nonEmpty, 8);
+}

@@ -121,6 +121,8 @@ struct CandidateQueryData {
   std::vector<Block> blocks;
   std::vector<int> blockTriangles;  // [0, blockTriangleCount) in use; grown, never shrunk
   int blockTriangleCount = 0;
+  /// Triangles of one obstacle near the database's box (BVH query) and its stack.
+  std::vector<int> nearTriangles, bvhStack;
 };
 
 /// First phase of findCandidates: fills data.blocks (increasing sample ranges), a superset of
