@@ -3,11 +3,16 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
+#include <array>
 #include <assimp/Importer.hpp>
+#include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -61,8 +66,321 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
 }
 }  // namespace
 
+namespace {
+
+// ----------------------------------------------------------------------------------------
+// Native readers of the plain formats large scenes come in (binary STL, OBJ with only v and
+// f lines, PLY with one vertex and one face element): assimp's importers plus its
+// JoinIdenticalVertices take about 10 s for 10^6 triangles, these well under one. Anything they
+// do not handle exactly (ASCII STL, OBJ materials, groups or texture indices, other PLY
+// layouts) returns false and goes to assimp. Triangles keep the file's order (polygons as
+// fans, as assimp's triangulation); vertices are the file's (OBJ, PLY) or the distinct
+// corners in first-seen order (STL).
+
+std::string readBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) throw InputError(path, "", std::string("cannot open mesh file: ") + std::strerror(errno));
+  const std::streamsize n = in.tellg();
+  std::string bytes(static_cast<std::size_t>(std::max<std::streamsize>(0, n)), '\0');
+  in.seekg(0);
+  if (n > 0 && !in.read(&bytes[0], n)) throw InputError(path, "", "cannot read mesh file");
+  return bytes;
+}
+
+// Corners of a triangle soup merged by their exact float coordinates (open addressing).
+class CornerMerger {
+ public:
+  explicit CornerMerger(std::size_t corners) {
+    std::size_t cap = 16;
+    while (cap < 2 * corners) cap *= 2;
+    slots_.assign(cap, -1);
+    mask_ = cap - 1;
+  }
+  int add(const float p[3], TriangleMesh& mesh) {
+    std::uint32_t k[3];
+    std::memcpy(k, p, sizeof(k));
+    for (auto& v : k)
+      if (v == 0x80000000u) v = 0;  // -0 and +0 are the same point
+    std::uint64_t h = (k[0] * 0x9E3779B97F4A7C15ull) ^ (k[1] * 0xC2B2AE3D27D4EB4Full) ^ (k[2] * 0x165667B19E3779F9ull);
+    h ^= h >> 29;
+    for (std::size_t i = h & mask_;; i = (i + 1) & mask_) {
+      const int s = slots_[i];
+      if (s < 0) {
+        slots_[i] = static_cast<int>(keys_.size());
+        keys_.push_back({k[0], k[1], k[2]});
+        mesh.vertices.emplace_back(p[0], p[1], p[2]);
+        return slots_[i];
+      }
+      const auto& e = keys_[static_cast<std::size_t>(s)];
+      if (e[0] == k[0] && e[1] == k[1] && e[2] == k[2]) return s;
+    }
+  }
+
+ private:
+  std::vector<int> slots_;
+  std::vector<std::array<std::uint32_t, 3>> keys_;
+  std::size_t mask_ = 0;
+};
+
+bool readBinaryStl(const std::string& b, TriangleMesh& out) {
+  if (b.size() < 84) return false;
+  std::uint32_t n;
+  std::memcpy(&n, b.data() + 80, 4);
+  if (b.size() != 84 + 50 * static_cast<std::uint64_t>(n)) return false;  // ASCII (or broken): assimp
+  out.vertices.reserve(n / 2 + 16);
+  out.triangles.reserve(n);
+  CornerMerger merge(3 * static_cast<std::size_t>(n));
+  const char* p = b.data() + 84;
+  for (std::uint32_t t = 0; t < n; ++t, p += 50) {
+    float f[12];
+    std::memcpy(f, p, sizeof(f));
+    out.triangles.emplace_back(merge.add(f + 3, out), merge.add(f + 6, out), merge.add(f + 9, out));
+  }
+  return true;
+}
+
+const char* skipSpaces(const char* p, const char* end) {
+  while (p < end && (*p == ' ' || *p == '\t' || *p == '\r')) ++p;
+  return p;
+}
+
+bool parseDouble(const char*& p, const char* end, double& v) {
+  p = skipSpaces(p, end);
+  char* e = nullptr;
+  v = std::strtod(p, &e);  // the line ends in '\n' or the buffer's terminating '\0'
+  if (e == p || e > end) return false;
+  p = e;
+  return true;
+}
+
+bool parseLong(const char*& p, const char* end, long& v) {
+  p = skipSpaces(p, end);
+  char* e = nullptr;
+  v = std::strtol(p, &e, 10);
+  if (e == p || e > end) return false;
+  p = e;
+  return true;
+}
+
+bool readSimpleObj(const std::string& b, TriangleMesh& out) {
+  const char* p = b.c_str();
+  const char* end = p + b.size();
+  std::vector<int> poly;
+  while (p < end) {
+    const char* eol = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+    if (!eol) eol = end;
+    const char* q = skipSpaces(p, eol);
+    if (q + 1 < eol && q[0] == 'v' && (q[1] == ' ' || q[1] == '\t')) {
+      q += 1;
+      double x, y, z;
+      if (!parseDouble(q, eol, x) || !parseDouble(q, eol, y) || !parseDouble(q, eol, z)) return false;
+      out.vertices.emplace_back(x, y, z);
+    } else if (q + 1 < eol && q[0] == 'f' && (q[1] == ' ' || q[1] == '\t')) {
+      q += 1;
+      poly.clear();
+      while (true) {
+        q = skipSpaces(q, eol);
+        if (q >= eol) break;
+        long i;
+        if (!parseLong(q, eol, i)) return false;
+        if (q < eol && *q == '/') return false;  // texture / normal indices: assimp
+        const long nv = static_cast<long>(out.vertices.size());
+        if (i < 0) i += nv + 1;  // relative index
+        if (i < 1 || i > nv) return false;
+        poly.push_back(static_cast<int>(i - 1));
+      }
+      for (std::size_t k = 2; k < poly.size(); ++k) out.triangles.emplace_back(poly[0], poly[k - 1], poly[k]);
+    } else if (q < eol && *q != '#') {
+      return false;  // materials, groups, normals, ...: assimp
+    }
+    p = eol + 1;
+  }
+  return true;
+}
+
+// PLY with exactly the elements `vertex` (float or double x, y, z first, other scalar
+// properties after) and `face` (one list property), ASCII or binary little endian.
+bool readPly(const std::string& b, TriangleMesh& out) {
+  if (b.compare(0, 4, "ply\n") != 0 && b.compare(0, 5, "ply\r\n") != 0) return false;
+  const std::size_t headerEnd = b.find("end_header");
+  if (headerEnd == std::string::npos) return false;
+  std::istringstream header(b.substr(0, headerEnd));
+  std::string line, format;
+  std::size_t nv = 0, nf = 0;
+  std::vector<std::string> vertexTypes;
+  std::string countType, indexType;
+  int element = 0;  // 1 vertex, 2 face
+  auto size = [](const std::string& t) -> int {
+    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+    if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32") return 4;
+    if (t == "double" || t == "float64") return 8;
+    return 0;
+  };
+  while (std::getline(header, line)) {
+    std::istringstream ls(line);
+    std::string w;
+    ls >> w;
+    if (w == "format") {
+      ls >> format;
+    } else if (w == "element") {
+      std::string name;
+      std::size_t count = 0;
+      ls >> name >> count;
+      if (name == "vertex" && element == 0) {
+        element = 1, nv = count;
+      } else if (name == "face" && element == 1) {
+        element = 2, nf = count;
+      } else {
+        return false;
+      }
+    } else if (w == "property") {
+      std::string t;
+      ls >> t;
+      if (element == 1) {
+        if (t == "list" || size(t) == 0) return false;
+        vertexTypes.push_back(t);
+      } else if (element == 2) {
+        if (t != "list" || !indexType.empty()) return false;
+        ls >> countType >> indexType;
+        if (size(countType) == 0 || size(indexType) == 0 || indexType == "float" || indexType == "double") return false;
+      } else {
+        return false;
+      }
+    } else if (w != "comment" && w != "obj_info" && w != "ply" && !w.empty()) {
+      return false;
+    }
+  }
+  if (vertexTypes.size() < 3 || indexType.empty()) return false;
+  for (int k = 0; k < 3; ++k)
+    if (vertexTypes[k] != "float" && vertexTypes[k] != "double" && vertexTypes[k] != "float32" &&
+        vertexTypes[k] != "float64")
+      return false;
+  std::size_t pos = b.find('\n', headerEnd);
+  if (pos == std::string::npos) return false;
+  ++pos;
+  out.vertices.reserve(nv);
+  out.triangles.reserve(nf);
+  std::vector<long> poly;
+  if (format == "ascii") {
+    const char* p = b.c_str() + pos;
+    const char* end = b.c_str() + b.size();
+    for (std::size_t i = 0; i < nv; ++i) {
+      double v[3], skip;
+      for (double& c : v)
+        if (!parseDouble(p, end, c)) return false;
+      for (std::size_t k = 3; k < vertexTypes.size(); ++k)
+        if (!parseDouble(p, end, skip)) return false;
+      out.vertices.emplace_back(v[0], v[1], v[2]);
+    }
+    for (std::size_t i = 0; i < nf; ++i) {
+      long n;
+      while (p < end && (*p == '\n' || *p == ' ')) ++p;
+      if (!parseLong(p, end, n) || n < 0) return false;
+      poly.resize(static_cast<std::size_t>(n));
+      for (long& k : poly) {
+        while (p < end && *p == '\n') ++p;
+        if (!parseLong(p, end, k) || k < 0 || k >= static_cast<long>(nv)) return false;
+      }
+      for (std::size_t k = 2; k < poly.size(); ++k)
+        out.triangles.emplace_back(static_cast<int>(poly[0]), static_cast<int>(poly[k - 1]), static_cast<int>(poly[k]));
+    }
+    return true;
+  }
+  if (format != "binary_little_endian") return false;
+  auto scalar = [](const char* q, const std::string& t) -> double {
+    if (t == "float" || t == "float32") {
+      float f;
+      std::memcpy(&f, q, 4);
+      return f;
+    }
+    if (t == "double" || t == "float64") {
+      double d;
+      std::memcpy(&d, q, 8);
+      return d;
+    }
+    if (t == "char" || t == "int8") return static_cast<double>(static_cast<signed char>(*q));
+    if (t == "uchar" || t == "uint8") return static_cast<double>(static_cast<unsigned char>(*q));
+    if (t == "short" || t == "int16") {
+      std::int16_t v;
+      std::memcpy(&v, q, 2);
+      return v;
+    }
+    if (t == "ushort" || t == "uint16") {
+      std::uint16_t v;
+      std::memcpy(&v, q, 2);
+      return v;
+    }
+    if (t == "int" || t == "int32") {
+      std::int32_t v;
+      std::memcpy(&v, q, 4);
+      return v;
+    }
+    std::uint32_t v;
+    std::memcpy(&v, q, 4);
+    return v;
+  };
+  std::size_t stride = 0;
+  for (const auto& t : vertexTypes) stride += static_cast<std::size_t>(size(t));
+  if (pos + nv * stride > b.size()) return false;
+  const char* p = b.data() + pos;
+  for (std::size_t i = 0; i < nv; ++i, p += stride) {
+    const char* q = p;
+    double v[3];
+    for (int k = 0; k < 3; ++k) {
+      v[k] = scalar(q, vertexTypes[static_cast<std::size_t>(k)]);
+      q += size(vertexTypes[static_cast<std::size_t>(k)]);
+    }
+    out.vertices.emplace_back(v[0], v[1], v[2]);
+  }
+  const char* end = b.data() + b.size();
+  const std::size_t cs = static_cast<std::size_t>(size(countType)), is = static_cast<std::size_t>(size(indexType));
+  for (std::size_t i = 0; i < nf; ++i) {
+    if (p + cs > end) return false;
+    const double n = scalar(p, countType);
+    p += cs;
+    if (n < 0 || p + static_cast<std::size_t>(n) * is > end) return false;
+    poly.resize(static_cast<std::size_t>(n));
+    for (long& k : poly) {
+      const double d = scalar(p, indexType);
+      p += is;
+      if (d < 0 || d >= static_cast<double>(nv)) return false;
+      k = static_cast<long>(d);
+    }
+    for (std::size_t k = 2; k < poly.size(); ++k)
+      out.triangles.emplace_back(static_cast<int>(poly[0]), static_cast<int>(poly[k - 1]), static_cast<int>(poly[k]));
+  }
+  return true;
+}
+
+bool readNative(const std::string& path, TriangleMesh& out) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".stl" && ext != ".obj" && ext != ".ply") return false;
+  const std::string bytes = readBytes(path);
+  bool ok = false;
+  if (ext == ".stl") ok = readBinaryStl(bytes, out);
+  if (ext == ".obj") ok = readSimpleObj(bytes, out);
+  if (ext == ".ply") ok = readPly(bytes, out);
+  if (!ok) out = TriangleMesh();
+  return ok;
+}
+
+}  // namespace
+
 TriangleMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
   if (!fileExists(path)) throw InputError(path, "", "mesh file not found");
+  {
+    TriangleMesh mesh;
+    if (readNative(path, mesh)) {
+      if (mesh.triangles.empty()) throw InputError(path, "", "mesh has no triangles");
+      for (auto& v : mesh.vertices) {
+        v = v.cwiseProduct(options.scale);
+        if (!v.allFinite()) throw InputError(path, "", "mesh has a non-finite vertex coordinate");
+      }
+      return mesh;
+    }
+  }
   Assimp::Importer importer;
   // Keep the file's vertices (no JoinIdenticalVertices: it would reorder nothing but costs
   // time); triangulate polygons, drop points/lines.

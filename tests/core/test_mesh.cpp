@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <vector>
 
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/mesh.hpp"
@@ -92,4 +95,86 @@ TEST(Mesh, SaveRoundTripsThroughStlAndObj) {
     EXPECT_TRUE(back.bounds().sizes().isApprox(Vec3(1, 2, 3), 1e-6));
   }
   EXPECT_THROW(saveMesh(box, (dir / "box.xyz").string()), InputError);
+}
+
+namespace {
+// A bumpy height field of 2 * n * n triangles, with one quad left whole in the OBJ and PLY
+// files (polygons are split into fans).
+TriangleMesh heightField(int n) {
+  TriangleMesh m;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i)
+      m.vertices.emplace_back(0.1 * i, 0.1 * j, 0.02 * std::sin(0.7 * i) * std::cos(0.3 * j));
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
+      m.triangles.emplace_back(a, b, c);
+      m.triangles.emplace_back(a, c, d);
+    }
+  return m;
+}
+
+// a has b's triangles in b's order (corners within the files' float / 9-digit rounding).
+void expectSameTriangles(const TriangleMesh& a, const TriangleMesh& b) {
+  ASSERT_EQ(a.triangles.size(), b.triangles.size());
+  for (std::size_t t = 0; t < a.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      ASSERT_LT((a.vertices[a.triangles[t][k]] - b.vertices[b.triangles[t][k]]).cwiseAbs().maxCoeff(), 1e-7)
+          << "triangle " << t << " corner " << k;
+}
+}  // namespace
+
+// The native readers (binary STL, plain OBJ, PLY) give the file's triangles in the file's order.
+TEST(Mesh, NativeReadersKeepTheFilesTriangles) {
+  const std::string dir = ::testing::TempDir();
+  const TriangleMesh m = heightField(12);
+  for (const std::string name : {"native.stl", "native.obj"}) {
+    const std::string path = dir + "/" + name;
+    saveMesh(m, path);
+    expectSameTriangles(loadMesh(path), m);
+  }
+  // STL: corners at the same coordinates are one vertex (a height field's (n + 1)^2).
+  EXPECT_EQ(loadMesh(dir + "/native.stl").vertices.size(), 13u * 13u);
+  // PLY, binary and ASCII, with an extra vertex property and a quad.
+  for (const bool binary : {true, false}) {
+    const std::string path = dir + (binary ? "/native_b.ply" : "/native_a.ply");
+    std::string out = std::string("ply\nformat ") + (binary ? "binary_little_endian" : "ascii") +
+                      " 1.0\nelement vertex " + std::to_string(m.vertices.size()) +
+                      "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nelement face " +
+                      std::to_string(m.triangles.size() - 1) + "\nproperty list uchar int vertex_indices\nend_header\n";
+    auto put = [&](const void* p, std::size_t n) { out.append(static_cast<const char*>(p), n); };
+    for (const Vec3& v : m.vertices) {
+      const float f[3] = {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
+      if (binary) {
+        put(f, sizeof(f));
+        const unsigned char red = 7;
+        put(&red, 1);
+      } else {
+        char line[96];
+        std::snprintf(line, sizeof(line), "%.9g %.9g %.9g 7\n", f[0], f[1], f[2]);
+        out += line;
+      }
+    }
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+      std::vector<int> face(m.triangles[t].data(), m.triangles[t].data() + 3);
+      if (t == 0) face = {m.triangles[0][0], m.triangles[0][1], m.triangles[0][2], m.triangles[1][2]};  // a quad
+      if (t == 1) continue;
+      if (binary) {
+        const unsigned char n = static_cast<unsigned char>(face.size());
+        put(&n, 1);
+        put(face.data(), 4 * face.size());
+      } else {
+        out += std::to_string(face.size());
+        for (int i : face) out += " " + std::to_string(i);
+        out += "\n";
+      }
+    }
+    {
+      std::FILE* f = std::fopen(path.c_str(), "wb");
+      ASSERT_NE(f, nullptr);
+      std::fwrite(out.data(), 1, out.size(), f);
+      std::fclose(f);
+    }
+    expectSameTriangles(loadMesh(path), m);
+  }
 }
