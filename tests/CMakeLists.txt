@@ -83,4 +83,20 @@ if(ACYCLIC_BUILD_BENCHMARKS)
   add_test(NAME bench_plan_hrp2_stairs
            COMMAND $<TARGET_FILE:acyclic_cli> bench ${PROJECT_SOURCE_DIR}/data/problems/hrp2_stairs.yaml --runs 5 --verify)
   set_tests_properties(bench_plan_hrp2_stairs PROPERTIES LABELS bench TIMEOUT 300)
+  # Scene scaling (issue 16, docs/performance.md): HyQ over one terrain meshed at 10^3, 10^4
+  # and 10^5 triangles, generated into the build folder by scripts/make-terrain.py. The 10^6
+  # case and the 2x targets only with -DACYCLIC_LONG_BENCHMARKS=ON (label `long`).
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    set(terrain_scaling ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/terrain-scaling.py --acyclic
+                        $<TARGET_FILE:acyclic_cli> --work-dir ${CMAKE_BINARY_DIR}/terrain)
+    add_test(NAME bench_terrain_scaling COMMAND ${terrain_scaling} --sizes 1000,10000,100000 --runs 3)
+    set_tests_properties(bench_terrain_scaling PROPERTIES LABELS bench TIMEOUT 1200)
+    option(ACYCLIC_LONG_BENCHMARKS "add the long benchmarks (10^6-triangle terrain) to ctest -L bench" OFF)
+    if(ACYCLIC_LONG_BENCHMARKS)
+      add_test(NAME bench_terrain_scaling_long COMMAND ${terrain_scaling} --sizes 1000,1000000 --runs 10
+                                                       --check-ratio 2)
+      set_tests_properties(bench_terrain_scaling_long PROPERTIES LABELS "bench;long" TIMEOUT 7200)
+    endif()
+  endif()
 endif()
