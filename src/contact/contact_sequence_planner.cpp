@@ -603,6 +603,7 @@ bool ContactSequencePlanner::intermediateContactState(const State& previous, Sta
 SequenceResult ContactSequencePlanner::interpolate(const State& initial, const std::vector<RootConfiguration>& keys) {
   SequenceResult result;
   result.states.push_back(initial);
+  result.keys = keys;
   for (std::size_t i = 1; i < keys.size(); ++i) {
     const int key = static_cast<int>(i);
     for (int tries = 0;; ++tries) {
@@ -621,6 +622,7 @@ SequenceResult ContactSequencePlanner::interpolate(const State& initial, const s
       State intermediate;
       if (tries >= parameters_.maxTries ||
           !intermediateContactState(result.states.back(), intermediate, key, &keys[i])) {
+        if (repairFailedKey(result, i)) break;  // key_repair.cpp
         result.status = SequenceStatus::Failed;
         result.diagnostics = diagnostics_;
         result.diagnostics.outcomes = outcomes();
@@ -636,6 +638,23 @@ SequenceResult ContactSequencePlanner::interpolate(const State& initial, const s
   result.diagnostics = diagnostics_;
   result.diagnostics.outcomes = outcomes();
   return result;
+}
+
+bool ContactSequencePlanner::repairFailedKey(SequenceResult& result, std::size_t key) {
+  const SequenceDiagnostics failure = diagnostics_;  // the failure reported if the repair fails
+  const std::size_t before = result.states.size();
+  const auto repaired = repairKey(*this, parameters_.repair, parameters_.maxTries, result.states, result.keys, key,
+                                  diagnostics_.keyRepair);
+  if (!repaired) {
+    diagnostics_.keyConfiguration = failure.keyConfiguration;
+    diagnostics_.limb = failure.limb;
+    diagnostics_.reason = failure.reason;
+    return false;
+  }
+  diagnostics_.intermediateStates += static_cast<int>(result.states.size() - before) - 1;
+  result.keys[key] = *repaired;
+  result.repairedKeys.push_back(static_cast<int>(key));
+  return true;
 }
 
 SequenceResult ContactSequencePlanner::plan(const std::vector<RootConfiguration>& keys, const VecX* start) {

@@ -42,12 +42,23 @@ std::uint64_t guideSeed(std::uint64_t seed, int attempt) {
   return z ^ (z >> 31);
 }
 
+void setKeyRepairBounds(KeyRepairParameters& repair, const GuideParameters& guide, RootValidityFn rootValid) {
+  repair.seed = guide.seed;
+  repair.positionBounds = guide.positionBounds;
+  repair.rpyLower = guide.rpyLower;
+  repair.rpyUpper = guide.rpyUpper;
+  repair.rootValid = std::move(rootValid);
+}
+
 void recordP2(Plan& plan, const SequenceDiagnostics& p2) {
   plan.timings["generate"] = p2.generateSeconds;
   plan.timings["maintain"] = p2.maintainSeconds;
   plan.timings["collision"] = p2.collisionSeconds;
   plan.timings["equilibrium"] = p2.equilibriumSeconds;
   plan.counters["intermediate_states"] = p2.intermediateStates;
+  plan.counters["key_repair_attempts"] = p2.keyRepair.attempts;
+  plan.counters["key_repair_candidates"] = p2.keyRepair.candidates;
+  plan.counters["key_repairs"] = p2.keyRepair.repaired;
   const ContactOutcomeCounts& o = p2.outcomes;
   plan.counters["outcome_success"] = static_cast<double>(o.success);
   plan.counters["outcome_no_candidates"] = static_cast<double>(o.noCandidates);
@@ -194,6 +205,7 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
     if (!a.guide.solved()) return;
     SequencePlannerParameters local = sp;
     local.timeLimit = std::max(0.0, remaining - a.guideSeconds);
+    setKeyRepairBounds(local.repair, gp, reachabilityValidity(checker, reachability));
     Stopwatch cw;
     ContactSequencePlanner sequence(robot, scene, databases, local);
     a.p2 = sequence.plan(a.guide.keyConfigurations, start);
@@ -243,8 +255,8 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
         continue;  // an invalid key configuration: another guide
       }
       const SequenceResult& s = a.p2;
-      plan.guide = g.path;
-      plan.keyConfigurations = g.keyConfigurations;
+      plan.guide = spliceRepairedKeys(g.path, g.keyConfigurations, s.keys, s.repairedKeys);
+      plan.keyConfigurations = s.keys.empty() ? g.keyConfigurations : s.keys;
       contactSeconds += a.contactSeconds;
       p2.outcomes += s.diagnostics.outcomes;
       p2.generateSeconds += s.diagnostics.generateSeconds;
@@ -252,6 +264,7 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
       p2.collisionSeconds += s.diagnostics.collisionSeconds;
       p2.equilibriumSeconds += s.diagnostics.equilibriumSeconds;
       p2.intermediateStates += s.diagnostics.intermediateStates;
+      p2.keyRepair += s.diagnostics.keyRepair;
       plan.states.clear();
       for (const State& st : s.states) plan.states.push_back(toPlanState(robot, scene, st));
       result.diagnostics.keyConfiguration = s.diagnostics.keyConfiguration;

@@ -265,6 +265,7 @@ PlanResult Replanner::replan(const Plan& current, int k) const {
     }
     SequencePlannerParameters local = sp;
     local.timeLimit = std::max(0.0, remaining - gw.seconds());
+    setKeyRepairBounds(local.repair, gp, reachabilityValidity(checker, reachability));
     Stopwatch cw;
     ContactSequencePlanner sequence(robot, scene, d_->setup->databases, local);
     std::vector<RootConfiguration> keys = g.keyConfigurations;
@@ -277,12 +278,14 @@ PlanResult Replanner::replan(const Plan& current, int k) const {
     p2.collisionSeconds += s.diagnostics.collisionSeconds;
     p2.equilibriumSeconds += s.diagnostics.equilibriumSeconds;
     p2.intermediateStates += s.diagnostics.intermediateStates;
+    p2.keyRepair += s.diagnostics.keyRepair;
     plan.states.resize(static_cast<std::size_t>(k) + 1);
     for (std::size_t i = 1; i < s.states.size(); ++i) plan.states.push_back(toPlanState(robot, scene, s.states[i]));
     plan.guide = prefix;
-    for (const RootConfiguration& w : g.path.waypoints) plan.guide.waypoints.push_back(w);
+    for (const RootConfiguration& w : spliceRepairedKeys(g.path, keys, s.keys, s.repairedKeys).waypoints)
+      plan.guide.waypoints.push_back(w);
     plan.keyConfigurations = prefixKeys;
-    for (const RootConfiguration& key : keys) plan.keyConfigurations.push_back(key);
+    for (const RootConfiguration& key : s.keys.empty() ? keys : s.keys) plan.keyConfigurations.push_back(key);
     result.diagnostics.keyConfiguration = s.diagnostics.keyConfiguration;
     result.diagnostics.limb =
         s.diagnostics.limb >= 0 ? robot.limbs[static_cast<std::size_t>(s.diagnostics.limb)].name : std::string();

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "acyclic/contact/contact_generator.hpp"
+#include "acyclic/contact/key_repair.hpp"
 #include "acyclic/contact/state.hpp"
 
 namespace acyclic {
@@ -55,6 +56,9 @@ struct SequencePlannerParameters {
   /// GenFullBody extension: when every contact is maintained but the state is not valid (the
   /// COM left the support), reposition the oldest contact that can be at the new root.
   bool repositionAtNewRoot = true;
+  /// Key-configuration repair (key_repair.hpp, docs/key-repair.md): when Algorithm 1 fails at a
+  /// key, a small neighbourhood of its root is searched before the guide is given up.
+  KeyRepairParameters repair;
 };
 
 enum class SequenceStatus { Success, InvalidStart, Failed, TimeLimit };
@@ -69,6 +73,7 @@ struct SequenceDiagnostics {
   ContactOutcomeCounts outcomes;                    ///< every generate/maintain call (Table III)
   ContactOutcomeCounts maintainOutcomes;            ///< the MaintainContact calls only
   int intermediateStates = 0;                       ///< states added by IntermediateContactState
+  KeyRepairCounts keyRepair;                        ///< key-configuration repairs (key_repair.hpp)
   double generateSeconds = 0, maintainSeconds = 0;  ///< in GenerateContact / MaintainContact (IK, their tests)
   double collisionSeconds = 0, equilibriumSeconds = 0;  ///< whole-state checks
 };
@@ -76,6 +81,9 @@ struct SequenceDiagnostics {
 struct SequenceResult {
   SequenceStatus status = SequenceStatus::Failed;
   std::vector<State> states;  ///< the sequence (on failure: as far as it got)
+  /// The key roots as used: the input keys with the repaired ones replaced (key_repair.hpp).
+  std::vector<RootConfiguration> keys;
+  std::vector<int> repairedKeys;  ///< indices of the repaired keys in `keys`, increasing
   SequenceDiagnostics diagnostics;
   bool success() const { return status == SequenceStatus::Success; }
 };
@@ -133,6 +141,7 @@ class ContactSequencePlanner {
   bool limbCollides(int limb, const VecX& q);  // limb geometries vs scene and robot
   void fail(int key, int limb, std::string reason);
   bool timeUp() const;
+  bool repairFailedKey(SequenceResult& result, std::size_t key);  // key_repair.hpp; true: states appended
 
   const RobotDescription& description_;
   const Scene& scene_;

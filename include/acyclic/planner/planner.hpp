@@ -94,6 +94,9 @@ PlanState toPlanState(const RobotDescription& robot, const Scene& scene, const S
 /// P2's stage timings (generate, maintain, collision, equilibrium) and counters (intermediate
 /// states, Table III outcome counts) into plan.timings / plan.counters.
 void recordP2(Plan& plan, const SequenceDiagnostics& p2);
+/// The key-configuration repair of one P2 run (key_repair.hpp) within the guide's bounds, seeded
+/// by the guide's seed, its candidates checked with `rootValid` (the reachability condition).
+void setKeyRepairBounds(KeyRepairParameters& repair, const GuideParameters& guide, RootValidityFn rootValid);
 
 /// The seed of guide attempt `attempt` (0: the problem's seed itself).
 std::uint64_t guideSeed(std::uint64_t seed, int attempt);
