@@ -25,5 +25,7 @@ parameters:
   step: 0.15
   friction: 0.5
   robustness: 5
+  terrain_orientation: true           # the trunk tilted like the blocks under the legs
+  trunk_limb_links: 2                 # W0 with the hip assemblies and upper legs: knees clear of the blocks
   samples: 10000
   seed: 0

@@ -23,5 +23,6 @@ parameters:
   step: 0.15
   friction: 0.5
   robustness: 5
+  terrain_orientation: true           # the trunk pitched like the ramp (docs/reachability.md)
   samples: 10000
   seed: 0

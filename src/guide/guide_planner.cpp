@@ -105,6 +105,7 @@ class RootSampler : public ob::StateSampler {
       q_.orientation = Quat(rotationFromRpy(rpy));
     }
     for (int i = 0; i < extra_; ++i) q_.extraJoints[i] = rng_.uniform(p_.extraLower[i], p_.extraUpper[i]);
+    if (p_.project) p_.project(q_);
     fromRoot(q_, s);
   }
   void sampleUniformNear(ob::State* s, const ob::State* near, double distance) override {
@@ -118,6 +119,7 @@ class RootSampler : public ob::StateSampler {
       q_.extraJoints[i] =
           std::clamp(q_.extraJoints[i] + rng_.uniform(-distance, distance), p_.extraLower[i], p_.extraUpper[i]);
     }
+    if (p_.project) p_.project(q_);
     fromRoot(q_, s);
   }
   void sampleGaussian(ob::State* s, const ob::State* mean, double stdDev) override {
@@ -130,6 +132,7 @@ class RootSampler : public ob::StateSampler {
     for (int i = 0; i < extra_; ++i) {
       q_.extraJoints[i] = std::clamp(q_.extraJoints[i] + stdDev * rng_.normal(), p_.extraLower[i], p_.extraUpper[i]);
     }
+    if (p_.project) p_.project(q_);
     fromRoot(q_, s);
   }
 

@@ -138,11 +138,13 @@ int positiveInt(const YamlReader& params, const char* key, int def, int minimum 
 void readParameters(const YamlReader& n, ProblemParameters& p) {
   n.checkKeys({"scale", "step", "friction", "robustness", "samples", "octree_resolution", "epsilon", "max_tries",
                "time_limit", "guide_time_limit", "max_replans", "seed", "threads", "simplify_guide",
-               "validation_resolution"});
+               "validation_resolution", "terrain_orientation", "trunk_limb_links"});
   p.scale = n.getDouble("scale", p.scale);
   if (p.scale < 1.0)
     n["scale"].fail("expected s >= 1 (s = 1 is the necessary condition), got " + std::to_string(p.scale));
-  p.step = positive(n, "step", p.step);
+  // `step: auto` (also the default): derived from the limbs' reach once they are known (parse()).
+  p.autoStep = !n.has("step") || (n["step"].isScalar() && n["step"].asString() == "auto");
+  if (!p.autoStep) p.step = positive(n, "step", p.step);
   p.friction = positive(n, "friction", p.friction);
   p.robustness = n.getDouble("robustness", p.robustness);
   if (p.robustness < 0) n["robustness"].fail("expected a threshold >= 0 newtons, got " + std::to_string(p.robustness));
@@ -161,6 +163,8 @@ void readParameters(const YamlReader& n, ProblemParameters& p) {
   p.threads = positiveInt(n, "threads", p.threads);
   p.simplifyGuide = n.getBool("simplify_guide", p.simplifyGuide);
   p.validationResolution = positive(n, "validation_resolution", p.validationResolution);
+  p.terrainOrientation = n.getBool("terrain_orientation", p.terrainOrientation);
+  p.trunkLimbLinks = positiveInt(n, "trunk_limb_links", p.trunkLimbLinks, 0);
 }
 
 // `edits`: a list of {name, at: {state: K} | {x: X}, remove: [NAME...], move: [{name, pose}...],
@@ -321,6 +325,15 @@ Problem parse(const YamlReader& top, const std::string& file) {
   checkInBounds(start, p.start, p);
   checkInBounds(goal, p.goal, p);
   if (auto e = top.child("edits")) readEdits(*e, std::filesystem::path(file).parent_path().string(), p);
+  if (p.parameters.autoStep) p.parameters.step = autoStep(robot, p.limbs, p.reachabilityRequest().filters);
+  if (p.parameters.trunkLimbLinks > 0) {
+    // W0 with the upper limbs: this problem's own copy of the description (`robot` stays valid:
+    // the original is kept alive until the copy replaces it).
+    const std::shared_ptr<const RobotDescription> original = p.robot;
+    auto extended = std::make_shared<RobotDescription>(*original);
+    addLimbLinksToTrunk(*extended, p.limbs, p.parameters.trunkLimbLinks);
+    p.robot = std::move(extended);
+  }
   return p;
 }
 

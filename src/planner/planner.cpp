@@ -198,6 +198,7 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
     GuideParameters gp = baseGuide;
     gp.seed = guideSeed(pp.seed, attempt);
     gp.timeLimit = std::min(pp.guideTimeLimit, remaining);
+    problem.setTerrainProjection(gp);
     Stopwatch gw;
     GuidePlanner guide(reachabilityValidity(checker, reachability), gp, static_cast<int>(robot.extraRootJoints.size()));
     a.guide = guide.plan(problem.start, problem.goal);

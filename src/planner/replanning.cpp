@@ -249,6 +249,7 @@ PlanResult Replanner::replan(const Plan& current, int k) const {
     GuideParameters gp = problem.guideParameters();
     gp.seed = guideSeed(pp.seed, attempt);
     gp.timeLimit = std::min(pp.guideTimeLimit, remaining);
+    problem.setTerrainProjection(gp);
     Stopwatch gw;
     GuidePlanner guide(reachabilityValidity(checker, reachability), gp, static_cast<int>(robot.extraRootJoints.size()));
     const GuideResult g = guide.plan(initial.root, problem.goal);

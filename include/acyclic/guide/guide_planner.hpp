@@ -57,6 +57,9 @@ struct GuideParameters {
   double step = 0.7 * 0.15;
   /// OMPL's path simplifier (vertex reduction + shortcuts, all motions re-validated); off by
   /// default, as in the paper.
+  /// Applied to every sampled root state before its validity check (e.g. the orientation
+  /// projected onto the terrain, terrain_orientation.hpp); empty: samples as drawn.
+  std::function<void(RootConfiguration&)> project;
   bool simplify = false;
   int simplifyPasses = 5;
   double simplifyTimeLimit = 1.0;  ///< s

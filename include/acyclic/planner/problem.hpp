@@ -40,6 +40,14 @@ struct ProblemParameters {
   bool simplifyGuide = false;      ///< OMPL path shortening that keeps every state valid
   /// Guide motion validation: states every this much weighted distance along each edge.
   double validationResolution = GuideParameters{}.validationResolution;
+  /// `step: auto` (the default): the step derived from the planned limbs' reach (autoStep()),
+  /// `step` is then set from it at load time. False: `step` as given.
+  bool autoStep = true;
+  /// Guide root orientation projected onto the supports under the legs (terrain_orientation.hpp).
+  bool terrainOrientation = false;
+  /// W0 also holds the first `trunkLimbLinks` bodies of every planned limb at the reference
+  /// posture (0: the robot description's W0 only), so the guide keeps the upper limbs clear.
+  int trunkLimbLinks = 0;
 };
 
 /// One scene edit event of the problem file (`edits`, docs/problem-format.md): when the plan
@@ -85,6 +93,9 @@ struct Problem {
   ReachabilityRequest reachabilityRequest() const;
   /// The guide parameters of this problem (bounds, time limit, seed, step, ...).
   GuideParameters guideParameters() const;
+  /// Sets guide.project to a new TerrainOrientation over this problem's scene when
+  /// parameters.terrainOrientation (one per planning thread: it holds scratch).
+  void setTerrainProjection(GuideParameters& guide) const;
   /// The contact generator's parameters of this problem (epsilon, friction, robustness
   /// threshold, per-limb surface filters): one definition for the planner, the replanner and
   /// the calibration.
@@ -92,5 +103,19 @@ struct Problem {
   /// P2's parameters of this problem (MAX_TRIES, limbs, heuristics, contactParameters()).
   SequencePlannerParameters sequenceParameters() const;
 };
+
+/// `step: auto`: a quarter of the mean reach of the planned legs (the limbs with a surface
+/// filter narrower than pi; every planned limb when none is), the reach of a limb being the
+/// distance from its root joint to its effector point in the reference posture; rounded to the
+/// centimetre, within [0.03, 0.3] m. HRP-2's legs and HyQ's give 0.15 m, the paper's step.
+/// `filters` is indexed like the robot's limbs.
+double autoStep(const RobotDescription& robot, const std::vector<int>& limbs,
+                const std::vector<SurfaceFilter>& filters);
+
+/// Adds to robot.trunkVolume (W0) one box per body of the first `links` joints of each planned
+/// limb: the bounding box, in the root frame at the reference posture, of the body's collision
+/// geometry (the rule of the description's `trunk_volume.links`). Bodies without geometry and
+/// bodies already in W0 (same link) are skipped. `trunk_limb_links` of the problem file.
+void addLimbLinksToTrunk(RobotDescription& robot, const std::vector<int>& limbs, int links);
 
 }  // namespace acyclic
