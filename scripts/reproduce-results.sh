@@ -10,7 +10,9 @@
 #
 # Environment: ACYCLIC (the CLI, default build/bin/acyclic), OUT (results folder, default
 # docs/results), STORY_SEEDS (replanning stories, default 100), CAL_SAMPLES (default 10000),
-# SCENARIOS (space-separated subset), SKIP_CAL=1 / SKIP_STORY=1 (keep the JSON already in OUT),
+# SCENARIOS (space-separated subset), TERRAINS / TERRAIN_RUNS / SKIP_TERRAINS=1 (issue 17's
+# terrains, below), SKIP_CAL=1 / SKIP_STORY=1 (keep the JSON already in OUT; the story is
+# scripts/replanning-story.sh),
 # PYTHON (default /usr/bin/python3), REPORT (the Markdown file whose generated part is
 # rewritten, default docs/results.md).
 set -euo pipefail
@@ -23,6 +25,11 @@ STORY_SEEDS="${STORY_SEEDS:-100}"
 CAL_SAMPLES="${CAL_SAMPLES:-10000}"
 PYTHON="${PYTHON:-/usr/bin/python3}"  # Debian's, where python3-matplotlib is installed
 SCENARIOS="${SCENARIOS:-hrp2_stairs hrp2_standing hrp2_car_egress hyq_rubble hyq_race hrp2_replanning}"
+# Issue 17's terrains, benched with --verify (TERRAIN_RUNS each, default RUNS; SKIP_TERRAINS=1 to
+# skip). The paper-era mesh problems need the shared scene folder beside the clone
+# (../shared/scenes, see data/scenes/paper_*.yaml) and are skipped without it.
+TERRAINS="${TERRAINS:-hyq_ramp_20 hyq_ramp_25 hyq_ramp_20_down hrp2_gap_30 hrp2_gap_40 hrp2_steps_20 hyq_stepping_stones hrp2_paper_polaris hrp2_paper_stair_bauzil hyq_paper_darpa}"
+TERRAIN_RUNS="${TERRAIN_RUNS:-$RUNS}"
 export ACYCLIC STORY_SEEDS CAL_SAMPLES
 [[ -x "$ACYCLIC" ]] || { echo "reproduce-results: $ACYCLIC not found (build it, or set ACYCLIC=...)" >&2; exit 2; }
 mkdir -p "$OUT"
@@ -37,6 +44,17 @@ for s in $SCENARIOS; do
   "$ACYCLIC" bench "data/problems/$s.yaml" --runs "$RUNS" -o "$OUT/$s.json" | tee "$OUT/$s.txt" || [[ $? -eq 1 ]]
 done
 
+if [[ "${SKIP_TERRAINS:-0}" != "1" ]]; then
+  for s in $TERRAINS; do
+    if [[ "$s" == *_paper_* && ! -d ../shared/scenes/hpp-environments ]]; then
+      echo "== $s skipped: ../shared/scenes/hpp-environments not found"
+      continue
+    fi
+    echo "== bench $s ($TERRAIN_RUNS runs, verified)"
+    "$ACYCLIC" bench "data/problems/$s.yaml" --runs "$TERRAIN_RUNS" --verify -o "$OUT/$s.json" | tee "$OUT/$s.txt" || [[ $? -eq 1 ]]
+  done
+fi
+
 if [[ "${SKIP_CAL:-0}" != "1" ]]; then
   echo "== calibrate hrp2_stairs ($CAL_SAMPLES samples)"
   "$ACYCLIC" calibrate data/problems/hrp2_stairs.yaml --samples "$CAL_SAMPLES" \
@@ -45,42 +63,7 @@ fi
 
 if [[ "${SKIP_STORY:-0}" != "1" ]]; then
   echo "== replanning story, seeds 0-$((STORY_SEEDS - 1))"
-  tmp="$(mktemp -d)"
-  trap 'rm -rf "$tmp"' EXIT
-  : >"$tmp/story.jsonl"
-  for ((seed = 0; seed < STORY_SEEDS; ++seed)); do
-    rc=0
-    "$ACYCLIC" plan data/problems/hrp2_replanning.yaml --seed "$seed" -o "$tmp/s$seed.json" >"$tmp/out" 2>&1 || rc=$?
-    plans=0 valid=0
-    for f in "$tmp"/s"$seed".json "$tmp"/s"$seed".edit*.json; do
-      [[ -f "$f" ]] || continue
-      plans=$((plans + 1))
-      if "$ACYCLIC" verify data/problems/hrp2_replanning.yaml "$f" >/dev/null 2>&1; then valid=$((valid + 1)); fi
-    done
-    "$PYTHON" - "$tmp/out" "$seed" "$rc" "$plans" "$valid" >>"$tmp/story.jsonl" <<'EOF'
-import json, re, sys
-text = open(sys.argv[1]).read()
-ms = sum(float(g) + float(c) for g, c in re.findall(r"guide ([0-9.]+) \+ contacts ([0-9.]+)", text))
-first = bool(re.search(r"^\S+: solved \(seed", text, re.M))
-replans = len(re.findall(r"^  replan: solved", text, re.M))
-edits = len(re.findall(r"^edit \d+ ", text, re.M))
-fail = re.findall(r"^  contact planning failed .*$", text, re.M)
-rc = int(sys.argv[3])
-print(json.dumps({"seed": int(sys.argv[2]), "exit": rc, "first_solved": first, "edits": edits,
-                  "replans_solved": replans, "plans": int(sys.argv[4]), "verified": int(sys.argv[5]),
-                  "complete": first and rc == 0 and edits > 0 and replans == edits, "ms": ms,
-                  "failures": [f.strip() for f in fail]}))
-EOF
-    rm -f "$tmp"/s"$seed"*.json
-    printf '.'
-  done
-  echo
-  "$PYTHON" - "$tmp/story.jsonl" "$OUT/story.json" <<'EOF'
-import json, sys
-seeds = [json.loads(l) for l in open(sys.argv[1])]
-json.dump({"problem": "hrp2_replanning", "edits": max(s["edits"] for s in seeds), "seeds": seeds},
-          open(sys.argv[2], "w"), indent=1)
-EOF
+  ACYCLIC="$ACYCLIC" OUT="$OUT" PYTHON="$PYTHON" scripts/replanning-story.sh "$STORY_SEEDS"
 fi
 
 "$PYTHON" - "$OUT/machine.json" "$RUNS" "$load_before" "$started" "$commit" <<'EOF'

@@ -35,6 +35,10 @@ PAPER_TIMES = {  # (states, guide, equilibrium, collision, ik, total as (min, av
 }
 PAPER_TABLE1 = {1: (76, 100), 1.1: (88, 96), 1.15: (93, 94), 1.2: (97, 92.5), 1.25: (98, 91.7), 1.5: (99, 90.5)}
 SCENARIOS = ["hrp2_stairs", "hrp2_standing", "hrp2_car_egress", "hyq_rubble", "hyq_race", "hrp2_replanning"]
+# Issue 17's terrains (benched with --verify) and their targets (% solved and verified).
+TERRAINS = {"hyq_ramp_20": 95, "hyq_ramp_25": 95, "hyq_ramp_20_down": 95, "hrp2_gap_30": 95, "hrp2_gap_40": 95,
+            "hrp2_steps_20": 95, "hyq_stepping_stones": 95, "hrp2_paper_polaris": 90,
+            "hrp2_paper_stair_bauzil": 95, "hyq_paper_darpa": 95}
 STAGES = [("guide", "guide"), ("equilibrium", "equilibrium"), ("collision", "collision"), ("ik", "IK"),
           ("total", "total")]
 
@@ -84,6 +88,22 @@ def table_ii(benches):
         label = name + (" (first plan)" if name == "hrp2_replanning" else "")
         out.append(f"| {label} | {b['runs']} ({b['seed']}–{b['seed'] + b['runs'] - 1}) | {b['solved']} | "
                    f"**{rate:.1f} %** | {str(paper) + ' %' if paper is not None else '–'} | {verdict} | {fails} |")
+    return out
+
+
+def table_terrains(benches):
+    out = ["| problem | runs (seeds) | solved | verified valid | success | target | failures by status |",
+           "|---|---|---|---|---|---|---|"]
+    for name, target in TERRAINS.items():
+        b = benches.get(name)
+        if not b:
+            continue
+        valid = b["solved"] - b.get("invalid", 0) if "verified" in b else None
+        rate = 100.0 * (valid if valid is not None else b["solved"]) / b["runs"]
+        verdict = ("met" if rate >= target else "**missed**") + f" (target {target} %)"
+        fails = ", ".join(f"{k} {v}" for k, v in sorted(b["statuses"].items()) if k != "solved") or "–"
+        out.append(f"| {name} | {b['runs']} ({b['seed']}–{b['seed'] + b['runs'] - 1}) | {b['solved']} | "
+                   f"{'–' if valid is None else valid} | **{rate:.1f} %** | {verdict} | {fails} |")
     return out
 
 
@@ -279,7 +299,7 @@ def main():
         return 2
     outdir, report = sys.argv[1], sys.argv[2]
     benches = {}
-    for name in SCENARIOS:
+    for name in SCENARIOS + list(TERRAINS):
         p = os.path.join(outdir, name + ".json")
         if os.path.exists(p):
             benches[name] = load(p)
@@ -306,6 +326,9 @@ def main():
     g += ["guide = P1 (all guides tried), IK = GenerateContact + MaintainContact (retrieval, IK and the generator's "
           "tests, which include its own equilibrium and collision calls), total = guide + P2, set-up (limb volumes, "
           "sample databases: once per process) excluded; per step = total / states.", ""]
+    if any(name in benches for name in TERRAINS):
+        g += ["### Issue 17 terrains (`bench --verify`; success = solved and verified)", ""]
+        g += table_terrains(benches) + [""]
     if story:
         g += ["### Replanning story (hrp2_replanning, all three edits)", ""] + story_table(story) + [""]
     for p in made:
