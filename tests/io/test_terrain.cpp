@@ -8,6 +8,7 @@
 
 #include "acyclic/contact/key_repair.hpp"
 #include "acyclic/contact/state.hpp"
+#include "acyclic/core/error.hpp"
 #include "acyclic/core/se3.hpp"
 #include "acyclic/guide/terrain_orientation.hpp"
 #include "acyclic/io/problem_io.hpp"
