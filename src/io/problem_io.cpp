@@ -147,12 +147,14 @@ int rangedInt(const YamlReader& params, const char* key, int def, int minimum, i
 void readParameters(const YamlReader& n, ProblemParameters& p) {
   n.checkKeys({"scale", "step", "friction", "robustness", "samples", "octree_resolution", "epsilon", "max_tries",
                "time_limit", "guide_time_limit", "max_replans", "seed", "threads", "simplify_guide",
-               "validation_resolution"});
+               "validation_resolution", "terrain_orientation", "trunk_limb_links"});
   p.scale = n.getDouble("scale", p.scale);
   if (p.scale < 1.0)
     n["scale"].fail("expected s >= 1 (s = 1 is the necessary condition), got " + formatNumber(p.scale));
   if (p.scale > 10.0) n["scale"].fail("expected s <= 10 (paper: 1 to 1.5), got " + formatNumber(p.scale));
-  p.step = ranged(n, "step", p.step, 1e-3, 10.0);
+  // `step: auto` (also the default): derived from the limbs' reach once they are known (parse()).
+  p.autoStep = !n.has("step") || (n["step"].isScalar() && n["step"].asString() == "auto");
+  if (!p.autoStep) p.step = ranged(n, "step", p.step, 1e-3, 10.0);
   p.friction = ranged(n, "friction", p.friction, 0.0, 100.0);
   if (n.has("robustness") && n["robustness"].isMap()) {
     // Relative to the robot's weight (resolved against the robot in loadProblem).
@@ -178,6 +180,8 @@ void readParameters(const YamlReader& n, ProblemParameters& p) {
   p.threads = rangedInt(n, "threads", p.threads, 1, limits::kMaxThreads);
   p.simplifyGuide = n.getBool("simplify_guide", p.simplifyGuide);
   p.validationResolution = ranged(n, "validation_resolution", p.validationResolution, 1e-4, 1.0, false);
+  p.terrainOrientation = n.getBool("terrain_orientation", p.terrainOrientation);
+  p.trunkLimbLinks = rangedInt(n, "trunk_limb_links", p.trunkLimbLinks, 0, 10);
 }
 
 // `edits`: a list of {name, at: {state: K} | {x: X}, remove: [NAME...], move: [{name, pose}...],
@@ -363,6 +367,15 @@ Problem parse(const YamlReader& top, const std::string& file) {
              std::to_string(limits::kMaxKeyConfigurations) +
              " key configurations from start to goal (resource policy, docs/reliability.md)");
   if (auto e = top.child("edits")) readEdits(*e, std::filesystem::path(file).parent_path().string(), p);
+  if (p.parameters.autoStep) p.parameters.step = autoStep(robot, p.limbs, p.reachabilityRequest().filters);
+  if (p.parameters.trunkLimbLinks > 0) {
+    // W0 with the upper limbs: this problem's own copy of the description (`robot` stays valid:
+    // the original is kept alive until the copy replaces it).
+    const std::shared_ptr<const RobotDescription> original = p.robot;
+    auto extended = std::make_shared<RobotDescription>(*original);
+    addLimbLinksToTrunk(*extended, p.limbs, p.parameters.trunkLimbLinks);
+    p.robot = std::move(extended);
+  }
   return p;
 }
 
