@@ -29,7 +29,7 @@ for ((seed = FIRST; seed < FIRST + SEEDS; ++seed)); do
   for f in "$tmp"/s"$seed".json "$tmp"/s"$seed".edit*.json; do
     [[ -f "$f" ]] || continue
     plans=$((plans + 1))
-    if "$ACYCLIC" verify "$PROBLEM" "$f" --allow-partial >/dev/null 2>"$ACYCLIC" verify "$PROBLEM" "$f" >/dev/null 2>&11; then valid=$((valid + 1)); fi
+    if "$ACYCLIC" verify "$PROBLEM" "$f" --allow-partial >/dev/null 2>&1; then valid=$((valid + 1)); fi
   done
   "$PYTHON" - "$tmp/out" "$seed" "$rc" "$plans" "$valid" >>"$tmp/story.jsonl" <<'PY'
 import json, re, sys
