@@ -82,25 +82,25 @@ void registerPlan(CLI::App& app, Runner& run) {
       std::shared_ptr<const PlannerSetup> setup;
       PlanResult r;
       try {
-      if (!problem.edits.empty()) {
-        auto since = [start]() {
-          return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        };
-        const double load = since();
-        try {
-          if (load >= problem.parameters.timeLimit) throw Interrupted("while loading");
-          setup = planner.prepare(problem, planner.timeLimitCondition(problem));
-        } catch (const Interrupted& e) {
-          r = timeLimitResult(problem, std::string("before planning (") + e.what() + ")", load, since() - load);
+        if (!problem.edits.empty()) {
+          auto since = [start]() {
+            return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          };
+          const double load = since();
+          try {
+            if (load >= problem.parameters.timeLimit) throw Interrupted("while loading");
+            setup = planner.prepare(problem, planner.timeLimitCondition(problem));
+          } catch (const Interrupted& e) {
+            r = timeLimitResult(problem, std::string("before planning (") + e.what() + ")", load, since() - load);
+          }
+          if (setup) {
+            r = planner.solve(problem, *setup);  // its time limit and total count from start
+            r.plan.timings["load"] = load;
+            r.plan.timings["setup"] = setup->seconds;
+          }
+        } else {
+          r = planner.solve(problem);
         }
-        if (setup) {
-          r = planner.solve(problem, *setup);  // its time limit and total count from start
-          r.plan.timings["load"] = load;
-          r.plan.timings["setup"] = setup->seconds;
-        }
-      } else {
-        r = planner.solve(problem);
-      }
       } catch (const InputError& e) {  // a derived count over its limit (parameters.step): name the problem file
         throw e.withFile(file);
       }

@@ -63,7 +63,6 @@ struct ContactGenerator::Scratch {
   LimbVector ql;
 };
 
-namespace {
 AcceptanceParameters acceptanceParameters(const ContactGeneratorParameters& p) {
   AcceptanceParameters a;
   a.supportTolerance = p.supportTolerance;
@@ -73,7 +72,6 @@ AcceptanceParameters acceptanceParameters(const ContactGeneratorParameters& p) {
   a.backend = p.backend;
   return a;
 }
-}  // namespace
 
 ContactGenerator::ContactGenerator(const RobotDescription& d, const Scene& scene,
                                    std::vector<const LimbSampleDatabase*> databases,

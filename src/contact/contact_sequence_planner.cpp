@@ -46,24 +46,12 @@ struct ContactSequencePlanner::Scratch {
   Stopwatch clock;
 };
 
-namespace {
-AcceptanceParameters acceptanceOf(const ContactGeneratorParameters& p) {
-  AcceptanceParameters a;
-  a.supportTolerance = p.supportTolerance;
-  a.supportAngle = p.supportAngle;
-  a.robustnessThreshold = p.robustnessThreshold;
-  a.generatorsPerContact = p.generatorsPerContact;
-  a.backend = p.backend;
-  return a;
-}
-}  // namespace
-
 ContactSequencePlanner::ContactSequencePlanner(const RobotDescription& d, const Scene& scene,
                                                std::vector<const LimbSampleDatabase*> databases,
                                                const SequencePlannerParameters& p)
     : description_(d), scene_(scene), databases_(std::move(databases)), parameters_(p) {
   generator_ = std::make_unique<ContactGenerator>(d, scene, databases_, p.contacts);
-  s_ = std::make_unique<Scratch>(d, scene, acceptanceOf(p.contacts));
+  s_ = std::make_unique<Scratch>(d, scene, acceptanceParameters(p.contacts));
   const RobotModel& model = d.model;
   const std::size_t nl = d.limbs.size();
   if (parameters_.limbs.empty()) {

@@ -503,7 +503,8 @@ LimbSampleDatabase loadOrBuildSampleDatabase(const RobotDescription& d, int limb
   const std::uint64_t key = sampleDatabaseKey(d, limbIndex, p);
   if (fileExists(st.path)) {
     try {
-      LimbSampleDatabase db = LimbSampleDatabase::deserialize(readFile(st.path, limits::kMaxCacheFileBytes), key, st.path);
+      LimbSampleDatabase db =
+          LimbSampleDatabase::deserialize(readFile(st.path, limits::kMaxCacheFileBytes), key, st.path);
       if (db.size() == p.samples &&
           db.jointCount() == static_cast<int>(d.limbs[static_cast<std::size_t>(limbIndex)].joints.size())) {
         // Keyed by content: a renamed or reordered limb reuses the file under its current name.

@@ -52,6 +52,16 @@ void setKeyRepairBounds(KeyRepairParameters& repair, const GuideParameters& guid
   repair.rootValid = std::move(rootValid);
 }
 
+void recordDiagnostics(Plan& plan, const PlanResult& result) {
+  plan.diagnostics.clear();
+  if (result.status == PlanStatus::Solved) return;
+  plan.diagnostics["message"] = result.message;
+  if (!result.diagnostics.reason.empty()) plan.diagnostics["reason"] = result.diagnostics.reason;
+  if (!result.diagnostics.limb.empty()) plan.diagnostics["limb"] = result.diagnostics.limb;
+  if (result.diagnostics.keyConfiguration >= 0)
+    plan.diagnostics["key_configuration"] = std::to_string(result.diagnostics.keyConfiguration);
+}
+
 void recordP2(Plan& plan, const SequenceDiagnostics& p2) {
   plan.timings["generate"] = p2.generateSeconds;
   plan.timings["maintain"] = p2.maintainSeconds;
@@ -227,15 +237,7 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
     result.status = status;
     result.message = std::move(message);
     plan.status = toString(status);
-    // Where and why (the colliding pair, the residual, the robustness) travels with the plan.
-    plan.diagnostics.clear();
-    if (status != PlanStatus::Solved) {
-      plan.diagnostics["message"] = result.message;
-      if (!result.diagnostics.reason.empty()) plan.diagnostics["reason"] = result.diagnostics.reason;
-      if (!result.diagnostics.limb.empty()) plan.diagnostics["limb"] = result.diagnostics.limb;
-      if (result.diagnostics.keyConfiguration >= 0)
-        plan.diagnostics["key_configuration"] = std::to_string(result.diagnostics.keyConfiguration);
-    }
+    recordDiagnostics(plan, result);
     result.diagnostics.outcomes = p2.outcomes;
     plan.timings["load"] = loadSeconds;
     plan.timings["setup"] = setupSeconds;

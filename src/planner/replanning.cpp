@@ -209,15 +209,7 @@ PlanResult Replanner::replan(const Plan& current, int k) const {
     result.status = status;
     result.message = std::move(message);
     plan.status = toString(status);
-    // Where and why (the colliding pair, the residual, the robustness) travels with the plan.
-    plan.diagnostics.clear();
-    if (status != PlanStatus::Solved) {
-      plan.diagnostics["message"] = result.message;
-      if (!result.diagnostics.reason.empty()) plan.diagnostics["reason"] = result.diagnostics.reason;
-      if (!result.diagnostics.limb.empty()) plan.diagnostics["limb"] = result.diagnostics.limb;
-      if (result.diagnostics.keyConfiguration >= 0)
-        plan.diagnostics["key_configuration"] = std::to_string(result.diagnostics.keyConfiguration);
-    }
+    recordDiagnostics(plan, result);
     result.diagnostics.outcomes = p2.outcomes;
     plan.timings["setup"] = 0;  // done once by the Replanner (setupSeconds())
     plan.timings["guide"] = guideSeconds;

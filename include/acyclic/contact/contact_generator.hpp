@@ -62,6 +62,9 @@ struct ContactGeneratorParameters {
   std::vector<SurfaceFilter> surfaceFilters;
 };
 
+/// The acceptance rule's parameters (contact_acceptance.hpp) of these generator parameters.
+AcceptanceParameters acceptanceParameters(const ContactGeneratorParameters& parameters);
+
 /// Outcome counts (the paper's Table III and its finer reasons).
 struct ContactOutcomeCounts {
   long success = 0, noCandidates = 0, kinematic = 0, unsupported = 0, collision = 0, equilibrium = 0;

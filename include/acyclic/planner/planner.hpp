@@ -107,6 +107,10 @@ PlanState toPlanState(const RobotDescription& robot, const Scene& scene, const S
 /// status time_limit, no states, timings load / setup / total.
 PlanResult timeLimitResult(const Problem& problem, const std::string& where, double loadSeconds, double setupSeconds);
 
+/// Not solved: where and why (result.message, the failed test with its colliding pair, the
+/// limb, the key configuration) into plan.diagnostics; solved: cleared.
+void recordDiagnostics(Plan& plan, const PlanResult& result);
+
 /// P2's stage timings (generate, maintain, collision, equilibrium) and counters (intermediate
 /// states, Table III outcome counts) into plan.timings / plan.counters.
 void recordP2(Plan& plan, const SequenceDiagnostics& p2);
