@@ -312,9 +312,10 @@ class RobotModelBuilder {
           e.shape = GeometryShape::Mesh;
           e.meshUri = me.filename;
           e.scale = toVec(me.scale);
-          if (!e.scale.allFinite() || !(e.scale.minCoeff() > 0) || e.scale.maxCoeff() > 1e3)
+          // A negative factor mirrors the mesh (Talos' right-side links: scale="1 -1 1").
+          if (!e.scale.allFinite() || !(e.scale.cwiseAbs().minCoeff() > 0) || e.scale.cwiseAbs().maxCoeff() > 1e3)
             throw InputError(file_, where + " scale",
-                             "expected 3 finite factors in (0, 1000], got " + num(e.scale.x()) + " " +
+                             "expected 3 finite factors with 0 < |factor| <= 1000, got " + num(e.scale.x()) + " " +
                                  num(e.scale.y()) + " " + num(e.scale.z()));
           e.meshPath = resolveUri(me.filename, link.name);
           break;

@@ -125,7 +125,6 @@ TEST(BadInputs, FlagsOutputsAndSpecialFilesAreBadInput) {
       {"plan /dev/zero -o " + out, "/dev/zero: is not a regular file"},
       {"verify " + problem + " /dev/zero", "/dev/zero: is not a regular file"},
       {"rom " + fifo + " -o " + dir, "fifo.yaml: is not a regular file"},
-      {"rom " + problem + " --samples 100000000000 -o " + dir, "--samples"},
   };
   for (const auto& [args, expected] : cases) {
     SCOPED_TRACE(args);

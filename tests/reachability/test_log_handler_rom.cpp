@@ -21,7 +21,7 @@ TEST(LogHandler, RomCacheMessagesGoToTheInstalledHandler) {
   RomParameters p;
   p.samples = 500;
   p.seed = 9;
-  writeFileAtomic((dir / ("hyq_rf_" + romCacheKey(hyq, 1, p) + ".obj")).string(), "not an obj\n");
+  writeFileAtomic(romCachePath(hyq, 1, p, dir.string()), "not an obj\n");
 
   std::vector<std::pair<LogLevel, std::string>> got;
   const LogLevel level = logLevel();
@@ -33,9 +33,9 @@ TEST(LogHandler, RomCacheMessagesGoToTheInstalledHandler) {
   }
   setLogLevel(level);
   std::filesystem::remove_all(dir);
-  ASSERT_GE(got.size(), 2u);
+  // The corrupt cache file is reported through the handler (the build's progress goes to
+  // core/progress.hpp, not to the log).
+  ASSERT_GE(got.size(), 1u);
   EXPECT_EQ(got[0].first, LogLevel::Warn);
   EXPECT_NE(got[0].second.find("is unreadable, rebuilding"), std::string::npos) << got[0].second;
-  EXPECT_EQ(got[1].first, LogLevel::Info);
-  EXPECT_EQ(got[1].second, "rom rf: building (500 samples, 38 faces)");
 }

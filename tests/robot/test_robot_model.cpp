@@ -232,8 +232,9 @@ TEST(RobotModel, NonFiniteAndDegenerateValuesNameTheirElement) {
   EXPECT_THAT(errorOf([&] { RobotModel::fromUrdfString(urdf("lower='nan' upper='1'", "1 1 1"), "r.urdf"); }),
               HasSubstr("r.urdf: malformed URDF: lower value (nan) is not a valid float (Could not parse limit element "
                         "for joint [j1])"));
-  EXPECT_THAT(errorOf([&] { RobotModel::fromUrdfString(urdf("lower='-1' upper='1'", "0 0 0"), "r.urdf"); }),
-              HasSubstr("r.urdf: link 'a' collision 0 scale: expected 3 finite factors in (0, 1000], got 0 0 0"));
+  EXPECT_THAT(
+      errorOf([&] { RobotModel::fromUrdfString(urdf("lower='-1' upper='1'", "0 0 0"), "r.urdf"); }),
+      HasSubstr("r.urdf: link 'a' collision 0 scale: expected 3 finite factors with 0 < |factor| <= 1000, got 0 0 0"));
   EXPECT_THAT(errorOf([&] { RobotModel::fromUrdfString(urdf("lower='-1' upper='1'", "1e300 1 1"), "r.urdf"); }),
               HasSubstr("got 1e+300 1 1"));
   EXPECT_THAT(errorOf([&] { RobotModel::fromUrdfString(urdf("lower='2' upper='1'", "1 1 1"), "r.urdf"); }),
