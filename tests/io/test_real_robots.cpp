@@ -37,7 +37,7 @@ bool useSharedPackages() {
   GTEST_SKIP() << "example-robot-data / hpp-environments not found under " << kShared \
                << "/robots and /scenes (ACYCLIC_SHARED_DIR): real-robot tests skipped"
 
-RobotDescription load(const std::string& robot) {
+RobotDescription loadErd(const std::string& robot) {
   return loadRobotDescription(std::string(ACYCLIC_DATA_DIR) + "/robots/example-robot-data/" + robot + ".yaml");
 }
 
@@ -55,21 +55,21 @@ double lowestContactZ(const RobotDescription& d) {
 
 TEST(RealRobots, FourDescriptionsLoadFromThePackageSearchPath) {
   REQUIRE_SHARED();
-  const RobotDescription hyq = load("hyq");
+  const RobotDescription hyq = loadErd("hyq");
   EXPECT_EQ(hyq.limbs.size(), 4u);
   EXPECT_NEAR(hyq.model.totalMass(), 86.77, 0.05);
   // The SRDF's "standing" group_state: root at 0.5775, knees at -1.5 / 1.5.
   EXPECT_NEAR(rootPlacement(hyq.model, hyq.defaultConfiguration()).translation().z(), 0.5775, 1e-12);
   EXPECT_DOUBLE_EQ(hyq.defaultConfiguration()[hyq.model.joint(hyq.model.jointId("lf_kfe_joint")).idxQ], -1.5);
-  const RobotDescription solo = load("solo12");
+  const RobotDescription solo = loadErd("solo12");
   EXPECT_EQ(solo.limbs.size(), 4u);
   // joint_limits narrowed the URDF's +-10 rad.
   const Joint& kfe = solo.model.joint(solo.model.jointId("FL_KFE"));
   EXPECT_DOUBLE_EQ(kfe.lower, -2.8);
   EXPECT_DOUBLE_EQ(kfe.upper, 0.0);
-  const RobotDescription anymal = load("anymal_c");
+  const RobotDescription anymal = loadErd("anymal_c");
   EXPECT_EQ(anymal.limbs.size(), 4u);
-  const RobotDescription talos = load("talos");
+  const RobotDescription talos = loadErd("talos");
   ASSERT_EQ(talos.limbs.size(), 3u);
   // Talos' soles are fixed child frames without geometry; the foot mesh is on the effector body.
   const Limb& rleg = talos.limb("rleg");
@@ -85,7 +85,7 @@ TEST(RealRobots, AnUnresolvedPackageNamesTheUriAndTheSearchPath) {
   unsetenv("AMENT_PREFIX_PATH");
   unsetenv("CMAKE_PREFIX_PATH");
   try {
-    load("hyq");
+    loadErd("hyq");
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     const std::string what = e.what();
