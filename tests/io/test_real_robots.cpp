@@ -14,6 +14,7 @@
 #include "acyclic/planner/verify.hpp"
 #include "acyclic/robot/kinematics.hpp"
 #include "acyclic/robot/robot_description.hpp"
+#include "io/seed_runs.hpp"
 
 using namespace acyclic;
 
@@ -104,22 +105,7 @@ TEST(RealRobots, HyqOnFlatGroundAndOnDarpareducedPlansAndVerifies) {
     Problem problem = loadProblem(std::string(ACYCLIC_DATA_DIR) + "/problems/" + name + ".yaml");
     // fraction_of_weight: 0.005 of HyQ's weight.
     EXPECT_NEAR(problem.parameters.robustness, 0.005 * problem.robot->model.totalMass() * 9.81, 1e-9);
-    const Planner planner;
-    const auto setup = planner.prepare(problem);
-    int solved = 0;
-    std::string failures;
-    for (std::uint64_t seed = 0; seed < 3; ++seed) {
-      problem.parameters.seed = seed;
-      const PlanResult r = planner.solve(problem, *setup);
-      if (!r.solved()) {
-        failures += " seed " + std::to_string(seed) + ": " + r.message + ";";
-        continue;
-      }
-      ++solved;
-      const VerifyReport v = verifyPlan(problem, r.plan);
-      EXPECT_TRUE(v.ok()) << name << " seed " << seed << ": "
-                          << (v.violations.empty() ? std::string() : v.violations.front().message);
-    }
-    EXPECT_GE(solved, 2) << name << ":" << failures;
+    const test::SeedRuns runs = test::solveAndVerifySeeds(problem, 3, name);
+    EXPECT_GE(runs.solved, 2) << name << ":" << runs.failures;
   }
 }

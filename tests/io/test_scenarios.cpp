@@ -7,6 +7,7 @@
 #include "acyclic/io/problem_io.hpp"
 #include "acyclic/planner/planner.hpp"
 #include "acyclic/planner/verify.hpp"
+#include "io/seed_runs.hpp"
 
 using namespace acyclic;
 
@@ -14,24 +15,8 @@ namespace {
 
 void expectScenarioSolved(const std::string& name) {
   Problem problem = loadProblem(std::string(ACYCLIC_DATA_DIR) + "/problems/" + name + ".yaml");
-  const Planner planner;
-  const auto setup = planner.prepare(problem);
-  int solved = 0;
-  std::string failures;
-  for (std::uint64_t seed = 0; seed < 20; ++seed) {
-    problem.parameters.seed = seed;
-    const PlanResult r = planner.solve(problem, *setup);
-    if (!r.solved()) {
-      failures += " seed " + std::to_string(seed) + ": " + r.message + ";";
-      continue;
-    }
-    ++solved;
-    EXPECT_NEAR((r.plan.states.back().root.position - problem.goal.position).norm(), 0, 1e-9) << "seed " << seed;
-    const VerifyReport v = verifyPlan(problem, r.plan);
-    EXPECT_TRUE(v.ok()) << name << " seed " << seed << ": " << v.violations.size() << " violations, first: "
-                        << (v.violations.empty() ? std::string() : v.violations.front().message);
-  }
-  EXPECT_GE(solved, 18) << name << ":" << failures;
+  const test::SeedRuns runs = test::solveAndVerifySeeds(problem, 20, name);
+  EXPECT_GE(runs.solved, 18) << name << ":" << runs.failures;
 }
 
 }  // namespace
