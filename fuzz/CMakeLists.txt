@@ -72,8 +72,11 @@ file(WRITE "${seed_root}/yaml/generated_keys_2000.yaml" "${keys}k7: again\n")
 # and allocated at once).
 set(ACYCLIC_FUZZ_LIMITS -timeout=5 -rss_limit_mb=1024 -malloc_limit_mb=256)
 
+# `acyclic_fuzz_targets` builds every target (scripts/run-tests.sh builds only that).
+add_custom_target(acyclic_fuzz_targets)
 foreach(name problem robot urdf plan yaml xml)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
+  add_dependencies(acyclic_fuzz_targets fuzz_${name})
   target_compile_definitions(fuzz_${name} PRIVATE ACYCLIC_FUZZ_BASE_DIR="${base_dir}"
                              ACYCLIC_FUZZ_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   target_link_libraries(fuzz_${name} PRIVATE acyclic)

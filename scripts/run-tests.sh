@@ -44,7 +44,7 @@ if [[ "${ACYCLIC_SKIP_SANITIZE:-0}" != "1" ]]; then
   cmake -S . -B "$fuzz" $(generator "$fuzz") -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" -DACYCLIC_FUZZ=ON -DACYCLIC_BUILD_TESTS=OFF \
     -DACYCLIC_BUILD_BENCHMARKS=OFF -DACYCLIC_FUZZ_SECONDS="${ACYCLIC_FUZZ_SECONDS:-60}" -DCMAKE_UNITY_BUILD=ON
-  cmake --build "$fuzz" -j"$jobs" --target fuzz_problem fuzz_robot fuzz_urdf fuzz_plan
+  cmake --build "$fuzz" -j"$jobs" --target acyclic_fuzz_targets
   step "fuzz build"
   ctest --test-dir "$fuzz" --output-on-failure -j"$jobs" -L fuzz
   step "fuzz runs"
