@@ -96,8 +96,8 @@ void registerRom(CLI::App& app, Runner& run) {
         if (logEnabled(LogLevel::Info)) {
           std::string cps;
           for (const auto& [n, v] : r.checkpoints) cps += " " + std::to_string(n) + ":" + std::to_string(v);
-          ACYCLIC_INFO(r.limb << ": hull volume at the checkpoints (samples:m^3):" << cps << "; " << r.hullTests
-                              << " hull tests, " << r.meshTests << " mesh tests");
+          ACYCLIC_INFO(r.limb << ": hull volume at the checkpoints (samples:m^3):" << cps << "; " << r.gjkTests
+                              << " GJK tests, " << r.hullTests << " hull tests, " << r.meshTests << " mesh tests");
         }
         if (coverage) {
           Stopwatch sw;

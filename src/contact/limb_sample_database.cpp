@@ -461,7 +461,8 @@ std::uint64_t sampleDatabaseKey(const RobotDescription& d, int limbIndex, const 
   os.precision(17);
   // Content, not names (robot and limb names are left out): robotContentHash covers the URDF,
   // SRDF and collision meshes.
-  os << "acyclic-samples-v" << kVersion << "-content\n" << robotContentHash(d) << '\n';
+  os << "acyclic-samples-v" << kVersion << "-content-check" << kSamplingCheckVersion << "\n"
+     << robotContentHash(d) << '\n';
   os << d.model.joint(limb.rootJoint).name << ' ' << d.model.frame(limb.effectorFrame).name << ' '
      << limb.effectorOffset.transpose() << ' ' << limb.contactNormal.transpose() << ' '
      << contactTypeName(limb.contactType) << ' ' << limb.soleSize.transpose() << '\n';

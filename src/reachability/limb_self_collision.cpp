@@ -8,16 +8,22 @@
 #include "acyclic/core/error.hpp"
 #include "acyclic/reachability/convex_hull.hpp"
 #include "acyclic/robot/kinematics.hpp"
+#include "convex_gjk.hpp"
 
 namespace acyclic {
 
 namespace {
-std::shared_ptr<fcl::CollisionGeometryd> hullOf(const RobotGeometry& g) {
+struct Hull {
+  std::shared_ptr<fcl::CollisionGeometryd> convex;  // null: flat or degenerate mesh
+  std::shared_ptr<const ConvexSupport> support;
+};
+
+Hull hullOf(const RobotGeometry& g) {
   ConvexPolytope hull;
   try {
     hull = convexHull(g.mesh.vertices);
   } catch (const Error&) {
-    return nullptr;  // flat or degenerate mesh: no hull, the mesh is tested directly
+    return {};  // flat or degenerate mesh: no hull, the mesh is tested directly
   }
   auto vertices = std::make_shared<std::vector<fcl::Vector3d>>(hull.mesh.vertices.begin(), hull.mesh.vertices.end());
   auto faces = std::make_shared<std::vector<int>>();
@@ -25,7 +31,23 @@ std::shared_ptr<fcl::CollisionGeometryd> hullOf(const RobotGeometry& g) {
   for (const auto& t : hull.mesh.triangles) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
   auto convex = std::make_shared<fcl::Convexd>(vertices, static_cast<int>(hull.mesh.triangles.size()), faces, false);
   convex->computeLocalAABB();
-  return convex;
+  return {convex, std::make_shared<const ConvexSupport>(ConvexSupport::polytope(hull))};
+}
+
+// The support of a primitive (the shapes of RobotCollisionModel: full box size, cylinder
+// (radius, length) along z, sphere radius).
+std::shared_ptr<const ConvexSupport> primitiveSupport(const RobotGeometry& g) {
+  switch (g.shape) {
+    case GeometryShape::Box:
+      return std::make_shared<const ConvexSupport>(ConvexSupport::box(0.5 * g.size));
+    case GeometryShape::Cylinder:
+      return std::make_shared<const ConvexSupport>(ConvexSupport::cylinder(g.size.x(), 0.5 * g.size.y()));
+    case GeometryShape::Sphere:
+      return std::make_shared<const ConvexSupport>(ConvexSupport::sphere(g.size.x()));
+    case GeometryShape::Mesh:
+      break;
+  }
+  return nullptr;
 }
 }  // namespace
 
@@ -54,7 +76,13 @@ LimbSelfCollisionModel::LimbSelfCollisionModel(const RobotDescription& d, int li
       Geometry g;
       g.id = i;
       g.moving = pass == 1;
-      g.hull = rg.shape == GeometryShape::Mesh ? hullOf(rg) : nullptr;
+      if (rg.shape == GeometryShape::Mesh) {
+        Hull h = hullOf(rg);
+        g.hull = std::move(h.convex);
+        g.support = std::move(h.support);
+      } else {
+        g.support = primitiveSupport(rg);
+      }
       g.mesh = g.hull != nullptr;
       if (!g.hull) g.hull = rg.geometry;
       g.X_WG = data.X_WJ[static_cast<std::size_t>(rg.joint)] * rg.X_JG;
@@ -73,7 +101,10 @@ LimbSelfCollisionData::LimbSelfCollisionData(const LimbSelfCollisionModel& m) {
   const RobotCollisionModel& cm = m.description().collision;
   hulls.reserve(m.geometries().size());
   meshes.reserve(m.geometries().size());
+  placements.reserve(m.geometries().size());
+  hints.assign(m.geometries().size(), 0);
   for (const auto& g : m.geometries()) {
+    placements.push_back(g.X_WG);
     hulls.emplace_back(g.hull);
     meshes.emplace_back(cm.geometry(g.id).geometry);
     hulls.back().setTransform(g.X_WG);
@@ -92,6 +123,7 @@ bool LimbSelfCollisionData::collides(const LimbSelfCollisionModel& m, const Robo
   for (int i = 0; i < m.moving_; ++i) {
     const RobotGeometry& rg = cm.geometry(geometries[static_cast<std::size_t>(i)].id);
     const Iso3 X_WG = kinematics.X_WJ[static_cast<std::size_t>(rg.joint)] * rg.X_JG;
+    placements[static_cast<std::size_t>(i)] = X_WG;
     hulls[static_cast<std::size_t>(i)].setTransform(X_WG);
     hulls[static_cast<std::size_t>(i)].computeAABB();
     meshes[static_cast<std::size_t>(i)].setTransform(X_WG);
@@ -99,12 +131,22 @@ bool LimbSelfCollisionData::collides(const LimbSelfCollisionModel& m, const Robo
   for (const auto& [a, b] : m.pairs()) {
     const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
     if (!hulls[ua].getAABB().overlap(hulls[ub].getAABB())) continue;
-    result.clear();
-    ++hullTests;
-    fcl::collide(&hulls[ua], &hulls[ub], request, result);
-    if (!result.isCollision()) continue;
+    const ConvexSupport *sa = geometries[ua].support.get(), *sb = geometries[ub].support.get();
     const bool meshPair = geometries[ua].mesh || geometries[ub].mesh;
-    if (!meshPair || m.meshTest() == MeshTest::Hull) return true;
+    if (sa != nullptr && sb != nullptr) {  // a proof of separation ends the pair here
+      ++gjkTests;
+      if (!gjkMayIntersect(*sa, placements[ua], hints[ua], *sb, placements[ub], hints[ub])) continue;
+      // Not proved apart: hulls that touch (or nearly). FCL's GJK on the hulls would mostly
+      // agree, at the cost of an EPA run; the meshes decide at once.
+      if (meshPair && m.meshTest() == MeshTest::Hull) return true;
+    }
+    if (!meshPair || sa == nullptr || sb == nullptr) {
+      result.clear();
+      ++hullTests;
+      fcl::collide(&hulls[ua], &hulls[ub], request, result);
+      if (!result.isCollision()) continue;
+      if (!meshPair || m.meshTest() == MeshTest::Hull) return true;
+    }
     // The exact geometries (mesh BVHs need their world AABB for FCL's traversal set-up).
     meshes[ua].computeAABB();
     meshes[ub].computeAABB();

@@ -181,6 +181,7 @@ RomBuildResult buildRom(const RobotDescription& d, int limbIndex, const RomParam
     }
   }
   if (progress) progress->finish();
+  out.gjkTests = collision.gjkTests;
   out.hullTests = collision.hullTests;
   out.meshTests = collision.meshTests;
   if (!out.converged) {
@@ -240,7 +241,7 @@ std::string romCacheKey(const RobotDescription& d, int limbIndex, const RomParam
   const Limb& limb = d.limbs.at(static_cast<std::size_t>(limbIndex));
   std::ostringstream os;
   os.precision(17);
-  os << "acyclic-rom-v2\n" << robotContentHash(d) << '\n';
+  os << "acyclic-rom-v2-check" << kSamplingCheckVersion << "\n" << robotContentHash(d) << '\n';
   os << d.model.joint(limb.rootJoint).name << ' ' << d.model.frame(limb.effectorFrame).name << ' '
      << limb.effectorOffset.transpose() << '\n';
   for (int j : limb.joints)

@@ -11,7 +11,10 @@
 ///   their world bounding boxes computed once;
 /// - a mesh geometry is first tested through its convex hull (fcl::Convexd, a few hundred
 ///   vertices instead of thousands of triangles): the hull contains the mesh, so hulls apart
-///   means meshes apart, which is the usual answer; only when the hulls touch are the meshes
+///   means meshes apart, which is the usual answer. Hulls and primitives go first through a
+///   boolean GJK of this project that answers "apart" only with a separating direction and
+///   walks a hull's edge graph for its support (FCL 0.7's GJK scans every vertex: 40 us per
+///   test on a Talos link); only what it cannot prove apart goes to FCL. Only when the hulls touch are the meshes
 ///   themselves tested (MeshTest::Exact: same verdict as the mesh-mesh test, only faster), or
 ///   the sample is rejected at once (MeshTest::Hull: conservative, the kept samples are
 ///   collision-free with the true meshes, a few free ones are lost).
@@ -31,6 +34,13 @@
 
 namespace acyclic {
 
+class ConvexSupport;  // src/reachability/convex_gjk.hpp
+
+/// Version of the sampling check's verdicts, part of the ROM and sample-database cache keys.
+/// 3: mesh pairs the GJK proof cannot separate go to the meshes directly (FCL's GJK on the
+/// hulls missed touching hulls of meshes that collide).
+inline constexpr int kSamplingCheckVersion = 3;
+
 enum class MeshTest {
   Exact,  ///< hulls first, meshes when the hulls touch (the mesh-mesh verdict)
   Hull,   ///< hulls only (conservative)
@@ -47,7 +57,10 @@ class LimbSelfCollisionModel {
     bool moving = false;                            ///< on the limb's subtree
     bool mesh = false;                              ///< a mesh with a separate hull
     std::shared_ptr<fcl::CollisionGeometryd> hull;  ///< Convexd of a mesh, else the geometry itself
-    Iso3 X_WG = Iso3::Identity();                   ///< reference placement (static geometries)
+    /// The support function of the hull (or primitive) for the first, proof-only stage (null
+    /// for a degenerate mesh).
+    std::shared_ptr<const ConvexSupport> support;
+    Iso3 X_WG = Iso3::Identity();  ///< reference placement (static geometries)
   };
   /// Geometries used by some pair, moving ones first.
   const std::vector<Geometry>& geometries() const { return geometries_; }
@@ -75,10 +88,12 @@ struct LimbSelfCollisionData {
   bool collides(const LimbSelfCollisionModel& model, const RobotData& kinematics);
 
   std::vector<fcl::CollisionObjectd> hulls;   ///< per model geometry
+  std::vector<Iso3> placements;               ///< per model geometry, world
+  std::vector<int> hints;                     ///< per model geometry, the last support vertex
   std::vector<fcl::CollisionObjectd> meshes;  ///< per model geometry (the exact geometry)
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
-  long hullTests = 0, meshTests = 0;  ///< narrow-phase calls made (statistics)
+  long gjkTests = 0, hullTests = 0, meshTests = 0;  ///< narrow-phase calls made (statistics)
 };
 
 }  // namespace acyclic

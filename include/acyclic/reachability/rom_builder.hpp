@@ -53,7 +53,7 @@ struct RomBuildResult {
   bool converged = false;    ///< stopped by the convergence criterion before `samples`
   std::vector<std::pair<long, double>> checkpoints;  ///< (valid samples, hull volume) before each refinement round
   int pairs = 0;                                     ///< self-collision pairs tested per sample (limb's)
-  long hullTests = 0, meshTests = 0;                 ///< narrow-phase calls
+  long gjkTests = 0, hullTests = 0, meshTests = 0;   ///< narrow-phase calls (GJK proofs, FCL hulls, FCL meshes)
   double seconds = 0;                                ///< sampling + hull + simplification
 };
 
