@@ -118,7 +118,8 @@ LimbSampleDatabase LimbSampleDatabase::build(const RobotDescription& d, int limb
   chain.setBase(chain.X_PL().inverse());  // world = limb-root frame L
   RobotData data(model);
   VecX q = d.defaultConfiguration();
-  const LimbSelfCollisionModel collisionModel(d, limbIndex, q, MeshTest::Exact);
+  const LimbSelfCollisionModel collisionModel(d, limbIndex, q, MeshTest::Exact,
+                                              p.hulls && &p.hulls->description() == &d ? p.hulls.get() : nullptr);
   LimbSelfCollisionData collision(collisionModel);
   const bool checkCollision = p.selfCollision && collisionModel.pairCount() > 0;
   LimbVector lo(chain.size()), hi(chain.size()), ql(chain.size());

@@ -13,6 +13,7 @@
 #include "acyclic/core/stopwatch.hpp"
 #include "acyclic/core/termination.hpp"
 #include "acyclic/guide/guide_planner.hpp"
+#include "acyclic/reachability/limb_self_collision.hpp"
 #include "acyclic/reachability/reachability_checker.hpp"
 
 namespace acyclic {
@@ -157,6 +158,10 @@ std::shared_ptr<const PlannerSetup> Planner::prepare(const Problem& problem, con
   dp.resolution = problem.parameters.octreeResolution;
   dp.progress = options_.progress;
   dp.stop = stop;
+  // The geometries' hulls, computed on first use by whichever build needs them, once.
+  auto hulls = std::make_shared<const SamplingHullCache>(robot);
+  if (!rp.hulls) rp.hulls = hulls;
+  dp.hulls = hulls;
   // One job per limb ROM and per planned limb's database, independent (own seeded streams),
   // run on setupThreads threads: the set-up does not depend on the thread count.
   const std::size_t L = robot.limbs.size();

@@ -13,6 +13,8 @@ ConvexSupport ConvexSupport::polytope(const ConvexPolytope& hull) {
   ConvexSupport s;
   s.vertices_ = hull.mesh.vertices;
   const int n = s.vertexCount();
+  for (const auto& v : s.vertices_) s.center_ += v;
+  if (n > 0) s.center_ /= n;
   if (n <= 16) return s;  // a linear scan is as fast
   std::vector<std::pair<int, int>> edges;
   edges.reserve(6 * hull.mesh.triangles.size());
@@ -193,7 +195,9 @@ bool gjkMayIntersect(const ConvexSupport& a, const Iso3& Xa, int& hintA, const C
   // The proof of separation: sup over A - B of x . d below zero, by more than rounding (the
   // points are within metres of the origin: 1e-10 m along the unit direction).
   auto separates = [](const Vec3& w, const Vec3& d) { return w.dot(d) < -1e-10 * d.norm(); };
-  Vec3 d = Xa.translation() - Xb.translation();
+  // First direction: from A's centre to B's (A - B lies around cA - cB, so a separating d
+  // points the other way).
+  Vec3 d = Xb * b.center() - Xa * a.center();
   if (!(d.squaredNorm() > 1e-24)) d = Vec3::UnitX();
   Vec3 s[4];
   int n = 1;

@@ -34,9 +34,12 @@ class ConvexSupport {
   /// from and is set to the one found (polytopes; any value in [0, vertexCount()) is valid).
   Vec3 support(const Vec3& d, int& hint) const;
   int vertexCount() const { return static_cast<int>(vertices_.size()); }
+  /// A point inside (the vertex centroid; the origin for primitives).
+  const Vec3& center() const { return center_; }
 
  private:
   std::vector<Vec3> vertices_;
+  Vec3 center_ = Vec3::Zero();
   std::vector<int> start_;       ///< CSR: neighbours of vertex i are neighbours_[start_[i] .. start_[i+1])
   std::vector<int> neighbours_;  ///< empty: linear scan
   double radius_ = 0;            ///< sphere: a point swept by a ball

@@ -4,6 +4,7 @@
 #include <fcl/narrowphase/collision.h>
 
 #include <algorithm>
+#include <mutex>
 
 #include "acyclic/core/error.hpp"
 #include "acyclic/reachability/convex_hull.hpp"
@@ -13,10 +14,7 @@
 namespace acyclic {
 
 namespace {
-struct Hull {
-  std::shared_ptr<fcl::CollisionGeometryd> convex;  // null: flat or degenerate mesh
-  std::shared_ptr<const ConvexSupport> support;
-};
+using Hull = SamplingHullCache::Entry;
 
 Hull hullOf(const RobotGeometry& g) {
   ConvexPolytope hull;
@@ -49,11 +47,33 @@ std::shared_ptr<const ConvexSupport> primitiveSupport(const RobotGeometry& g) {
   }
   return nullptr;
 }
+Hull entryOf(const RobotGeometry& g) {
+  if (g.shape == GeometryShape::Mesh) return hullOf(g);
+  return {nullptr, primitiveSupport(g)};
+}
 }  // namespace
 
+struct SamplingHullCache::Slot {
+  std::once_flag once;
+  Entry entry;
+};
+
+SamplingHullCache::SamplingHullCache(const RobotDescription& d)
+    : description_(&d), slots_(new Slot[static_cast<std::size_t>(d.collision.ngeometries())]) {}
+
+SamplingHullCache::~SamplingHullCache() = default;
+
+const SamplingHullCache::Entry& SamplingHullCache::get(int geometry) const {
+  Slot& slot = slots_[static_cast<std::size_t>(geometry)];
+  std::call_once(slot.once, [&] { slot.entry = entryOf(description_->collision.geometry(geometry)); });
+  return slot.entry;
+}
+
 LimbSelfCollisionModel::LimbSelfCollisionModel(const RobotDescription& d, int limbIndex, const VecX& reference,
-                                               MeshTest meshTest)
+                                               MeshTest meshTest, const SamplingHullCache* hulls)
     : description_(&d), meshTest_(meshTest) {
+  if (hulls != nullptr && &hulls->description() != &d)
+    throw Error("LimbSelfCollisionModel: the hull cache belongs to another robot description");
   const RobotModel& model = d.model;
   const RobotCollisionModel& cm = d.collision;
   const Limb& limb = d.limbs.at(static_cast<std::size_t>(limbIndex));
@@ -76,13 +96,9 @@ LimbSelfCollisionModel::LimbSelfCollisionModel(const RobotDescription& d, int li
       Geometry g;
       g.id = i;
       g.moving = pass == 1;
-      if (rg.shape == GeometryShape::Mesh) {
-        Hull h = hullOf(rg);
-        g.hull = std::move(h.convex);
-        g.support = std::move(h.support);
-      } else {
-        g.support = primitiveSupport(rg);
-      }
+      const Hull h = hulls != nullptr ? hulls->get(i) : entryOf(rg);
+      g.hull = h.hull;
+      g.support = h.support;
       g.mesh = g.hull != nullptr;
       if (!g.hull) g.hull = rg.geometry;
       g.X_WG = data.X_WJ[static_cast<std::size_t>(rg.joint)] * rg.X_JG;
@@ -102,7 +118,7 @@ LimbSelfCollisionData::LimbSelfCollisionData(const LimbSelfCollisionModel& m) {
   hulls.reserve(m.geometries().size());
   meshes.reserve(m.geometries().size());
   placements.reserve(m.geometries().size());
-  hints.assign(m.geometries().size(), 0);
+  hints.assign(2 * m.pairs().size(), 0);
   for (const auto& g : m.geometries()) {
     placements.push_back(g.X_WG);
     hulls.emplace_back(g.hull);
@@ -128,14 +144,15 @@ bool LimbSelfCollisionData::collides(const LimbSelfCollisionModel& m, const Robo
     hulls[static_cast<std::size_t>(i)].computeAABB();
     meshes[static_cast<std::size_t>(i)].setTransform(X_WG);
   }
-  for (const auto& [a, b] : m.pairs()) {
+  for (std::size_t pair = 0; pair < m.pairs().size(); ++pair) {
+    const auto [a, b] = m.pairs()[pair];
     const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
     if (!hulls[ua].getAABB().overlap(hulls[ub].getAABB())) continue;
     const ConvexSupport *sa = geometries[ua].support.get(), *sb = geometries[ub].support.get();
     const bool meshPair = geometries[ua].mesh || geometries[ub].mesh;
     if (sa != nullptr && sb != nullptr) {  // a proof of separation ends the pair here
       ++gjkTests;
-      if (!gjkMayIntersect(*sa, placements[ua], hints[ua], *sb, placements[ub], hints[ub])) continue;
+      if (!gjkMayIntersect(*sa, placements[ua], hints[2 * pair], *sb, placements[ub], hints[2 * pair + 1])) continue;
       // Not proved apart: hulls that touch (or nearly). FCL's GJK on the hulls would mostly
       // agree, at the cost of an EPA run; the meshes decide at once.
       if (meshPair && m.meshTest() == MeshTest::Hull) return true;

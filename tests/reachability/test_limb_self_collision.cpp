@@ -22,7 +22,10 @@ Counts compare(const RobotDescription& d, int limbIndex, int draws) {
   const VecX reference = d.defaultConfiguration();
   const LimbSelfCollisionModel exact(d, limbIndex, reference, MeshTest::Exact);
   const LimbSelfCollisionModel hull(d, limbIndex, reference, MeshTest::Hull);
-  LimbSelfCollisionData exactData(exact), hullData(hull);
+  // The same model from hulls shared through a SamplingHullCache (as the planner builds them).
+  const SamplingHullCache cache(d);
+  const LimbSelfCollisionModel shared(d, limbIndex, reference, MeshTest::Exact, &cache);
+  LimbSelfCollisionData exactData(exact), hullData(hull), sharedData(shared);
   RobotData data(d.model);
   RobotCollisionData cdata(d.collision);
   const std::vector<int> geometries = d.collision.geometriesOfJoints(d.model.subtree(limb.rootJoint));
@@ -43,6 +46,7 @@ Counts compare(const RobotDescription& d, int limbIndex, int draws) {
     selfCollision(d.model, d.collision, cdata, req, res);
     const bool e = exactData.collides(exact, data), h = hullData.collides(hull, data);
     EXPECT_EQ(e, res.collision) << "draw " << i;
+    EXPECT_EQ(sharedData.collides(shared, data), e) << "draw " << i;
     if (res.collision) {
       EXPECT_TRUE(h) << "draw " << i << ": hull mode accepted a colliding configuration";
     }

@@ -36,6 +36,8 @@
 
 namespace acyclic {
 
+class SamplingHullCache;  // acyclic/reachability/limb_self_collision.hpp
+
 struct SampleDatabaseParameters {
   long samples = 10000;         ///< N valid configurations (the paper's 10^4)
   std::uint64_t seed = 0;       ///< seeds the core Rng drawing them
@@ -46,6 +48,9 @@ struct SampleDatabaseParameters {
   /// Polled while sampling; when it fires build() throws Interrupted (nothing is cached). Not
   /// part of the key.
   TerminationCondition stop;
+  /// Hulls shared with the other limbs' builds (reachability/limb_self_collision.hpp; used when
+  /// it belongs to the description built, null: computed by the build). Not part of the key.
+  std::shared_ptr<const SamplingHullCache> hulls;
 };
 
 struct SampleCacheStatus;

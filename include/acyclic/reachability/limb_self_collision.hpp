@@ -46,11 +46,36 @@ enum class MeshTest {
   Hull,   ///< hulls only (conservative)
 };
 
+/// The hulls (and GJK supports) of a robot's geometries for the sampling check, each computed
+/// once on first use and then shared by every limb's model, the ROMs' and the databases' (qhull
+/// on the meshes is a tenth of a cold set-up otherwise). Thread-safe; holds a reference to the
+/// description, which must outlive it.
+class SamplingHullCache {
+ public:
+  explicit SamplingHullCache(const RobotDescription& description);
+  ~SamplingHullCache();
+  SamplingHullCache(const SamplingHullCache&) = delete;
+  SamplingHullCache& operator=(const SamplingHullCache&) = delete;
+
+  struct Entry {
+    std::shared_ptr<fcl::CollisionGeometryd> hull;  ///< Convexd of a mesh (null: flat mesh, or a primitive)
+    std::shared_ptr<const ConvexSupport> support;   ///< null for a flat mesh
+  };
+  const Entry& get(int geometry) const;
+  const RobotDescription& description() const { return *description_; }
+
+ private:
+  struct Slot;
+  const RobotDescription* description_;
+  std::unique_ptr<Slot[]> slots_;
+};
+
 class LimbSelfCollisionModel {
  public:
   /// @param reference the configuration of the rest of the robot (usually the default posture).
+  /// @param hulls shared hulls of `description`'s geometries (null: computed here).
   LimbSelfCollisionModel(const RobotDescription& description, int limb, const VecX& reference,
-                         MeshTest meshTest = MeshTest::Exact);
+                         MeshTest meshTest = MeshTest::Exact, const SamplingHullCache* hulls = nullptr);
 
   struct Geometry {
     int id = -1;                                    ///< RobotCollisionModel geometry id
@@ -89,7 +114,7 @@ struct LimbSelfCollisionData {
 
   std::vector<fcl::CollisionObjectd> hulls;   ///< per model geometry
   std::vector<Iso3> placements;               ///< per model geometry, world
-  std::vector<int> hints;                     ///< per model geometry, the last support vertex
+  std::vector<int> hints;                     ///< per pair, both sides' last support vertices
   std::vector<fcl::CollisionObjectd> meshes;  ///< per model geometry (the exact geometry)
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;

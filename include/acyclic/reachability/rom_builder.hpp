@@ -41,6 +41,9 @@ struct RomParameters {
   /// Polled while sampling; when it fires the build throws Interrupted (nothing is cached).
   /// Not part of the cache key.
   TerminationCondition stop;
+  /// Hulls shared with the other limbs' builds (used when it belongs to the description built;
+  /// null: computed by the build). Not part of the cache key: it changes no result.
+  std::shared_ptr<const SamplingHullCache> hulls;
 };
 
 struct RomBuildResult {
