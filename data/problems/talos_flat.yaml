@@ -7,9 +7,7 @@ name: talos_flat
 robot: ../robots/example-robot-data/talos.yaml
 scene: ../scenes/flat.yaml
 limbs: [rleg, lleg]
-# required_limbs: [rleg, lleg] (both leg volumes touching) rejects the start with the
-# refined ROMs of this wave, although each leg stands on the floor: under investigation, so any one
-# limb touching is required here (the default).
+required_limbs: [rleg, lleg]   # both leg volumes touch the scene (eq. 5): a biped never stands on one volume
 surface_filters:
   rleg: {max_angle_deg: 30}
   lleg: {max_angle_deg: 30}

@@ -9,14 +9,14 @@
 ///   everything below them), precomputed;
 /// - the geometries that do not move with the limb are placed once (reference posture) and
 ///   their world bounding boxes computed once;
-/// - a mesh geometry is first tested through its convex hull (fcl::Convexd, a few hundred
-///   vertices instead of thousands of triangles): the hull contains the mesh, so hulls apart
-///   means meshes apart, which is the usual answer. Hulls and primitives go first through a
-///   boolean GJK of this project that answers "apart" only with a separating direction and
-///   walks a hull's edge graph for its support (FCL 0.7's GJK scans every vertex: 40 us per
-///   test on a Talos link); only what it cannot prove apart goes to FCL. Only when the hulls touch are the meshes
-///   themselves tested (MeshTest::Exact: same verdict as the mesh-mesh test, only faster), or
-///   the sample is rejected at once (MeshTest::Hull: conservative, the kept samples are
+/// - a mesh geometry is first tested through its convex hull, a primitive as itself, with a
+///   boolean GJK of this project (src/reachability/convex_gjk.hpp) that answers "apart" only with
+///   a separating direction and walks a hull's edge graph for its support (FCL 0.7's GJK scans
+///   every vertex: 40 us per test on a Talos link): the hull contains the mesh, so hulls apart
+///   means meshes apart, which is the usual answer;
+/// - what it cannot prove apart goes to FCL: a primitive pair to FCL's shape test, a mesh pair
+///   to the meshes themselves (MeshTest::Exact: the mesh-mesh verdict, only faster), or the
+///   sample is rejected at once (MeshTest::Hull: conservative, the kept samples are
 ///   collision-free with the true meshes, a few free ones are lost).
 /// The model part is immutable; a LimbSelfCollisionData per thread holds the placed objects.
 /// The check itself allocates nothing; FCL's narrow phase may (measured: 92 allocations over
