@@ -31,7 +31,7 @@ if(ACYCLIC_FUZZ)
   # Coverage instrumentation for libFuzzer in every library (src/CMakeLists.txt) and fuzz/
   # program; only the fuzz/ programs link the fuzzer's main. The CLI and the tests are not
   # instrumented (with ACYCLIC_BUILD_TESTS they run under ASan + UBSan only; scripts/run-tests.sh
-  # runs the unit suite in a gcc sanitizer build, see docs/reliability.md).
+  # runs the unit suite and the fuzz targets in one such build, see docs/reliability.md).
   set(ACYCLIC_FUZZ_COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()
 if(ACYCLIC_SANITIZE)

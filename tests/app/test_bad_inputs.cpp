@@ -125,6 +125,8 @@ TEST(BadInputs, FlagsOutputsAndSpecialFilesAreBadInput) {
       {"plan /dev/zero -o " + out, "/dev/zero: is not a regular file"},
       {"verify " + problem + " /dev/zero", "/dev/zero: is not a regular file"},
       {"rom " + fifo + " -o " + dir, "fifo.yaml: is not a regular file"},
+      {"rom " + std::string(ACYCLIC_DATA_DIR) + "/robots/hrp2/hrp2.yaml --samples 100000000000 -o " + dir,
+       "--samples: expected at most 10000000 samples, got 100000000000"},
   };
   for (const auto& [args, expected] : cases) {
     SCOPED_TRACE(args);
