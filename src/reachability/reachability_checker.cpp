@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "acyclic/core/error.hpp"
-#include "bvh_query.hpp"
+#include "scene/bvh_query.hpp"
 
 namespace acyclic {
 

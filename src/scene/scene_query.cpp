@@ -3,8 +3,14 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+
 #include <algorithm>
 #include <cmath>
+
+#include "scene/bvh_query.hpp"
 
 namespace acyclic {
 
@@ -33,6 +39,57 @@ bool collideCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* c
   const std::size_t wanted = std::max<std::size_t>(1, c.request->maxContacts);
   auto& req = c.data->fclCollisionRequest;
   auto& res = c.data->fclCollisionResult;
+  // A box, cylinder or sphere against a mesh, when the first intersecting triangle is all that
+  // is asked: the traversal of bvh_query.hpp (the shape's bounding box, FCL's OBB test, libccd's
+  // MPR on the triangles, as FCL's libccd solver) instead of fcl::collide, which fits an OBBRSS
+  // to the shape (covariance, eigen decomposition) on every call: a third of the planning time
+  // on the HyQ rubble scenario (perf, session 5).
+  if (!c.request->contactPoints && wanted - r.hits.size() == 1 &&
+      sceneObject->collisionGeometry()->getNodeType() == fcl::BV_OBBRSS) {
+    detail::CcdShape shape;
+    detail::ShapeBox box;
+    const fcl::CollisionGeometryd& g = *c.query->collisionGeometry();
+    bool primitive = true;
+    switch (g.getNodeType()) {
+      case fcl::GEOM_BOX:
+        shape.half = 0.5 * static_cast<const fcl::Boxd&>(g).side;
+        box.halfExtent = shape.half;
+        break;
+      case fcl::GEOM_CYLINDER: {
+        const auto& cyl = static_cast<const fcl::Cylinderd&>(g);
+        shape.radius = cyl.radius;
+        shape.halfLength = 0.5 * cyl.lz;
+        box.halfExtent = Vec3(cyl.radius, cyl.radius, 0.5 * cyl.lz);
+        primitive = shape.halfLength > 0 && shape.radius > 0;
+        break;
+      }
+      case fcl::GEOM_SPHERE:
+        shape.radius = static_cast<const fcl::Sphered&>(g).radius;
+        box.halfExtent = Vec3::Constant(shape.radius);
+        primitive = shape.radius > 0;
+        break;
+      default:
+        primitive = false;
+    }
+    if (primitive) {
+      const auto& bvh = static_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(*sceneObject->collisionGeometry());
+      const int t = detail::firstIntersectingTriangle(bvh, Iso3(sceneObject->getTransform().matrix()), shape,
+                                                      Iso3(c.query->getTransform().matrix()), box, c.data->nodes);
+      if (t < 0) return false;
+      SceneHit h;
+      h.object = c.objectIndex;
+      h.obstacle = obstacle->index();
+      h.triangle = t;
+      if (!r.collision) {
+        r.collision = true;
+        r.object = h.object;
+        r.obstacle = h.obstacle;
+        r.triangle = h.triangle;
+      }
+      r.hits.push_back(h);
+      return r.hits.size() >= wanted;
+    }
+  }
   req.num_max_contacts = wanted - r.hits.size();
   // Triangle ids are enough unless asked: contact points cost a GJK/EPA each.
   req.enable_contact = c.request->contactPoints;

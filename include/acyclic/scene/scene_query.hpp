@@ -130,6 +130,7 @@ struct SceneQueryData {
   fcl::DistanceResultd fclDistanceResult;
   std::vector<std::pair<double, int>> candidates;  // (lower bound, obstacle)
   std::vector<std::pair<double, int>> stack;       // (lower bound, BVH node)
+  std::vector<int> nodes;                          // BVH nodes of a primitive-vs-mesh traversal
 };
 
 /// Does `object` intersect the scene? `object` must have an up-to-date AABB

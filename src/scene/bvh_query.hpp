@@ -1,5 +1,5 @@
 #pragma once
-// Private: "does this convex shape intersect a triangle of this obstacle BVH". FCL's
+// Private (scene and reachability): "does this convex shape intersect a triangle of this obstacle BVH". FCL's
 // BVH-vs-shape collision fits an OBBRSS to the query shape (covariance + eigen decomposition)
 // on every call and allocates its libccd objects for every triangle tested, which together
 // cost most of a reachability check. This traversal uses a bounding box of the shape computed
@@ -12,6 +12,7 @@
 #include <fcl/math/bv/OBB.h>
 #include <fcl/math/bv/OBBRSS.h>
 
+#include <cmath>
 #include <vector>
 
 #include "acyclic/core/types.hpp"
@@ -24,12 +25,15 @@ struct ShapeBox {
   Vec3 halfExtent = Vec3::Zero();
 };
 
-/// A convex query shape for libccd: a box (half extents) or the convex hull of points, both
-/// given in the shape frame S and placed in the obstacle frame O by (R, t).
+/// A convex query shape for libccd: a box (half extents), the convex hull of points, a cylinder
+/// along z or a sphere, all given in the shape frame S and placed in the obstacle frame O by
+/// (R, t).
 struct CcdShape {
-  const Vec3* points = nullptr;  ///< hull vertices in S (nullptr: a box)
+  const Vec3* points = nullptr;  ///< hull vertices in S (nullptr: a box, or the shape below)
   int count = 0;
-  Vec3 half = Vec3::Zero();     ///< box half extents
+  Vec3 half = Vec3::Zero();  ///< box half extents
+  double radius = 0;         ///< > 0: a cylinder (halfLength > 0, along z) or a sphere (halfLength 0)
+  double halfLength = 0;
   Vec3 centerS = Vec3::Zero();  ///< an interior point in S
   Mat3 R = Mat3::Identity();
   Vec3 t = Vec3::Zero();
@@ -51,6 +55,13 @@ inline void ccdShapeSupport(const void* obj, const ccd_vec3_t* dir, ccd_vec3_t* 
       if (v > bestDot) bestDot = v, best = i;
     }
     p = s.points[best];
+  } else if (s.radius > 0 && s.halfLength > 0) {
+    const double r = std::hypot(d.x(), d.y());
+    const double z = d.z() >= 0 ? s.halfLength : -s.halfLength;
+    p = r > 0 ? Vec3(s.radius * d.x() / r, s.radius * d.y() / r, z) : Vec3(0, 0, z);
+  } else if (s.radius > 0) {
+    const double n = d.norm();
+    p = n > 0 ? Vec3((s.radius / n) * d) : Vec3(0, 0, s.radius);
   } else {
     p = Vec3(d.x() >= 0 ? s.half.x() : -s.half.x(), d.y() >= 0 ? s.half.y() : -s.half.y(),
              d.z() >= 0 ? s.half.z() : -s.half.z());
