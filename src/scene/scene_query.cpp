@@ -28,6 +28,17 @@ struct CollideContext {
   int objectIndex;
 };
 
+// Appends a hit; the first one is also the result's summary.
+void addHit(CollisionResult& r, const SceneHit& h) {
+  if (!r.collision) {
+    r.collision = true;
+    r.object = h.object;
+    r.obstacle = h.obstacle;
+    r.triangle = h.triangle;
+  }
+  r.hits.push_back(h);
+}
+
 // The dynamic AABB tree calls back with (scene object, query object); which one is the
 // query is checked by address rather than assumed.
 bool collideCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* cdata) {
@@ -80,13 +91,7 @@ bool collideCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* c
       h.object = c.objectIndex;
       h.obstacle = obstacle->index();
       h.triangle = t;
-      if (!r.collision) {
-        r.collision = true;
-        r.object = h.object;
-        r.obstacle = h.obstacle;
-        r.triangle = h.triangle;
-      }
-      r.hits.push_back(h);
+      addHit(r, h);
       return r.hits.size() >= wanted;
     }
   }
@@ -107,13 +112,7 @@ bool collideCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* c
       h.point = ct.pos;
       h.depth = ct.penetration_depth;
     }
-    if (!r.collision) {
-      r.collision = true;
-      r.object = h.object;
-      r.obstacle = h.obstacle;
-      r.triangle = h.triangle;
-    }
-    r.hits.push_back(h);
+    addHit(r, h);
   }
   return r.hits.size() >= wanted;  // true stops the broad phase
 }

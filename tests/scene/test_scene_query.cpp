@@ -1,5 +1,7 @@
 #include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -276,4 +278,68 @@ TEST(ClosestPointOnTriangle, CoversEveryRegion) {
   const Vec3 q = closestPointOnTriangle(Vec3(0.5, 1, 0), a, b, Vec3(2, 0, 0));
   EXPECT_TRUE(q.isApprox(Vec3(0.5, 0, 0))) << q.transpose();
   EXPECT_TRUE(closestPointOnTriangle(Vec3(3, 3, 3), a, a, a).isApprox(a));
+}
+
+// Boxes, cylinders and spheres against mesh obstacles go through the project's BVH traversal
+// (scene/bvh_query.hpp) instead of fcl::collide: the same yes/no as FCL's libccd solver on a
+// bumpy terrain, over random shapes and placements, and a hit names a triangle the shape
+// really touches (FCL's own test of that one triangle agrees).
+TEST(SceneQuery, PrimitivesAgainstAMeshAgreeWithFcl) {
+  TriangleMesh terrain;
+  const int n = 24;
+  Rng rng(9);
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j)
+      terrain.vertices.emplace_back(-1.2 + 0.1 * i, -1.2 + 0.1 * j, 0.05 * rng.uniform(-1, 1));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const int a = i * (n + 1) + j, b = a + 1, c = a + n + 1, d = c + 1;
+      terrain.triangles.emplace_back(a, c, b);
+      terrain.triangles.emplace_back(b, c, d);
+    }
+  Scene s;
+  s.add(Obstacle("terrain", terrain));
+  const fcl::CollisionObjectd& ob = s.obstacle(0).collisionObject();
+  SceneQueryData data;
+  CollisionRequest req;
+  fcl::CollisionRequestd fr;
+  int hits = 0, free = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::shared_ptr<fcl::CollisionGeometryd> g;
+    switch (trial % 3) {
+      case 0:
+        g = std::make_shared<fcl::Boxd>(rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.3));
+        break;
+      case 1:
+        g = std::make_shared<fcl::Cylinderd>(rng.uniform(0.01, 0.1), rng.uniform(0.02, 0.4));
+        break;
+      default:
+        g = std::make_shared<fcl::Sphered>(rng.uniform(0.01, 0.15));
+    }
+    Iso3 X = Iso3::Identity();
+    X.linear() = Quat(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalized().toRotationMatrix();
+    X.translation() = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-0.15, 0.25));
+    fcl::CollisionObjectd o(g, X);
+    o.computeAABB();
+    CollisionResult r;
+    const bool ours = collide(s, o, req, r, data);
+    fcl::CollisionResultd res;
+    const bool theirs = fcl::collide(&ob, &o, fr, res) > 0;
+    EXPECT_EQ(ours, theirs) << "trial " << trial;
+    if (ours) {
+      ++hits;
+      ASSERT_GE(r.triangle, 0);
+      const auto& t = terrain.triangles[static_cast<std::size_t>(r.triangle)];
+      TriangleMesh single;
+      single.vertices = {terrain.vertices[t[0]], terrain.vertices[t[1]], terrain.vertices[t[2]]};
+      single.triangles.emplace_back(0, 1, 2);
+      const Obstacle one("triangle", single);
+      fcl::CollisionResultd oneRes;
+      EXPECT_GT(fcl::collide(&one.collisionObject(), &o, fr, oneRes), 0u) << "trial " << trial;
+    } else {
+      ++free;
+    }
+  }
+  EXPECT_GT(hits, 300);
+  EXPECT_GT(free, 300);
 }
