@@ -118,8 +118,7 @@ LimbSampleDatabase LimbSampleDatabase::build(const RobotDescription& d, int limb
   chain.setBase(chain.X_PL().inverse());  // world = limb-root frame L
   RobotData data(model);
   VecX q = d.defaultConfiguration();
-  const LimbSelfCollisionModel collisionModel(d, limbIndex, q, MeshTest::Exact,
-                                              p.hulls && &p.hulls->description() == &d ? p.hulls.get() : nullptr);
+  const LimbSelfCollisionModel collisionModel(d, limbIndex, q, MeshTest::Exact, hullsFor(p.hulls, d));
   LimbSelfCollisionData collision(collisionModel);
   const bool checkCollision = p.selfCollision && collisionModel.pairCount() > 0;
   LimbVector lo(chain.size()), hi(chain.size()), ql(chain.size());

@@ -117,10 +117,8 @@ LimbSelfCollisionData::LimbSelfCollisionData(const LimbSelfCollisionModel& m) {
   const RobotCollisionModel& cm = m.description().collision;
   hulls.reserve(m.geometries().size());
   meshes.reserve(m.geometries().size());
-  placements.reserve(m.geometries().size());
   hints.assign(2 * m.pairs().size(), 0);
   for (const auto& g : m.geometries()) {
-    placements.push_back(g.X_WG);
     hulls.emplace_back(g.hull);
     meshes.emplace_back(cm.geometry(g.id).geometry);
     hulls.back().setTransform(g.X_WG);
@@ -139,7 +137,6 @@ bool LimbSelfCollisionData::collides(const LimbSelfCollisionModel& m, const Robo
   for (int i = 0; i < m.moving_; ++i) {
     const RobotGeometry& rg = cm.geometry(geometries[static_cast<std::size_t>(i)].id);
     const Iso3 X_WG = kinematics.X_WJ[static_cast<std::size_t>(rg.joint)] * rg.X_JG;
-    placements[static_cast<std::size_t>(i)] = X_WG;
     hulls[static_cast<std::size_t>(i)].setTransform(X_WG);
     hulls[static_cast<std::size_t>(i)].computeAABB();
     meshes[static_cast<std::size_t>(i)].setTransform(X_WG);
@@ -152,7 +149,9 @@ bool LimbSelfCollisionData::collides(const LimbSelfCollisionModel& m, const Robo
     const bool meshPair = geometries[ua].mesh || geometries[ub].mesh;
     if (sa != nullptr && sb != nullptr) {  // a proof of separation ends the pair here
       ++gjkTests;
-      if (!gjkMayIntersect(*sa, placements[ua], hints[2 * pair], *sb, placements[ub], hints[2 * pair + 1])) continue;
+      if (!gjkMayIntersect(*sa, hulls[ua].getTransform(), hints[2 * pair], *sb, hulls[ub].getTransform(),
+                           hints[2 * pair + 1]))
+        continue;
       // Not proved apart: hulls that touch (or nearly). FCL's GJK on the hulls would mostly
       // agree, at the cost of an EPA run; the meshes decide at once.
       if (meshPair && m.meshTest() == MeshTest::Hull) return true;

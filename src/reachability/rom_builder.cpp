@@ -73,8 +73,7 @@ RomBuildResult buildRom(const RobotDescription& d, int limbIndex, const RomParam
 
   RobotData data(model);
   VecX q = d.defaultConfiguration();
-  const LimbSelfCollisionModel collisionModel(d, limbIndex, q, p.meshTest,
-                                              p.hulls && &p.hulls->description() == &d ? p.hulls.get() : nullptr);
+  const LimbSelfCollisionModel collisionModel(d, limbIndex, q, p.meshTest, hullsFor(p.hulls, d));
   LimbSelfCollisionData collision(collisionModel);
   const bool checkCollision = p.selfCollision && collisionModel.pairCount() > 0;
   out.pairs = checkCollision ? collisionModel.pairCount() : 0;

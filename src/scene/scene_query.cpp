@@ -84,8 +84,8 @@ bool collideCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* c
     }
     if (primitive) {
       const auto& bvh = static_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(*sceneObject->collisionGeometry());
-      const int t = detail::firstIntersectingTriangle(bvh, Iso3(sceneObject->getTransform().matrix()), shape,
-                                                      Iso3(c.query->getTransform().matrix()), box, c.data->nodes);
+      const int t = detail::firstIntersectingTriangle(bvh, sceneObject->getTransform(), shape, c.query->getTransform(),
+                                                      box, c.data->nodes);
       if (t < 0) return false;
       SceneHit h;
       h.object = c.objectIndex;

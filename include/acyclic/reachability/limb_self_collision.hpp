@@ -70,6 +70,12 @@ class SamplingHullCache {
   std::unique_ptr<Slot[]> slots_;
 };
 
+/// `cache` when it belongs to `description`, else null (the build then computes its hulls).
+inline const SamplingHullCache* hullsFor(const std::shared_ptr<const SamplingHullCache>& cache,
+                                         const RobotDescription& description) {
+  return cache && &cache->description() == &description ? cache.get() : nullptr;
+}
+
 class LimbSelfCollisionModel {
  public:
   /// @param reference the configuration of the rest of the robot (usually the default posture).
@@ -112,8 +118,7 @@ struct LimbSelfCollisionData {
   /// kinematics of a configuration equal to the model's reference outside the limb's subtree).
   bool collides(const LimbSelfCollisionModel& model, const RobotData& kinematics);
 
-  std::vector<fcl::CollisionObjectd> hulls;   ///< per model geometry
-  std::vector<Iso3> placements;               ///< per model geometry, world
+  std::vector<fcl::CollisionObjectd> hulls;   ///< per model geometry, placed in the world
   std::vector<int> hints;                     ///< per pair, both sides' last support vertices
   std::vector<fcl::CollisionObjectd> meshes;  ///< per model geometry (the exact geometry)
   fcl::CollisionRequestd request;
