@@ -115,6 +115,47 @@ std::string describe(const RobotDescription& robot, const Scene& scene, const Re
   return out;
 }
 
+namespace {
+// The contact zones that apply to one geometry: those of its limbs in contact (a point is
+// acceptable when inside any of them).
+struct ZoneRegion final : ContactRegion {
+  const RobotDescription* robot = nullptr;
+  std::vector<const LimbContact*> zones;
+
+  double outside(const Vec3& p_W) const override {
+    double best = std::numeric_limits<double>::infinity();
+    for (const LimbContact* c : zones)
+      best = std::min(best, outsideContactZone(robot->limbs[static_cast<std::size_t>(c->limb)], *c, p_W));
+    return best;
+  }
+  bool containsBall(const Vec3& centre_W, double radius) const override {
+    for (const LimbContact* c : zones) {
+      const Limb& limb = robot->limbs[static_cast<std::size_t>(c->limb)];
+      const double m = limb.zoneMargin;
+      if (c->type == ContactType::Surface) {
+        const Vec3 p = c->X_WC.inverse() * centre_W;
+        if (std::abs(p.x()) + radius <= c->halfSize.x() + m && std::abs(p.y()) + radius <= c->halfSize.y() + m &&
+            std::abs(p.z()) + radius <= m)
+          return true;
+      } else if ((centre_W - c->position()).norm() + radius <= limb.contactRadius + m) {
+        return true;
+      }
+    }
+    return false;
+  }
+  // The limb whose zone is nearest to p_W (diagnostics).
+  int nearestLimb(const Vec3& p_W) const {
+    double best = std::numeric_limits<double>::infinity();
+    int limb = -1;
+    for (const LimbContact* c : zones) {
+      const double o = outsideContactZone(robot->limbs[static_cast<std::size_t>(c->limb)], *c, p_W);
+      if (o < best) best = o, limb = c->limb;
+    }
+    return limb;
+  }
+};
+}  // namespace
+
 struct ContactAcceptance::Scratch {
   Scratch(const RobotDescription& d, int generators) : data(d.model), cdata(d.collision), cs(generators) {}
   RobotData data;
@@ -126,8 +167,11 @@ struct ContactAcceptance::Scratch {
   std::vector<std::vector<int>> geomLimbs;  // per geometry: the limbs whose zone it obeys
   std::vector<int> plain, zoned;            // scratch: geometries of a query, split
   std::vector<int> one;
-  RobotSceneRequest plainReq, zoneReq,
+  RobotSceneRequest plainReq,
       nonContactReq;  // nonContactReq: mask of the non-contact obstacles, empty if none
+  ContactOutsideRequest zoneReq;
+  ZoneRegion region;
+  SceneHit zoneHit;
   RobotSceneResult res;
   SelfCollisionRequest sreq;
   SelfCollisionResult sres;
@@ -151,9 +195,10 @@ ContactAcceptance::ContactAcceptance(const RobotDescription& d, const Scene& sce
     for (int i : g) s.geomLimbs[static_cast<std::size_t>(i)].push_back(static_cast<int>(k));
     s.limbGeoms.push_back(std::move(g));
   }
-  s.zoneReq.collision.contactPoints = true;
-  s.zoneReq.collision.maxContacts = static_cast<std::size_t>(std::max(1, p.maxZoneContacts));
-  s.zoneReq.collision.filter.contactOnly = true;
+  s.zoneReq.maxContacts = static_cast<std::size_t>(std::max(1, p.maxZoneContacts));
+  s.zoneReq.filter.contactOnly = true;
+  s.region.robot = &d;
+  s.region.zones.reserve(d.limbs.size());
   s.npreq.filter.contactOnly = true;
   s.npreq.maxDistance = p.supportTolerance;
   std::vector<bool> nonContact(scene.size(), false);
@@ -237,34 +282,24 @@ bool ContactAcceptance::collisionFree(const std::vector<int>* geometries, const 
   }
   for (int g : s.zoned) {
     s.one.assign(1, g);
-    // Contact surfaces: every contact point inside the zone of one of g's limbs in contact.
-    s.zoneReq.geometries = &s.one;
-    if (collideRobot(*scene_, d.collision, s.cdata, s.zoneReq, s.res, s.sq)) {
-      const bool complete = s.res.hits.size() < s.zoneReq.collision.maxContacts;
-      for (const SceneHit& h : s.res.hits) {
-        double best = std::numeric_limits<double>::infinity();
-        int bestLimb = -1;
-        for (int k : s.geomLimbs[static_cast<std::size_t>(g)])
-          for (const LimbContact& c : contacts) {
-            if (c.limb != k) continue;
-            const double o = outsideContactZone(d.limbs[static_cast<std::size_t>(k)], c, h.point);
-            if (o < best) {
-              best = o;
-              bestLimb = k;
-            }
-          }
-        if (best > 0 || !complete) {
-          why = Rejection();
-          why.status = ContactStatus::Collision;
-          why.geometry = g;
-          why.obstacle = h.obstacle;
-          why.triangle = h.triangle;
-          why.point = h.point;
-          why.zoneLimb = bestLimb;
-          why.outside = best;
-          return false;
-        }
-      }
+    // Contact surfaces: every point where g touches one inside the zone of one of g's limbs in
+    // contact.
+    s.region.zones.clear();
+    for (int k : s.geomLimbs[static_cast<std::size_t>(g)])
+      for (const LimbContact& c : contacts)
+        if (c.limb == k) s.region.zones.push_back(&c);
+    double outside = 0;
+    if (firstContactOutside(*scene_, s.cdata.objects[static_cast<std::size_t>(g)], s.zoneReq, s.region, s.zoneHit,
+                            outside, s.sq)) {
+      why = Rejection();
+      why.status = ContactStatus::Collision;
+      why.geometry = g;
+      why.obstacle = s.zoneHit.obstacle;
+      why.triangle = s.zoneHit.triangle;
+      why.point = s.zoneHit.point;
+      why.zoneLimb = s.region.nearestLimb(s.zoneHit.point);
+      why.outside = outside;
+      return false;
     }
     // Obstacles that are not contact surfaces: nothing may touch them.
     if (!s.nonContactReq.collision.filter.mask.empty()) {

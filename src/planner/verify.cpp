@@ -12,6 +12,8 @@
 #include "acyclic/scene/robot_scene.hpp"
 #include "acyclic/scene/scene_query.hpp"
 
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
 
 #include <algorithm>
@@ -91,8 +93,58 @@ double zoneGap(const Limb& limb, const PlanContact& c, const Vec3& p) {
   return std::max(0.0, (p - c.placement.translation()).norm() - limb.contactRadius - m);
 }
 
+// Where two triangles touch, as the zone rule reads it: the points both surfaces have in
+// common. Their convex hull is P ∩ Q, whose extreme points all lie on an edge of one triangle
+// inside the other, so each edge of P is cut by Q and each edge of Q by P (an edge crossing the
+// other's plane gives a point, kept when inside that triangle; an edge in the plane is clipped
+// by the triangle's edge lines). Written here independently of the planner's
+// triangleIntersection, which gets the same set another way (plane-line overlap).
+void edgeCuts(const Vec3 (&A)[3], const Vec3 (&B)[3], std::vector<Vec3>& points) {
+  const Vec3 n = (B[1] - B[0]).cross(B[2] - B[0]);
+  const double area2 = n.norm();
+  if (!(area2 > 0)) return;
+  const Vec3 u = n / area2;
+  constexpr double kOn = 1e-12;
+  auto inside = [&](const Vec3& x) {  // x in B's plane (up to kOn): inside B, edges included
+    for (int e = 0; e < 3; ++e)
+      if (u.dot((B[(e + 1) % 3] - B[e]).cross(x - B[e])) < -kOn * (B[(e + 1) % 3] - B[e]).norm()) return false;
+    return true;
+  };
+  for (int i = 0; i < 3; ++i) {
+    const Vec3& a = A[i];
+    const Vec3& b = A[(i + 1) % 3];
+    double da = u.dot(a - B[0]), db = u.dot(b - B[0]);
+    if (std::abs(da) < kOn) da = 0;
+    if (std::abs(db) < kOn) db = 0;
+    if ((da > 0 && db > 0) || (da < 0 && db < 0)) continue;
+    if (da == 0 && db == 0) {
+      // In the plane: clip [a, b] by B's three edge lines (parametric clipping).
+      double t0 = 0, t1 = 1;
+      for (int e = 0; e < 3 && t0 <= t1; ++e) {
+        const Vec3 inward = u.cross(B[(e + 1) % 3] - B[e]);
+        const double fa = inward.dot(a - B[e]), fb = inward.dot(b - B[e]);
+        if (fa < 0 && fb < 0)
+          t0 = 2, t1 = -1;
+        else if (fa < 0)
+          t0 = std::max(t0, fa / (fa - fb));
+        else if (fb < 0)
+          t1 = std::min(t1, fa / (fa - fb));
+      }
+      if (t0 <= t1) {
+        points.push_back(a + t0 * (b - a));
+        points.push_back(a + t1 * (b - a));
+      }
+      continue;
+    }
+    const Vec3 x = da == 0 ? a : (db == 0 ? b : Vec3(a + (da / (da - db)) * (b - a)));
+    if (inside(x)) points.push_back(x);
+  }
+}
+
 // Geometry g against every obstacle, pair by pair with FCL: "" when the rule holds, else
-// the violation.
+// the violation. Under a contact zone, a mesh against a mesh obstacle is read through its
+// intersecting triangle pairs (FCL's list, their common points from edgeCuts); any other pair
+// through FCL's contact points.
 std::string sceneCollision(const RobotDescription& robot, const Scene& scene, const RobotCollisionData& collision,
                            int g, const std::vector<ActiveContact>& active) {
   const fcl::CollisionObjectd& object = collision.objects[static_cast<std::size_t>(g)];
@@ -101,32 +153,54 @@ std::string sceneCollision(const RobotDescription& robot, const Scene& scene, co
     if (limbOwns(robot, a.limb, g)) zones.push_back(&a);
   const RobotGeometry& geo = robot.collision.geometry(g);
   const std::string who = geo.name + " (link " + robot.model.frame(geo.frame).name + ")";
-  constexpr std::size_t kMaxContacts = 512;
+  constexpr std::size_t kMaxContacts = 512, kMaxPairs = 1u << 20;
+  constexpr double kZoneTolerance = 1e-9;  // m: rounding between this and the planner's points
+  std::vector<Vec3> points;
   for (std::size_t o = 0; o < scene.size(); ++o) {
     const Obstacle& obstacle = scene.obstacle(o);
     if (!object.getAABB().overlap(obstacle.collisionObject().getAABB())) continue;
     const bool zoned = !zones.empty() && obstacle.contact();
-    fcl::CollisionRequestd request(zoned ? kMaxContacts : 1, zoned);
+    const bool meshes = object.collisionGeometry()->getNodeType() == fcl::BV_OBBRSS &&
+                        obstacle.collisionObject().collisionGeometry()->getNodeType() == fcl::BV_OBBRSS;
+    const std::size_t cap = !zoned ? 1 : (meshes ? kMaxPairs : kMaxContacts);
+    fcl::CollisionRequestd request(cap, zoned && !meshes);
     fcl::CollisionResultd result;
     if (fcl::collide(&obstacle.collisionObject(), &object, request, result) == 0) continue;
     if (!zoned) return who + " collides with obstacle '" + obstacle.name() + "'";
-    if (result.numContacts() >= kMaxContacts)
-      return who + " touches obstacle '" + obstacle.name() + "' at more than " + std::to_string(kMaxContacts) +
-             " points";
+    if (result.numContacts() >= cap)
+      return who + " touches obstacle '" + obstacle.name() + "' at more than " + std::to_string(cap) +
+             (meshes ? " triangle pairs" : " points");
     for (std::size_t i = 0; i < result.numContacts(); ++i) {
       const fcl::Contactd& ct = result.getContact(i);
-      double gap = std::numeric_limits<double>::infinity();
-      const ActiveContact* nearest = nullptr;
-      for (const ActiveContact* a : zones) {
-        const double d = zoneGap(robot.limbs[static_cast<std::size_t>(a->limb)], a->contact, ct.pos);
-        if (d < gap) {
-          gap = d;
-          nearest = a;
-        }
+      points.clear();
+      if (meshes) {
+        const auto& ob =
+            static_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(*obstacle.collisionObject().collisionGeometry());
+        const auto& mb = static_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(*object.collisionGeometry());
+        const Iso3 X_WO = obstacle.collisionObject().getTransform(), X_WM = object.getTransform();
+        const fcl::Triangle& ti = ob.tri_indices[ct.b1];
+        const fcl::Triangle& mi = mb.tri_indices[ct.b2];
+        const Vec3 P[3] = {X_WO * ob.vertices[ti[0]], X_WO * ob.vertices[ti[1]], X_WO * ob.vertices[ti[2]]};
+        const Vec3 Q[3] = {X_WM * mb.vertices[mi[0]], X_WM * mb.vertices[mi[1]], X_WM * mb.vertices[mi[2]]};
+        edgeCuts(P, Q, points);
+        edgeCuts(Q, P, points);
+      } else {
+        points.push_back(ct.pos);
       }
-      if (gap > 0)
-        return who + " touches obstacle '" + obstacle.name() + "' (triangle " + std::to_string(ct.b1) + ") " +
-               num(gap * 100, "%.1f") + " cm outside the contact zone of " + nearest->contact.limb;
+      for (const Vec3& p : points) {
+        double gap = std::numeric_limits<double>::infinity();
+        const ActiveContact* nearest = nullptr;
+        for (const ActiveContact* a : zones) {
+          const double d = zoneGap(robot.limbs[static_cast<std::size_t>(a->limb)], a->contact, p);
+          if (d < gap) {
+            gap = d;
+            nearest = a;
+          }
+        }
+        if (gap > kZoneTolerance)
+          return who + " touches obstacle '" + obstacle.name() + "' (triangle " + std::to_string(ct.b1) + ") " +
+                 num(gap * 100, "%.1f") + " cm outside the contact zone of " + nearest->contact.limb;
+      }
     }
   }
   return "";

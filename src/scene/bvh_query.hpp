@@ -13,6 +13,7 @@
 #include <fcl/math/bv/OBBRSS.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "acyclic/core/types.hpp"
@@ -175,6 +176,145 @@ inline int firstIntersectingTriangle(const fcl::BVHModel<fcl::OBBRSSd>& bvh, con
     }
   }
   return -1;
+}
+
+/// The extreme points of the intersection of triangles P and Q (a convex set: a segment, a
+/// point or, for coplanar triangles, a polygon): at most 6 points written to `out`, 0 when the
+/// triangles are disjoint or one is degenerate (no plane). Every point of P and Q in common
+/// lies in the convex hull of these points, so "P and Q touch only inside a convex region" is
+/// "these points are inside it". Non-coplanar: each triangle cut by the other's plane gives a
+/// segment on the planes' common line, and the overlap of the two segments is the answer;
+/// parallel planes (within 1e-9 rad; the triangles are then coplanar up to that angle times
+/// their size): P clipped by the planes through Q's edges normal to Q (Sutherland-Hodgman).
+/// Distances to a plane below 1e-12 m count as on it.
+inline int triangleIntersection(const Vec3 (&P)[3], const Vec3 (&Q)[3], Vec3 (&out)[6]) {
+  const Vec3 nP = (P[1] - P[0]).cross(P[2] - P[0]);
+  const Vec3 nQ = (Q[1] - Q[0]).cross(Q[2] - Q[0]);
+  const double lP = nP.norm(), lQ = nQ.norm();
+  if (!(lP > 0) || !(lQ > 0)) return 0;
+  const Vec3 uP = nP / lP, uQ = nQ / lQ;
+  constexpr double kOn = 1e-12;
+  double dP[3], dQ[3];
+  for (int i = 0; i < 3; ++i) {
+    dP[i] = uQ.dot(P[i] - Q[0]);
+    dQ[i] = uP.dot(Q[i] - P[0]);
+    if (std::abs(dP[i]) < kOn) dP[i] = 0;
+    if (std::abs(dQ[i]) < kOn) dQ[i] = 0;
+  }
+  auto oneSide = [](const double(&d)[3]) {
+    return (d[0] > 0 && d[1] > 0 && d[2] > 0) || (d[0] < 0 && d[1] < 0 && d[2] < 0);
+  };
+  if (oneSide(dP) || oneSide(dQ)) return 0;
+  Vec3 dir = uP.cross(uQ);
+  const double sinAngle = dir.norm();
+  if (sinAngle < 1e-9) {
+    // Coplanar: clip P by the half-planes of Q's edges (inward side of each edge in the plane).
+    Vec3 a[9], b[9];
+    int na = 3;
+    for (int i = 0; i < 3; ++i) a[i] = P[i];
+    for (int e = 0; e < 3 && na > 0; ++e) {
+      const Vec3& q0 = Q[e];
+      const Vec3& q1 = Q[(e + 1) % 3];
+      const Vec3 inward = uQ.cross(q1 - q0);  // points into Q for a counter-clockwise Q about uQ
+      int nb = 0;
+      for (int i = 0; i < na; ++i) {
+        const Vec3& x = a[i];
+        const Vec3& y = a[(i + 1) % na];
+        const double sx = inward.dot(x - q0), sy = inward.dot(y - q0);
+        if (sx >= 0) b[nb++] = x;
+        if ((sx > 0 && sy < 0) || (sx < 0 && sy > 0)) b[nb++] = x + (y - x) * (sx / (sx - sy));
+      }
+      na = nb;
+      for (int i = 0; i < na; ++i) a[i] = b[i];
+    }
+    const int n = na < 6 ? na : 6;  // clipping a triangle by three lines keeps at most 6 vertices
+    for (int i = 0; i < n; ++i) out[i] = a[i];
+    return n;
+  }
+  dir /= sinAngle;
+  // Each triangle's crossing of the other's plane: points of its edges (and vertices) there,
+  // ordered along the common line `dir`.
+  auto cut = [&](const Vec3(&T)[3], const double(&d)[3], Vec3& lo, Vec3& hi, double& tlo, double& thi) {
+    tlo = std::numeric_limits<double>::infinity();
+    thi = -tlo;
+    auto add = [&](const Vec3& x) {
+      const double t = dir.dot(x);
+      if (t < tlo) tlo = t, lo = x;
+      if (t > thi) thi = t, hi = x;
+    };
+    for (int i = 0; i < 3; ++i) {
+      const int j = (i + 1) % 3;
+      if (d[i] == 0) add(T[i]);
+      if ((d[i] > 0 && d[j] < 0) || (d[i] < 0 && d[j] > 0)) add(T[i] + (T[j] - T[i]) * (d[i] / (d[i] - d[j])));
+    }
+    return tlo <= thi;
+  };
+  Vec3 pLo, pHi, qLo, qHi;
+  double tpLo, tpHi, tqLo, tqHi;
+  if (!cut(P, dP, pLo, pHi, tpLo, tpHi) || !cut(Q, dQ, qLo, qHi, tqLo, tqHi)) return 0;
+  constexpr double tol = 1e-12;
+  if (tpLo > tqHi + tol || tqLo > tpHi + tol) return 0;
+  out[0] = tpLo >= tqLo ? pLo : qLo;
+  out[1] = tpHi <= tqHi ? pHi : qHi;
+  return 2;
+}
+
+/// Mesh against mesh, for the contact-zone rule: the intersection points
+/// (triangleIntersection) of every intersecting (obstacle triangle, mesh triangle) pair,
+/// except under the mesh's BVH nodes that `skip(centre_W, radius)` rules out: a node whose
+/// bounding ball (its OBB's centre and half diagonal) the caller knows to be acceptable is not
+/// descended, which is exact since the points lie on the mesh's triangles.
+/// `visit(obstacleTriangle, meshTriangle, point_W)` returns true to stop; the function returns
+/// true when a visit stopped it. `stack` is reused scratch (no allocation once grown).
+template <class Skip, class Visit>
+inline bool meshContacts(const fcl::BVHModel<fcl::OBBRSSd>& obstacle, const Iso3& X_WO,
+                         const fcl::BVHModel<fcl::OBBRSSd>& mesh, const Iso3& X_WM,
+                         std::vector<std::pair<int, int>>& stack, const Skip& skip, const Visit& visit) {
+  if (obstacle.num_tris <= 0 || mesh.num_tris <= 0) return false;
+  const Iso3 X_OM = X_WO.inverse() * X_WM;
+  const Mat3& R = X_OM.linear();
+  auto skipped = [&](int m) {
+    const fcl::OBBd& b = mesh.getBV(m).bv.obb;
+    return skip(Vec3(X_WM * b.To), b.extent.norm());
+  };
+  stack.clear();
+  if (skipped(0)) return false;
+  stack.emplace_back(0, 0);
+  Vec3 points[6];
+  while (!stack.empty()) {
+    const auto [o, m] = stack.back();
+    stack.pop_back();
+    const auto& on = obstacle.getBV(o);
+    const auto& mn = mesh.getBV(m);
+    const fcl::OBBd& ob = on.bv.obb;
+    const fcl::OBBd& mb = mn.bv.obb;
+    // (B, T) places the mesh node's box in the obstacle node's box frame (as in
+    // firstIntersectingTriangle: the obstacle node's half extents first).
+    const Mat3 B = ob.axis.transpose() * R * mb.axis;
+    const Vec3 T = ob.axis.transpose() * (X_OM * mb.To - ob.To);
+    if (fcl::obbDisjoint<double>(B, T, ob.extent, mb.extent)) continue;
+    const bool oLeaf = on.isLeaf(), mLeaf = mn.isLeaf();
+    if (oLeaf && mLeaf) {
+      const int ot = on.primitiveId(), mt = mn.primitiveId();
+      const fcl::Triangle& oi = obstacle.tri_indices[ot];
+      const fcl::Triangle& mi = mesh.tri_indices[mt];
+      const Vec3 Pt[3] = {obstacle.vertices[oi[0]], obstacle.vertices[oi[1]], obstacle.vertices[oi[2]]};
+      const Vec3 Qt[3] = {X_OM * mesh.vertices[mi[0]], X_OM * mesh.vertices[mi[1]], X_OM * mesh.vertices[mi[2]]};
+      const int count = triangleIntersection(Pt, Qt, points);
+      for (int k = 0; k < count; ++k)
+        if (visit(ot, mt, Vec3(X_WO * points[k]))) return true;
+      continue;
+    }
+    // Descend the larger node (FCL's rule), the mesh's children only where not skipped.
+    if (mLeaf || (!oLeaf && ob.extent.squaredNorm() > mb.extent.squaredNorm())) {
+      stack.emplace_back(on.rightChild(), m);
+      stack.emplace_back(on.leftChild(), m);
+    } else {
+      if (!skipped(mn.rightChild())) stack.emplace_back(o, mn.rightChild());
+      if (!skipped(mn.leftChild())) stack.emplace_back(o, mn.leftChild());
+    }
+  }
+  return false;
 }
 
 }  // namespace acyclic::detail

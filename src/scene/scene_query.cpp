@@ -124,6 +124,64 @@ void collideOne(const Scene& scene, const fcl::CollisionObjectd& object, int ind
   scene.broadPhase().collide(const_cast<fcl::CollisionObjectd*>(&object), &c, collideCallback);
 }
 
+// ---------------------------------------------------------------------------- contact zones
+
+struct OutsideContext {
+  const fcl::CollisionObjectd* query;
+  const ContactOutsideRequest* request;
+  const ContactRegion* region;
+  SceneHit* hit;
+  double* outside;
+  SceneQueryData* data;
+  bool found;
+};
+
+bool outsideCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* cdata) {
+  auto& c = *static_cast<OutsideContext*>(cdata);
+  fcl::CollisionObjectd* sceneObject = (a == c.query) ? b : a;
+  const Obstacle* obstacle = obstacleOf(sceneObject);
+  if (!obstacle || !c.request->filter.accepts(*obstacle)) return false;
+  const ContactRegion& region = *c.region;
+  auto report = [&](int triangle, int objectTriangle, const Vec3& p, double o) {
+    c.hit->obstacle = obstacle->index();
+    c.hit->triangle = triangle;
+    c.hit->objectPrimitive = objectTriangle;
+    c.hit->point = p;
+    *c.outside = o;
+    c.found = true;
+  };
+  const fcl::CollisionGeometryd& g = *c.query->collisionGeometry();
+  if (g.getNodeType() == fcl::BV_OBBRSS && sceneObject->collisionGeometry()->getNodeType() == fcl::BV_OBBRSS) {
+    const auto& obstacleBvh = static_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(*sceneObject->collisionGeometry());
+    const auto& meshBvh = static_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(g);
+    detail::meshContacts(
+        obstacleBvh, sceneObject->getTransform(), meshBvh, c.query->getTransform(), c.data->nodePairs,
+        [&](const Vec3& centre, double radius) { return region.containsBall(centre, radius); },
+        [&](int ot, int mt, const Vec3& p) {
+          const double o = region.outside(p);
+          if (o > 0) report(ot, mt, p, o);
+          return o > 0;
+        });
+    return c.found;
+  }
+  auto& req = c.data->fclCollisionRequest;
+  auto& res = c.data->fclCollisionResult;
+  req.num_max_contacts = std::max<std::size_t>(1, c.request->maxContacts);
+  req.enable_contact = true;
+  res.clear();
+  if (fcl::collide(sceneObject, c.query, req, res) == 0) return false;
+  const bool complete = res.numContacts() < req.num_max_contacts;
+  for (std::size_t k = 0; k < res.numContacts(); ++k) {
+    const fcl::Contactd& ct = res.getContact(k);
+    const double o = region.outside(ct.pos);
+    if (o > 0 || !complete) {
+      report(static_cast<int>(ct.b1), ct.b2 == fcl::Contactd::NONE ? -1 : static_cast<int>(ct.b2), ct.pos, o);
+      return true;
+    }
+  }
+  return false;
+}
+
 // ---------------------------------------------------------------------------- distance
 
 struct DistanceContext {
@@ -245,6 +303,15 @@ bool collide(const Scene& scene, const std::vector<fcl::CollisionObjectd>& objec
     collideOne(scene, objects.at(static_cast<std::size_t>(i)), i, request, result, data);
   }
   return result.collision;
+}
+
+bool firstContactOutside(const Scene& scene, const fcl::CollisionObjectd& object, const ContactOutsideRequest& request,
+                         const ContactRegion& region, SceneHit& hit, double& outside, SceneQueryData& data) {
+  hit = SceneHit();
+  outside = 0;
+  OutsideContext c{&object, &request, &region, &hit, &outside, &data, false};
+  scene.broadPhase().collide(const_cast<fcl::CollisionObjectd*>(&object), &c, outsideCallback);
+  return c.found;
 }
 
 double distance(const Scene& scene, const fcl::CollisionObjectd& object, const DistanceRequest& request,

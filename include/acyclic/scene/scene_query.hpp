@@ -131,6 +131,7 @@ struct SceneQueryData {
   std::vector<std::pair<double, int>> candidates;  // (lower bound, obstacle)
   std::vector<std::pair<double, int>> stack;       // (lower bound, BVH node)
   std::vector<int> nodes;                          // BVH nodes of a primitive-vs-mesh traversal
+  std::vector<std::pair<int, int>> nodePairs;      // (obstacle, object) BVH nodes of a mesh-vs-mesh traversal
 };
 
 /// Does `object` intersect the scene? `object` must have an up-to-date AABB
@@ -142,6 +143,34 @@ bool collide(const Scene& scene, const fcl::CollisionObjectd& object, const Coll
 /// are found.
 bool collide(const Scene& scene, const std::vector<fcl::CollisionObjectd>& objects, const std::vector<int>& subset,
              const CollisionRequest& request, CollisionResult& result, SceneQueryData& data);
+
+/// Where the contact-zone rule lets an object touch the scene: a region of W (the contact
+/// zones of contact/contact_acceptance.hpp).
+class ContactRegion {
+ public:
+  /// Distance of p_W outside the region, 0 inside.
+  virtual double outside(const Vec3& p_W) const = 0;
+  /// True only if the whole ball (centre_W, radius) is inside the region (false is always safe).
+  virtual bool containsBall(const Vec3& centre_W, double radius) const = 0;
+
+ protected:
+  ~ContactRegion() = default;
+};
+
+struct ContactOutsideRequest {
+  ObstacleFilter filter;
+  /// Pairs other than mesh against mesh: FCL contact points examined per (object, obstacle);
+  /// a pair with this many is reported as outside (its points are not all known).
+  std::size_t maxContacts = 512;
+};
+
+/// The first point where `object` touches an obstacle outside `region`. A mesh against a mesh
+/// obstacle: the extreme points of each intersecting triangle pair's intersection (exact points
+/// of both surfaces; the object's BVH nodes inside the region are not descended); any other
+/// pair: FCL's contact points. @return true, with the hit (obstacle, obstacle triangle, object
+/// triangle, point) and its distance from the region, when there is such a point.
+bool firstContactOutside(const Scene& scene, const fcl::CollisionObjectd& object, const ContactOutsideRequest& request,
+                         const ContactRegion& region, SceneHit& hit, double& outside, SceneQueryData& data);
 
 /// Minimum distance between `object` and the scene, with nearest points (W) and the
 /// obstacle/triangle reached. @return result.distance.
