@@ -2,6 +2,7 @@
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/detail/traversal/collision/intersect.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +11,7 @@
 #include "acyclic/core/rng.hpp"
 #include "acyclic/core/se3.hpp"
 #include "acyclic/scene/scene_query.hpp"
+#include "scene/bvh_query.hpp"
 
 using namespace acyclic;
 
@@ -342,4 +344,148 @@ TEST(SceneQuery, PrimitivesAgainstAMeshAgreeWithFcl) {
   }
   EXPECT_GT(hits, 300);
   EXPECT_GT(free, 300);
+}
+
+namespace {
+double pointTriangleDistance(const Vec3& p, const Vec3 (&t)[3]) {
+  return (closestPointOnTriangle(p, t[0], t[1], t[2]) - p).norm();
+}
+Vec3 randomPoint(Rng& rng, double r) { return Vec3(rng.uniform(-r, r), rng.uniform(-r, r), rng.uniform(-r, r)); }
+
+// A ball of acceptable contact points.
+struct BallRegion final : ContactRegion {
+  Vec3 centre;
+  double radius;
+  BallRegion(const Vec3& c, double r) : centre(c), radius(r) {}
+  double outside(const Vec3& p) const override { return std::max(0.0, (p - centre).norm() - radius); }
+  bool containsBall(const Vec3& c, double r) const override { return (c - centre).norm() + r <= radius; }
+};
+}  // namespace
+
+// The common points of two triangles (the contact-zone rule's touch points): each one lies on
+// both triangles, there are none exactly when FCL's triangle test finds no intersection (on
+// generic random pairs), and a coplanar overlap gives the overlap polygon.
+TEST(TriangleIntersection, PointsLieOnBothTrianglesAndAgreeWithFcl) {
+  Rng rng(21);
+  int intersecting = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    Vec3 P[3], Q[3];
+    for (auto& v : P) v = randomPoint(rng, 1.0);
+    const Vec3 shift = randomPoint(rng, 0.6);
+    for (auto& v : Q) v = shift + randomPoint(rng, 0.8);
+    Vec3 out[6];
+    const int n = detail::triangleIntersection(P, Q, out);
+    Vec3 c[2];
+    unsigned int nc = 0;
+    double depth = 0;
+    Vec3 normal;
+    const bool fcl = fcl::detail::Intersect<double>::intersect_Triangle(P[0], P[1], P[2], Q[0], Q[1], Q[2], c, &nc,
+                                                                       &depth, &normal);
+    EXPECT_EQ(n > 0, fcl) << "trial " << trial;
+    intersecting += n > 0;
+    for (int k = 0; k < n; ++k) {
+      EXPECT_LT(pointTriangleDistance(out[k], P), 1e-9) << "trial " << trial;
+      EXPECT_LT(pointTriangleDistance(out[k], Q), 1e-9) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(intersecting, 2000);
+  EXPECT_LT(intersecting, 18000);
+
+  // Coplanar: two overlapping triangles in z = 0; the overlap is the square [0, 1]^2 cut by
+  // the diagonal, here the triangle (0,0) (1,0) (0,1) clipped by x <= 0.5.
+  const Vec3 P[3] = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+  const Vec3 Q[3] = {Vec3(-1, -1, 0), Vec3(0.5, -1, 0), Vec3(0.5, 2, 0)};
+  Vec3 out[6];
+  const int n = detail::triangleIntersection(P, Q, out);
+  ASSERT_GE(n, 3);
+  double maxX = -1;
+  for (int k = 0; k < n; ++k) {
+    EXPECT_NEAR(out[k].z(), 0, 1e-12);
+    EXPECT_LE(out[k].x(), 0.5 + 1e-12);
+    maxX = std::max(maxX, out[k].x());
+  }
+  EXPECT_NEAR(maxX, 0.5, 1e-12);
+  // Apart in the plane: nothing.
+  const Vec3 R[3] = {Vec3(2, 2, 0), Vec3(3, 2, 0), Vec3(2, 3, 0)};
+  EXPECT_EQ(detail::triangleIntersection(P, R, out), 0);
+}
+
+// A mesh foot (a box) 1 mm into a floor made of two large triangles: it touches the floor only
+// along its footprint, so a ball zone about the footprint accepts it; a zone smaller than the
+// footprint is left, at a floor point of the footprint's outline.
+TEST(SceneQuery, MeshContactsOutsideAZoneAreTheCommonPoints) {
+  TriangleMesh floor;
+  floor.vertices = {Vec3(-2, -2, 0), Vec3(2, -2, 0), Vec3(2, 2, 0), Vec3(-2, 2, 0)};
+  floor.triangles = {{0, 1, 2}, {0, 2, 3}};
+  Scene s;
+  s.add(Obstacle("floor", floor));
+  const fcl::CollisionObjectd foot = meshBoxObject(Vec3(0.04, 0.04, 0.04), makeIso(Vec3(0.3, 0.1, 0.019)));
+  SceneQueryData data;
+  ContactOutsideRequest req;
+  SceneHit hit;
+  double outside = -1;
+  EXPECT_FALSE(firstContactOutside(s, foot, req, BallRegion(Vec3(0.3, 0.1, 0), 0.04), hit, outside, data));
+  ASSERT_TRUE(firstContactOutside(s, foot, req, BallRegion(Vec3(0.3, 0.1, 0), 0.01), hit, outside, data));
+  EXPECT_EQ(hit.obstacle, 0);
+  EXPECT_GE(hit.triangle, 0);
+  EXPECT_GE(hit.objectPrimitive, 0);
+  EXPECT_GT(outside, 0);
+  EXPECT_LE(outside, std::sqrt(2.0) * 0.02 - 0.01 + 1e-9);
+  EXPECT_NEAR(hit.point.z(), 0, 1e-9);
+  EXPECT_LE(std::abs(hit.point.x() - 0.3), 0.02 + 1e-9);
+  EXPECT_LE(std::abs(hit.point.y() - 0.1), 0.02 + 1e-9);
+  // Lifted clear of the floor: nothing touches.
+  const fcl::CollisionObjectd lifted = meshBoxObject(Vec3(0.04, 0.04, 0.04), makeIso(Vec3(0.3, 0.1, 0.021)));
+  EXPECT_FALSE(firstContactOutside(s, lifted, req, BallRegion(Vec3(0.3, 0.1, 0), 0.001), hit, outside, data));
+  // A filter that excludes the floor: nothing either.
+  req.filter.mask = {false};
+  EXPECT_FALSE(firstContactOutside(s, foot, req, BallRegion(Vec3(0.3, 0.1, 0), 0.01), hit, outside, data));
+}
+
+// The traversal that skips the zone's nodes finds a point outside exactly when brute force
+// over every triangle pair does, on a bumpy terrain and random mesh boxes.
+TEST(SceneQuery, MeshContactsOutsideAZoneMatchBruteForce) {
+  TriangleMesh terrain;
+  const int n = 12;
+  Rng rng(5);
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j)
+      terrain.vertices.emplace_back(-0.6 + 0.1 * i, -0.6 + 0.1 * j, 0.04 * rng.uniform(-1, 1));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const int a = i * (n + 1) + j, b = a + 1, c = a + n + 1, d = c + 1;
+      terrain.triangles.emplace_back(a, c, b);
+      terrain.triangles.emplace_back(b, c, d);
+    }
+  Scene s;
+  s.add(Obstacle("terrain", terrain));
+  SceneQueryData data;
+  ContactOutsideRequest req;
+  const TriangleMesh box = makeBoxMesh(Vec3(0.12, 0.05, 0.08));
+  int outsideCount = 0, insideCount = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    Iso3 X = Iso3::Identity();
+    X.linear() = Quat(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalized().toRotationMatrix();
+    X.translation() = Vec3(rng.uniform(-0.4, 0.4), rng.uniform(-0.4, 0.4), rng.uniform(-0.05, 0.08));
+    const fcl::CollisionObjectd o = meshBoxObject(Vec3(0.12, 0.05, 0.08), X);
+    const BallRegion zone(X.translation() + Vec3(rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05), -0.04),
+                          rng.uniform(0.02, 0.12));
+    bool brute = false;
+    for (const auto& bt : box.triangles)
+      for (const auto& tt : terrain.triangles) {
+        const Vec3 P[3] = {terrain.vertices[tt[0]], terrain.vertices[tt[1]], terrain.vertices[tt[2]]};
+        const Vec3 Q[3] = {X * box.vertices[bt[0]], X * box.vertices[bt[1]], X * box.vertices[bt[2]]};
+        Vec3 out[6];
+        const int k = detail::triangleIntersection(P, Q, out);
+        for (int i = 0; i < k; ++i) brute = brute || zone.outside(out[i]) > 0;
+      }
+    SceneHit hit;
+    double outside = 0;
+    const bool ours = firstContactOutside(s, o, req, zone, hit, outside, data);
+    EXPECT_EQ(ours, brute) << "trial " << trial;
+    if (ours) EXPECT_NEAR(zone.outside(hit.point), outside, 1e-12);
+    (ours ? outsideCount : insideCount)++;
+  }
+  EXPECT_GT(outsideCount, 40);
+  EXPECT_GT(insideCount, 40);
 }
