@@ -1,14 +1,18 @@
 #include "acyclic/contact/contact_acceptance.hpp"
 
+#include <fcl/narrowphase/collision.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
+#include "acyclic/reachability/limb_self_collision.hpp"
 #include "acyclic/robot/kinematics.hpp"
 #include "acyclic/robot/robot_collision.hpp"
 #include "acyclic/scene/robot_scene.hpp"
 #include "acyclic/scene/scene_query.hpp"
+#include "reachability/convex_gjk.hpp"
 
 namespace acyclic {
 
@@ -173,10 +177,23 @@ struct ContactAcceptance::Scratch {
   ZoneRegion region;
   SceneHit zoneHit;
   RobotSceneResult res;
-  SelfCollisionRequest sreq;
-  SelfCollisionResult sres;
   NearestPointRequest npreq;
   NearestPointResult npres;
+  // Self-collision: per geometry its convex support (null: none), per pair the GJK hints.
+  // (computed on first use: a warm run tests few pairs closely enough to need them).
+  const SamplingHullCache* hulls = nullptr;
+  std::vector<const ConvexSupport*> supports;
+  std::vector<char> supportKnown;
+  const ConvexSupport* support(std::size_t g) {
+    if (!supportKnown[g]) {
+      supportKnown[g] = 1;
+      if (hulls) supports[g] = hulls->get(static_cast<int>(g)).support.get();
+    }
+    return supports[g];
+  }
+  std::vector<int> hints;
+  std::vector<char> mask;
+  long gjkProofs = 0;
 };
 
 ContactAcceptance::ContactAcceptance(const RobotDescription& d, const Scene& scene, const AcceptanceParameters& p)
@@ -206,6 +223,11 @@ ContactAcceptance::ContactAcceptance(const RobotDescription& d, const Scene& sce
   for (std::size_t i = 0; i < scene.size(); ++i) any |= (nonContact[i] = !scene.obstacle(i).contact());
   if (any) s.nonContactReq.collision.filter.mask = std::move(nonContact);
   s.plain.reserve(s.geomLimbs.size());
+  s.hulls = hullsFor(p.hulls, d);
+  s.supports.assign(static_cast<std::size_t>(d.collision.ngeometries()), nullptr);
+  s.supportKnown.assign(static_cast<std::size_t>(d.collision.ngeometries()), 0);
+  s.hints.assign(2 * d.collision.selfCollisionPairs().size(), 0);
+  s.mask.assign(static_cast<std::size_t>(d.collision.ngeometries()), 0);
   s.zoned.reserve(s.geomLimbs.size());
 }
 
@@ -246,13 +268,42 @@ bool ContactAcceptance::collisionFree(const std::vector<int>* geometries, const 
                                       Rejection& why) {
   Scratch& s = *s_;
   const RobotDescription& d = *robot_;
-  s.sreq.geometries = geometries;
-  selfCollision(d.model, d.collision, s.cdata, s.sreq, s.sres);
-  if (s.sres.collision) {
+  // Self-collision: the model's pairs (those with a geometry of `geometries`), each proved
+  // apart by GJK on the two convex hulls when it can be, else tested exactly (selfCollision's
+  // answer either way: hulls contain their meshes).
+  if (geometries)
+    for (int g : *geometries) s.mask[static_cast<std::size_t>(g)] = 1;
+  const auto& pairs = d.collision.selfCollisionPairs();
+  int hitA = -1, hitB = -1;
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const auto [a, b] = pairs[i];
+    const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
+    if (geometries && !s.mask[ua] && !s.mask[ub]) continue;
+    const auto& oa = s.cdata.objects[ua];
+    const auto& ob = s.cdata.objects[ub];
+    if (!oa.getAABB().overlap(ob.getAABB())) continue;
+    const ConvexSupport* sa = s.support(ua);
+    const ConvexSupport* sb = sa ? s.support(ub) : nullptr;
+    if (sa && sb &&
+        !gjkMayIntersect(*sa, oa.getTransform(), s.hints[2 * i], *sb, ob.getTransform(), s.hints[2 * i + 1])) {
+      ++s.gjkProofs;
+      continue;
+    }
+    s.cdata.result.clear();
+    fcl::collide(&oa, &ob, s.cdata.request, s.cdata.result);
+    if (s.cdata.result.isCollision()) {
+      hitA = a;
+      hitB = b;
+      break;
+    }
+  }
+  if (geometries)
+    for (int g : *geometries) s.mask[static_cast<std::size_t>(g)] = 0;
+  if (hitA >= 0) {
     why = Rejection();
     why.status = ContactStatus::Collision;
-    why.geometry = s.sres.first;
-    why.otherGeometry = s.sres.second;
+    why.geometry = hitA;
+    why.otherGeometry = hitB;
     return false;
   }
   // Split the geometries: those of a limb in contact obey its zone, the rest touch nothing.

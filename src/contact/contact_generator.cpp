@@ -70,6 +70,7 @@ AcceptanceParameters acceptanceParameters(const ContactGeneratorParameters& p) {
   a.robustnessThreshold = p.robustnessThreshold;
   a.generatorsPerContact = p.generatorsPerContact;
   a.backend = p.backend;
+  a.hulls = p.hulls;
   return a;
 }
 

@@ -162,6 +162,7 @@ std::shared_ptr<const PlannerSetup> Planner::prepare(const Problem& problem, con
   auto hulls = std::make_shared<const SamplingHullCache>(robot);
   if (!rp.hulls) rp.hulls = hulls;
   dp.hulls = hulls;
+  setup->hulls = hulls;
   // One job per limb ROM and per planned limb's database, independent (own seeded streams),
   // run on setupThreads threads: the set-up does not depend on the thread count.
   const std::size_t L = robot.limbs.size();
@@ -235,7 +236,8 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
 
   const ReachabilityRequest reachability = problem.reachabilityRequest();
   const GuideParameters baseGuide = problem.guideParameters();
-  const SequencePlannerParameters sp = problem.sequenceParameters();
+  SequencePlannerParameters sp = problem.sequenceParameters();
+  sp.contacts.hulls = setup.hulls;
   const VecX* start = problem.startConfiguration ? &problem.startConfiguration->q : nullptr;
 
   auto finish = [&](PlanStatus status, std::string message) {

@@ -1,6 +1,7 @@
 #include "acyclic/scene/scene_query.hpp"
 
 #include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/detail/gjk_solver_libccd.h>
 #include <fcl/narrowphase/distance.h>
 
 #include <fcl/geometry/shape/box.h>
@@ -39,6 +40,30 @@ void addHit(CollisionResult& r, const SceneHit& h) {
   r.hits.push_back(h);
 }
 
+// A box, cylinder or sphere as a libccd shape with its bounding box (false for anything else,
+// or a degenerate shape).
+bool primitiveShape(const fcl::CollisionGeometryd& g, detail::CcdShape& shape, detail::ShapeBox& box) {
+  switch (g.getNodeType()) {
+    case fcl::GEOM_BOX:
+      shape.half = 0.5 * static_cast<const fcl::Boxd&>(g).side;
+      box.halfExtent = shape.half;
+      return true;
+    case fcl::GEOM_CYLINDER: {
+      const auto& cyl = static_cast<const fcl::Cylinderd&>(g);
+      shape.radius = cyl.radius;
+      shape.halfLength = 0.5 * cyl.lz;
+      box.halfExtent = Vec3(cyl.radius, cyl.radius, 0.5 * cyl.lz);
+      return shape.halfLength > 0 && shape.radius > 0;
+    }
+    case fcl::GEOM_SPHERE:
+      shape.radius = static_cast<const fcl::Sphered&>(g).radius;
+      box.halfExtent = Vec3::Constant(shape.radius);
+      return shape.radius > 0;
+    default:
+      return false;
+  }
+}
+
 // The dynamic AABB tree calls back with (scene object, query object); which one is the
 // query is checked by address rather than assumed.
 bool collideCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* cdata) {
@@ -59,29 +84,7 @@ bool collideCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* c
       sceneObject->collisionGeometry()->getNodeType() == fcl::BV_OBBRSS) {
     detail::CcdShape shape;
     detail::ShapeBox box;
-    const fcl::CollisionGeometryd& g = *c.query->collisionGeometry();
-    bool primitive = true;
-    switch (g.getNodeType()) {
-      case fcl::GEOM_BOX:
-        shape.half = 0.5 * static_cast<const fcl::Boxd&>(g).side;
-        box.halfExtent = shape.half;
-        break;
-      case fcl::GEOM_CYLINDER: {
-        const auto& cyl = static_cast<const fcl::Cylinderd&>(g);
-        shape.radius = cyl.radius;
-        shape.halfLength = 0.5 * cyl.lz;
-        box.halfExtent = Vec3(cyl.radius, cyl.radius, 0.5 * cyl.lz);
-        primitive = shape.halfLength > 0 && shape.radius > 0;
-        break;
-      }
-      case fcl::GEOM_SPHERE:
-        shape.radius = static_cast<const fcl::Sphered&>(g).radius;
-        box.halfExtent = Vec3::Constant(shape.radius);
-        primitive = shape.radius > 0;
-        break;
-      default:
-        primitive = false;
-    }
+    const bool primitive = primitiveShape(*c.query->collisionGeometry(), shape, box);
     if (primitive) {
       const auto& bvh = static_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(*sceneObject->collisionGeometry());
       const int t = detail::firstIntersectingTriangle(bvh, sceneObject->getTransform(), shape, c.query->getTransform(),
@@ -163,6 +166,44 @@ bool outsideCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* c
           return o > 0;
         });
     return c.found;
+  }
+  // A box, cylinder or sphere against a mesh: FCL's own shape-triangle contact (what
+  // fcl::collide computes per triangle, so the same points), on the triangles near the shape's
+  // bounding box, without the OBBRSS fit of the shape fcl::collide makes on every call.
+  detail::CcdShape shape;
+  detail::ShapeBox box;
+  if (sceneObject->collisionGeometry()->getNodeType() == fcl::BV_OBBRSS && primitiveShape(g, shape, box)) {
+    const auto& bvh = static_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(*sceneObject->collisionGeometry());
+    const Iso3& X_WO = sceneObject->getTransform();
+    const Iso3& X_WS = c.query->getTransform();
+    const fcl::detail::GJKSolver_libccd<double> solver;  // fcl::collide's default narrow phase
+    std::size_t seen = 0;
+    const std::size_t cap = std::max<std::size_t>(1, c.request->maxContacts);
+    auto test = [&](const auto& solid) {
+      return detail::trianglesNearBox(bvh, X_WO, X_WS, box, c.data->nodes, [&](int t) {
+        const fcl::Triangle& ids = bvh.tri_indices[t];
+        Vec3 p;
+        double depth = 0;
+        Vec3 normal;
+        if (!solver.shapeTriangleIntersect(solid, X_WS, bvh.vertices[ids[0]], bvh.vertices[ids[1]],
+                                           bvh.vertices[ids[2]], X_WO, &p, &depth, &normal))
+          return false;
+        const double o = region.outside(p);
+        if (o > 0 || ++seen >= cap) {
+          report(t, -1, p, o);
+          return true;
+        }
+        return false;
+      });
+    };
+    switch (g.getNodeType()) {
+      case fcl::GEOM_BOX:
+        return test(static_cast<const fcl::Boxd&>(g));
+      case fcl::GEOM_CYLINDER:
+        return test(static_cast<const fcl::Cylinderd&>(g));
+      default:
+        return test(static_cast<const fcl::Sphered&>(g));
+    }
   }
   auto& req = c.data->fclCollisionRequest;
   auto& res = c.data->fclCollisionResult;

@@ -379,8 +379,8 @@ TEST(TriangleIntersection, PointsLieOnBothTrianglesAndAgreeWithFcl) {
     unsigned int nc = 0;
     double depth = 0;
     Vec3 normal;
-    const bool fcl = fcl::detail::Intersect<double>::intersect_Triangle(P[0], P[1], P[2], Q[0], Q[1], Q[2], c, &nc,
-                                                                       &depth, &normal);
+    const bool fcl =
+        fcl::detail::Intersect<double>::intersect_Triangle(P[0], P[1], P[2], Q[0], Q[1], Q[2], c, &nc, &depth, &normal);
     EXPECT_EQ(n > 0, fcl) << "trial " << trial;
     intersecting += n > 0;
     for (int k = 0; k < n; ++k) {

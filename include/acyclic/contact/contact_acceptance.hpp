@@ -31,6 +31,8 @@
 
 namespace acyclic {
 
+class SamplingHullCache;  // acyclic/reachability/limb_self_collision.hpp
+
 /// An active contact of a limb (world frame).
 struct LimbContact {
   int limb = -1;                          ///< index in RobotDescription::limbs
@@ -87,6 +89,10 @@ struct AcceptanceParameters {
   /// Contact points examined per (zone geometry, scene) query; a geometry with more contacts
   /// than this is rejected (its contacts are not all known).
   int maxZoneContacts = 512;
+  /// Convex hulls / supports of the robot's geometries (reachability/limb_self_collision.hpp):
+  /// self-collision pairs whose hulls GJK proves apart skip the exact test. Null: every pair is
+  /// tested exactly (same answers, slower).
+  std::shared_ptr<const SamplingHullCache> hulls;
 };
 
 /// Is point p_W inside the contact zone of `contact` for `limb`? @return the distance outside

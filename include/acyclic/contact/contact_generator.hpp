@@ -60,6 +60,8 @@ struct ContactGeneratorParameters {
   /// entries accept every orientation. Independently of it, a limb only touches triangles that
   /// face its root (CandidateRequest::facingLimbRoot).
   std::vector<SurfaceFilter> surfaceFilters;
+  /// Geometry hulls shared with the set-up (AcceptanceParameters::hulls); null: none.
+  std::shared_ptr<const SamplingHullCache> hulls;
 };
 
 /// The acceptance rule's parameters (contact_acceptance.hpp) of these generator parameters.

@@ -74,6 +74,9 @@ struct PlannerSetup {
   int samples = 0;
   double octreeResolution = 0;
   double seconds = 0;  ///< time spent loading or building
+  /// The robot geometries' convex hulls (computed once on first use), shared by the builds and
+  /// the contact-acceptance test.
+  std::shared_ptr<const SamplingHullCache> hulls;
   /// True when `problem` can use this set-up: same robot description object, its limbs among
   /// those prepared, same sample count and octree resolution.
   bool fits(const Problem& problem) const;
