@@ -22,3 +22,6 @@ parameters:
   step: 0.07
   robustness: {fraction_of_weight: 0.005}
   seed: 0
+  # The rubble was made for HyQ (legs three times as long): more of Solo12's guides pass a block
+  # its feet cannot reach around, so the search may discard more guides than the default 10.
+  max_replans: 30

@@ -12,6 +12,7 @@
 
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/files.hpp"
+#include "acyclic/core/parallel.hpp"
 #include "core/xml_scan.hpp"
 
 namespace acyclic {
@@ -86,23 +87,52 @@ RobotCollisionModel RobotCollisionModel::build(const RobotModel& model, const Co
         g.geometry = std::make_shared<fcl::Sphered>(e.size.x());
         g.mesh = makeSphereMesh(e.size.x(), options.sphereSegments);
         break;
-      case GeometryShape::Mesh: {
+      case GeometryShape::Mesh:
         g.meshPath = e.meshPath;
-        try {
-          MeshLoadOptions lo;
-          lo.scale = e.scale;
-          g.mesh = loadMesh(e.meshPath, lo);
-        } catch (const InputError& err) {
-          throw InputError(model.urdfPath(), "link '" + f.name + "' collision mesh '" + e.meshUri + "'",
-                           std::string("cannot load ") + err.what());
-        }
-        g.geometry = makeBvh(g.mesh);
-        break;
-      }
+        break;  // loaded below, each file once
     }
-    g.geometry->computeLocalAABB();
+    if (g.geometry) g.geometry->computeLocalAABB();
     cm.geometries_.push_back(std::move(g));
   }
+  // Mesh geometries: each (file, scale) loaded and its BVH built once, shared by the geometries
+  // that use it (HyQ's 17 collision meshes are 4 files), the files on two threads.
+  const auto& elements = model.collisionElements();
+  std::vector<int> first(elements.size(), -1);  // per geometry: the geometry whose mesh it shares
+  std::vector<int> unique;
+  for (std::size_t i = 0; i < elements.size(); ++i) {
+    if (elements[i].shape != GeometryShape::Mesh) continue;
+    for (int u : unique)
+      if (elements[static_cast<std::size_t>(u)].meshPath == elements[i].meshPath &&
+          elements[static_cast<std::size_t>(u)].scale == elements[i].scale) {
+        first[i] = u;
+        break;
+      }
+    if (first[i] < 0) {
+      first[i] = static_cast<int>(i);
+      unique.push_back(static_cast<int>(i));
+    }
+  }
+  parallelFor(static_cast<int>(unique.size()), 2, [&](int k) {
+    const auto i = static_cast<std::size_t>(unique[static_cast<std::size_t>(k)]);
+    const auto& e = elements[i];
+    RobotGeometry& g = cm.geometries_[i];
+    try {
+      MeshLoadOptions lo;
+      lo.scale = e.scale;
+      g.mesh = loadMesh(e.meshPath, lo);
+    } catch (const InputError& err) {
+      throw InputError(model.urdfPath(), "link '" + model.frame(e.frame).name + "' collision mesh '" + e.meshUri + "'",
+                       std::string("cannot load ") + err.what());
+    }
+    g.geometry = makeBvh(g.mesh);
+    g.geometry->computeLocalAABB();
+  });
+  for (std::size_t i = 0; i < elements.size(); ++i)
+    if (first[i] >= 0 && first[i] != static_cast<int>(i)) {
+      const RobotGeometry& src = cm.geometries_[static_cast<std::size_t>(first[i])];
+      cm.geometries_[i].mesh = src.mesh;
+      cm.geometries_[i].geometry = src.geometry;
+    }
   std::set<std::pair<std::string, std::string>> disabled;
   if (!options.srdfPath.empty()) {
     cm.disabled_ = readSrdf(options.srdfPath, model);

@@ -178,36 +178,6 @@ inline int firstIntersectingTriangle(const fcl::BVHModel<fcl::OBBRSSd>& bvh, con
   return -1;
 }
 
-/// Every triangle of `bvh` (placed at X_WO) whose leaf OBB meets `box` (a box of the shape
-/// frame S, placed at X_WS): `visit(triangle)` returns true to stop, and then so does the
-/// function. The caller tests the triangles themselves.
-template <class Visit>
-inline bool trianglesNearBox(const fcl::BVHModel<fcl::OBBRSSd>& bvh, const Iso3& X_WO, const Iso3& X_WS,
-                             const ShapeBox& box, std::vector<int>& stack, const Visit& visit) {
-  if (bvh.num_tris <= 0) return false;
-  const Iso3 X_OS = X_WO.inverse() * X_WS;
-  const Mat3& R = X_OS.linear();
-  const Vec3 c = X_OS * box.center;
-  stack.clear();
-  stack.push_back(0);
-  while (!stack.empty()) {
-    const int i = stack.back();
-    stack.pop_back();
-    const auto& node = bvh.getBV(i);
-    const fcl::OBBd& obb = node.bv.obb;
-    if (fcl::obbDisjoint<double>(obb.axis.transpose() * R, obb.axis.transpose() * (c - obb.To), obb.extent,
-                                 box.halfExtent))
-      continue;
-    if (node.isLeaf()) {
-      if (visit(node.primitiveId())) return true;
-    } else {
-      stack.push_back(node.rightChild());
-      stack.push_back(node.leftChild());
-    }
-  }
-  return false;
-}
-
 /// The extreme points of the intersection of triangles P and Q (a convex set: a segment, a
 /// point or, for coplanar triangles, a polygon): at most 6 points written to `out`, 0 when the
 /// triangles are disjoint or one is degenerate (no plane). Every point of P and Q in common

@@ -1,7 +1,6 @@
 #include "acyclic/scene/scene_query.hpp"
 
 #include <fcl/narrowphase/collision.h>
-#include <fcl/narrowphase/detail/gjk_solver_libccd.h>
 #include <fcl/narrowphase/distance.h>
 
 #include <fcl/geometry/shape/box.h>
@@ -167,44 +166,10 @@ bool outsideCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* c
         });
     return c.found;
   }
-  // A box, cylinder or sphere against a mesh: FCL's own shape-triangle contact (what
-  // fcl::collide computes per triangle, so the same points), on the triangles near the shape's
-  // bounding box, without the OBBRSS fit of the shape fcl::collide makes on every call.
-  detail::CcdShape shape;
-  detail::ShapeBox box;
-  if (sceneObject->collisionGeometry()->getNodeType() == fcl::BV_OBBRSS && primitiveShape(g, shape, box)) {
-    const auto& bvh = static_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(*sceneObject->collisionGeometry());
-    const Iso3& X_WO = sceneObject->getTransform();
-    const Iso3& X_WS = c.query->getTransform();
-    const fcl::detail::GJKSolver_libccd<double> solver;  // fcl::collide's default narrow phase
-    std::size_t seen = 0;
-    const std::size_t cap = std::max<std::size_t>(1, c.request->maxContacts);
-    auto test = [&](const auto& solid) {
-      return detail::trianglesNearBox(bvh, X_WO, X_WS, box, c.data->nodes, [&](int t) {
-        const fcl::Triangle& ids = bvh.tri_indices[t];
-        Vec3 p;
-        double depth = 0;
-        Vec3 normal;
-        if (!solver.shapeTriangleIntersect(solid, X_WS, bvh.vertices[ids[0]], bvh.vertices[ids[1]],
-                                           bvh.vertices[ids[2]], X_WO, &p, &depth, &normal))
-          return false;
-        const double o = region.outside(p);
-        if (o > 0 || ++seen >= cap) {
-          report(t, -1, p, o);
-          return true;
-        }
-        return false;
-      });
-    };
-    switch (g.getNodeType()) {
-      case fcl::GEOM_BOX:
-        return test(static_cast<const fcl::Boxd&>(g));
-      case fcl::GEOM_CYLINDER:
-        return test(static_cast<const fcl::Cylinderd&>(g));
-      default:
-        return test(static_cast<const fcl::Sphered&>(g));
-    }
-  }
+  // Any other pair: FCL's contact points, as `acyclic verify` reads them. (Calling FCL's
+  // shape-triangle solver here on the triangles near the shape, which would avoid the OBBRSS
+  // fit fcl::collide makes of the shape, gave other points than fcl::collide's traversal on the
+  // same triangles, so the two rules drifted apart: not done.)
   auto& req = c.data->fclCollisionRequest;
   auto& res = c.data->fclCollisionResult;
   req.num_max_contacts = std::max<std::size_t>(1, c.request->maxContacts);

@@ -489,3 +489,48 @@ TEST(SceneQuery, MeshContactsOutsideAZoneMatchBruteForce) {
   EXPECT_GT(outsideCount, 40);
   EXPECT_GT(insideCount, 40);
 }
+
+// Boxes, cylinders and spheres under a zone: a contact point outside the zone is found exactly
+// when FCL's own collide() with contact points has one, which is what `acyclic verify` reads.
+TEST(SceneQuery, PrimitiveContactsOutsideAZoneAgreeWithFcl) {
+  Scene s;
+  s.add(Obstacle::box("step", Vec3(0.3, 1.0, 0.3), makeIso(Vec3(1.45, 0, 0.15))));
+  const fcl::CollisionObjectd& ob = s.obstacle(0).collisionObject();
+  Rng rng(17);
+  SceneQueryData data;
+  ContactOutsideRequest req;
+  int outsideCount = 0, insideCount = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::shared_ptr<fcl::CollisionGeometryd> g;
+    switch (trial % 3) {
+      case 0:
+        g = std::make_shared<fcl::Boxd>(rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.1));
+        break;
+      case 1:
+        g = std::make_shared<fcl::Cylinderd>(rng.uniform(0.01, 0.1), rng.uniform(0.02, 0.4));
+        break;
+      default:
+        g = std::make_shared<fcl::Sphered>(rng.uniform(0.01, 0.15));
+    }
+    Iso3 X = Iso3::Identity();
+    if (trial % 2)
+      X.linear() = Quat(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalized().toRotationMatrix();
+    X.translation() = Vec3(rng.uniform(1.2, 1.7), rng.uniform(-0.6, 0.6), rng.uniform(0.25, 0.35));
+    fcl::CollisionObjectd o(g, X);
+    o.computeAABB();
+    const BallRegion zone(X.translation() + Vec3(rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05), -0.03),
+                          rng.uniform(0.02, 0.2));
+    fcl::CollisionRequestd fr(512, true);
+    fcl::CollisionResultd res;
+    bool theirs = false;
+    if (fcl::collide(&ob, &o, fr, res) > 0)
+      for (std::size_t k = 0; k < res.numContacts(); ++k) theirs = theirs || zone.outside(res.getContact(k).pos) > 0;
+    SceneHit hit;
+    double outside = 0;
+    const bool ours = firstContactOutside(s, o, req, zone, hit, outside, data);
+    EXPECT_EQ(ours, theirs) << "trial " << trial;
+    (ours ? outsideCount : insideCount)++;
+  }
+  EXPECT_GT(outsideCount, 100);
+  EXPECT_GT(insideCount, 100);
+}
