@@ -123,11 +123,17 @@ class CornerMerger {
   std::size_t mask_ = 0;
 };
 
-bool readBinaryStl(const std::string& b, TriangleMesh& out) {
+std::string tooManyTriangles(std::uint64_t n, int max) {
+  return "mesh has " + std::to_string(n) + " triangles, more than " + std::to_string(max) +
+         " (resource policy, docs/reliability.md)";
+}
+
+bool readBinaryStl(const std::string& path, const std::string& b, int maxTriangles, TriangleMesh& out) {
   if (b.size() < 84) return false;
   std::uint32_t n;
   std::memcpy(&n, b.data() + 80, 4);
   if (b.size() != 84 + 50 * static_cast<std::uint64_t>(n)) return false;  // ASCII (or broken): assimp
+  if (n > static_cast<std::uint32_t>(std::max(0, maxTriangles))) throw InputError(path, "", tooManyTriangles(n, maxTriangles));
   out.vertices.reserve(n / 2 + 16);
   out.triangles.reserve(n);
   CornerMerger merge(3 * static_cast<std::size_t>(n));
@@ -354,13 +360,13 @@ bool readPly(const std::string& b, TriangleMesh& out) {
   return true;
 }
 
-bool readNative(const std::string& path, TriangleMesh& out) {
+bool readNative(const std::string& path, int maxTriangles, TriangleMesh& out) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (ext != ".stl" && ext != ".obj" && ext != ".ply") return false;
   const std::string bytes = readBytes(path);
   bool ok = false;
-  if (ext == ".stl") ok = readBinaryStl(bytes, out);
+  if (ext == ".stl") ok = readBinaryStl(path, bytes, maxTriangles, out);
   if (ext == ".obj") ok = readSimpleObj(bytes, out);
   if (ext == ".ply") ok = readPly(bytes, out);
   if (!ok) out = TriangleMesh();
@@ -373,6 +379,8 @@ namespace {
 // Scales the vertices and refuses non-finite ones and ones far beyond any scene (a scale of
 // 1e300 breaks the geometry code: Eigen's eigen solvers stop converging): bad input.
 void scaleAndCheck(const std::string& path, const MeshLoadOptions& options, TriangleMesh& mesh) {
+  if (mesh.triangles.size() > static_cast<std::size_t>(std::max(0, options.maxTriangles)))
+    throw InputError(path, "", tooManyTriangles(mesh.triangles.size(), options.maxTriangles));
   for (auto& v : mesh.vertices) {
     v = v.cwiseProduct(options.scale);
     if (!v.allFinite()) throw InputError(path, "", "mesh has a non-finite vertex coordinate");
@@ -391,7 +399,7 @@ TriangleMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
   checkFileSize(path, limits::kMaxMeshFileBytes);
   {
     TriangleMesh mesh;
-    if (readNative(path, mesh)) {
+    if (readNative(path, options.maxTriangles, mesh)) {
       if (mesh.triangles.empty()) throw InputError(path, "", "mesh has no triangles");
       scaleAndCheck(path, options, mesh);
       return mesh;
@@ -408,6 +416,10 @@ TriangleMesh loadMesh(const std::string& path, const MeshLoadOptions& options) {
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
     throw InputError(path, "", std::string("cannot read mesh: ") + importer.GetErrorString());
   }
+  std::uint64_t faces = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) faces += scene->mMeshes[m]->mNumFaces;
+  if (faces > static_cast<std::uint64_t>(std::max(0, options.maxTriangles)))
+    throw InputError(path, "", tooManyTriangles(faces, options.maxTriangles));
   TriangleMesh mesh;
   collect(scene, scene->mRootNode, aiMatrix4x4(), options.applyNodeTransforms, mesh);
   if (mesh.triangles.empty()) throw InputError(path, "", "mesh has no triangles");

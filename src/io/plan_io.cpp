@@ -285,8 +285,12 @@ Plan readPlanFromString(const std::string& text, const std::string& name, const 
   if (r.has("guide")) {
     const Reader g = r["guide"];
     const Reader w = g["waypoints"];
-    for (std::size_t i = 0; i < w.arraySize(); ++i) p.guide.waypoints.push_back(readRoot(w.at(i)));
     const Reader k = g["key_configurations"];
+    for (const Reader* list : {&w, &k})
+      if (list->arraySize() > static_cast<std::size_t>(limits::kMaxKeyConfigurations))
+        list->fail("more than " + std::to_string(limits::kMaxKeyConfigurations) +
+                   " entries (resource policy, docs/reliability.md)");
+    for (std::size_t i = 0; i < w.arraySize(); ++i) p.guide.waypoints.push_back(readRoot(w.at(i)));
     for (std::size_t i = 0; i < k.arraySize(); ++i) p.keyConfigurations.push_back(readRoot(k.at(i)));
   }
   if (r.has("counters"))

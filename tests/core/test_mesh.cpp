@@ -178,3 +178,24 @@ TEST(Mesh, NativeReadersKeepTheFilesTriangles) {
     expectSameTriangles(loadMesh(path), m);
   }
 }
+
+// The triangle budget (resource policy): a mesh with more triangles than allowed is bad input
+// naming the file and the count, for every reader (binary STL from its header, the native OBJ
+// and PLY readers, assimp for ASCII STL and COLLADA); at the budget it loads.
+TEST(Mesh, MoreTrianglesThanTheBudgetIsAnError) {
+  for (const char* name : {"cube_ascii.stl", "cube_binary.stl", "cube.obj", "cube.ply", "cube_cm_offset.dae"}) {
+    MeshLoadOptions o;
+    o.maxTriangles = 11;
+    try {
+      loadMesh(meshPath(name), o);
+      ADD_FAILURE() << name << " loaded with a budget of 11 triangles";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(name), std::string::npos) << what;
+      EXPECT_NE(what.find("12 triangles, more than 11"), std::string::npos) << what;
+    }
+    o.maxTriangles = 12;
+    EXPECT_EQ(loadMesh(meshPath(name), o).triangles.size(), 12u) << name;
+  }
+  EXPECT_EQ(MeshLoadOptions().maxTriangles, limits::kMaxMeshTriangles);
+}

@@ -18,6 +18,9 @@ constexpr std::size_t kMaxYamlFileBytes = std::size_t(1) << 20;  // 1 MiB
 constexpr std::size_t kMaxYamlNodes = 100000;
 /// Mesh files (STL, OBJ, ...) given to assimp.
 constexpr std::size_t kMaxMeshFileBytes = std::size_t(256) << 20;  // 256 MiB
+/// Triangles of one mesh (robot collision or visual mesh, scene mesh): checked from a binary
+/// STL's header before its triangles are read, else right after parsing, before any BVH.
+constexpr int kMaxMeshTriangles = 2000000;
 /// Cache files written by acyclic itself (ROMs, limb sample databases).
 constexpr std::size_t kMaxCacheFileBytes = std::size_t(2) << 30;  // 2 GiB
 
@@ -29,7 +32,7 @@ constexpr int kMaxSamples = 1000000;               ///< limb samples per limb da
 constexpr int kMaxThreads = 256;                   ///< parallel attempts
 constexpr int kMaxTries = 1000;                    ///< MAX_TRIES of Algorithm 1
 constexpr int kMaxReplans = 1000;                  ///< guides discarded and replanned
-constexpr int kMaxKeyConfigurations = 100000;      ///< key configurations of one guide path (length / step)
+constexpr int kMaxKeyConfigurations = 100000;      ///< key configurations of one guide path (length / step); also the guide waypoints and key configurations of a plan file
 constexpr int kMaxSceneEdits = 1000;               ///< entries of `edits`
 constexpr int kMaxPlanStates = 100000;             ///< states of a plan file
 constexpr double kMaxCoordinate = 1e4;             ///< |x|, |y|, |z| of any position or bound [m]

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "acyclic/core/limits.hpp"
 #include "acyclic/core/types.hpp"
 
 namespace acyclic {
@@ -29,11 +30,14 @@ struct TriangleMesh {
 struct MeshLoadOptions {
   Vec3 scale = Vec3::Ones();        ///< per-axis scale applied to vertices (URDF `scale`)
   bool applyNodeTransforms = true;  ///< bake the file's node hierarchy (DAE) into vertices
+  /// More triangles than this is bad input (resource policy, docs/reliability.md).
+  int maxTriangles = limits::kMaxMeshTriangles;
 };
 
 /// Loads every triangle of every mesh in the file, in the file's frame (node transforms
 /// applied, DAE unit scale honoured), then scales. Points and lines are ignored.
-/// @throws InputError naming the file when it is missing, unreadable, or has no triangle.
+/// @throws InputError naming the file when it is missing, unreadable, has no triangle or more
+/// than options.maxTriangles.
 TriangleMesh loadMesh(const std::string& path, const MeshLoadOptions& options = {});
 
 /// Box of the given full size centred at the origin (12 triangles, outward normals).
