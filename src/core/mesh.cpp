@@ -133,7 +133,8 @@ bool readBinaryStl(const std::string& path, const std::string& b, int maxTriangl
   std::uint32_t n;
   std::memcpy(&n, b.data() + 80, 4);
   if (b.size() != 84 + 50 * static_cast<std::uint64_t>(n)) return false;  // ASCII (or broken): assimp
-  if (n > static_cast<std::uint32_t>(std::max(0, maxTriangles))) throw InputError(path, "", tooManyTriangles(n, maxTriangles));
+  if (n > static_cast<std::uint32_t>(std::max(0, maxTriangles)))
+    throw InputError(path, "", tooManyTriangles(n, maxTriangles));
   out.vertices.reserve(n / 2 + 16);
   out.triangles.reserve(n);
   CornerMerger merge(3 * static_cast<std::size_t>(n));

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "acyclic/core/error.hpp"
+#include "acyclic/core/limits.hpp"
 #include "acyclic/io/plan_io.hpp"
 #include "planner/plan_fixture.hpp"
 
@@ -91,4 +92,23 @@ TEST(PlanIo, UnboundedRobustnessRoundTripsAsNull) {
   EXPECT_TRUE(std::isinf(back.states[0].b0) && back.states[0].b0 > 0);
   EXPECT_TRUE(std::isinf(back.states[0].robustness));
   EXPECT_EQ(planToJson(back, m), text);
+}
+
+// Resource policy: a plan file with more guide waypoints than the limit is bad input naming the
+// field (the list is refused before it is read).
+TEST(PlanIo, TooManyGuideWaypointsIsAnError) {
+  const test::HyqPlanFixture f;
+  const RobotModel& m = f.problem.robot->model;
+  std::string text = planToJson(f.plan, m);
+  const std::size_t at = text.find("\"waypoints\": [");
+  ASSERT_NE(at, std::string::npos);
+  std::string many = "\"waypoints\": [";
+  for (int i = 0; i <= limits::kMaxKeyConfigurations; ++i) many += i ? ",0" : "0";
+  text.replace(at, std::string("\"waypoints\": [").size(), many + (text[at + 14] == ']' ? "" : ","));
+  try {
+    readPlanFromString(text, "p.json", m);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("guide.waypoints: more than 100000 entries"), std::string::npos) << e.what();
+  }
 }

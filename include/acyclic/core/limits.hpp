@@ -28,14 +28,15 @@ constexpr std::size_t kMaxCacheFileBytes = std::size_t(2) << 30;  // 2 GiB
 constexpr int kMaxLinks = 10000;
 
 /// Problem parameters (docs/problem-format.md gives each range).
-constexpr int kMaxSamples = 1000000;               ///< limb samples per limb database
-constexpr int kMaxThreads = 256;                   ///< parallel attempts
-constexpr int kMaxTries = 1000;                    ///< MAX_TRIES of Algorithm 1
-constexpr int kMaxReplans = 1000;                  ///< guides discarded and replanned
-constexpr int kMaxKeyConfigurations = 100000;      ///< key configurations of one guide path (length / step); also the guide waypoints and key configurations of a plan file
-constexpr int kMaxSceneEdits = 1000;               ///< entries of `edits`
-constexpr int kMaxPlanStates = 100000;             ///< states of a plan file
-constexpr double kMaxCoordinate = 1e4;             ///< |x|, |y|, |z| of any position or bound [m]
+constexpr int kMaxSamples = 1000000;           ///< limb samples per limb database
+constexpr int kMaxThreads = 256;               ///< parallel attempts
+constexpr int kMaxTries = 1000;                ///< MAX_TRIES of Algorithm 1
+constexpr int kMaxReplans = 1000;              ///< guides discarded and replanned
+constexpr int kMaxKeyConfigurations = 100000;  ///< key configurations of one guide path (length / step); also the guide
+                                               ///< waypoints and key configurations of a plan file
+constexpr int kMaxSceneEdits = 1000;           ///< entries of `edits`
+constexpr int kMaxPlanStates = 100000;         ///< states of a plan file
+constexpr double kMaxCoordinate = 1e4;         ///< |x|, |y|, |z| of any position or bound [m]
 constexpr double kMaxTimeLimit = 7 * 24 * 3600.0;  ///< any time limit [s]
 constexpr std::size_t kMaxNameLength = 256;        ///< problem, obstacle, limb names [characters]
 
