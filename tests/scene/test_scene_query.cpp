@@ -37,6 +37,22 @@ fcl::CollisionObjectd meshBoxObject(const Vec3& size, const Iso3& X) {
   return o;
 }
 
+// An (n x n)-cell grid terrain over [-half, half]^2 with heights uniform in +-amplitude.
+TriangleMesh bumpyTerrain(int n, double half, double amplitude, Rng& rng) {
+  TriangleMesh terrain;
+  const double h = 2 * half / n;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j)
+      terrain.vertices.emplace_back(-half + h * i, -half + h * j, amplitude * rng.uniform(-1, 1));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const int a = i * (n + 1) + j, b = a + 1, c = a + n + 1, d = c + 1;
+      terrain.triangles.emplace_back(a, c, b);
+      terrain.triangles.emplace_back(b, c, d);
+    }
+  return terrain;
+}
+
 // Reference: nearest point by scanning every triangle of every obstacle.
 double bruteForceNearest(const Scene& s, const Vec3& p, int& obstacle, int& triangle) {
   double best = std::numeric_limits<double>::infinity();
@@ -287,18 +303,8 @@ TEST(ClosestPointOnTriangle, CoversEveryRegion) {
 // bumpy terrain, over random shapes and placements, and a hit names a triangle the shape
 // really touches (FCL's own test of that one triangle agrees).
 TEST(SceneQuery, PrimitivesAgainstAMeshAgreeWithFcl) {
-  TriangleMesh terrain;
-  const int n = 24;
   Rng rng(9);
-  for (int i = 0; i <= n; ++i)
-    for (int j = 0; j <= n; ++j)
-      terrain.vertices.emplace_back(-1.2 + 0.1 * i, -1.2 + 0.1 * j, 0.05 * rng.uniform(-1, 1));
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const int a = i * (n + 1) + j, b = a + 1, c = a + n + 1, d = c + 1;
-      terrain.triangles.emplace_back(a, c, b);
-      terrain.triangles.emplace_back(b, c, d);
-    }
+  const TriangleMesh terrain = bumpyTerrain(24, 1.2, 0.05, rng);
   Scene s;
   s.add(Obstacle("terrain", terrain));
   const fcl::CollisionObjectd& ob = s.obstacle(0).collisionObject();
@@ -445,18 +451,8 @@ TEST(SceneQuery, MeshContactsOutsideAZoneAreTheCommonPoints) {
 // The traversal that skips the zone's nodes finds a point outside exactly when brute force
 // over every triangle pair does, on a bumpy terrain and random mesh boxes.
 TEST(SceneQuery, MeshContactsOutsideAZoneMatchBruteForce) {
-  TriangleMesh terrain;
-  const int n = 12;
   Rng rng(5);
-  for (int i = 0; i <= n; ++i)
-    for (int j = 0; j <= n; ++j)
-      terrain.vertices.emplace_back(-0.6 + 0.1 * i, -0.6 + 0.1 * j, 0.04 * rng.uniform(-1, 1));
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const int a = i * (n + 1) + j, b = a + 1, c = a + n + 1, d = c + 1;
-      terrain.triangles.emplace_back(a, c, b);
-      terrain.triangles.emplace_back(b, c, d);
-    }
+  const TriangleMesh terrain = bumpyTerrain(12, 0.6, 0.04, rng);
   Scene s;
   s.add(Obstacle("terrain", terrain));
   SceneQueryData data;
