@@ -173,11 +173,16 @@ std::shared_ptr<const PlannerSetup> Planner::prepare(const Problem& problem, con
   for (int k : problem.limbs)
     if (std::find(dbLimbs.begin(), dbLimbs.end(), k) == dbLimbs.end()) dbLimbs.push_back(k);
   const int jobs = static_cast<int>(L + dbLimbs.size());
+  // The databases first: they are the longer jobs (a fixed 10^5 samples; a ROM stops once its
+  // hull converges), so the last jobs to start are the shorter ones and the threads finish
+  // closer together.
+  const int D = static_cast<int>(dbLimbs.size());
   parallelFor(jobs, options_.setupThreads, [&](int j) {
-    if (j < static_cast<int>(L)) {
-      roms[static_cast<std::size_t>(j)] = loadOrBuildRom(robot, j, rp, options_.romCacheDir);
+    if (j >= D) {
+      const int k = j - D;
+      roms[static_cast<std::size_t>(k)] = loadOrBuildRom(robot, k, rp, options_.romCacheDir);
     } else {
-      const int k = dbLimbs[static_cast<std::size_t>(j) - L];
+      const int k = dbLimbs[static_cast<std::size_t>(j)];
       setup->storage[static_cast<std::size_t>(k)] = loadOrBuildSampleDatabase(robot, k, dp, options_.sampleCacheDir);
     }
   });
