@@ -53,6 +53,18 @@ TriangleMesh bumpyTerrain(int n, double half, double amplitude, Rng& rng) {
   return terrain;
 }
 
+// A random box (sides up to 0.3 m, height up to boxHeight), cylinder or sphere: kind % 3.
+std::shared_ptr<fcl::CollisionGeometryd> randomPrimitive(int kind, Rng& rng, double boxHeight) {
+  switch (kind % 3) {
+    case 0:
+      return std::make_shared<fcl::Boxd>(rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.3), rng.uniform(0.02, boxHeight));
+    case 1:
+      return std::make_shared<fcl::Cylinderd>(rng.uniform(0.01, 0.1), rng.uniform(0.02, 0.4));
+    default:
+      return std::make_shared<fcl::Sphered>(rng.uniform(0.01, 0.15));
+  }
+}
+
 // Reference: nearest point by scanning every triangle of every obstacle.
 double bruteForceNearest(const Scene& s, const Vec3& p, int& obstacle, int& triangle) {
   double best = std::numeric_limits<double>::infinity();
@@ -313,17 +325,7 @@ TEST(SceneQuery, PrimitivesAgainstAMeshAgreeWithFcl) {
   fcl::CollisionRequestd fr;
   int hits = 0, free = 0;
   for (int trial = 0; trial < 3000; ++trial) {
-    std::shared_ptr<fcl::CollisionGeometryd> g;
-    switch (trial % 3) {
-      case 0:
-        g = std::make_shared<fcl::Boxd>(rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.3));
-        break;
-      case 1:
-        g = std::make_shared<fcl::Cylinderd>(rng.uniform(0.01, 0.1), rng.uniform(0.02, 0.4));
-        break;
-      default:
-        g = std::make_shared<fcl::Sphered>(rng.uniform(0.01, 0.15));
-    }
+    const std::shared_ptr<fcl::CollisionGeometryd> g = randomPrimitive(trial, rng, 0.3);
     Iso3 X = Iso3::Identity();
     X.linear() = Quat(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalized().toRotationMatrix();
     X.translation() = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-0.15, 0.25));
@@ -497,17 +499,7 @@ TEST(SceneQuery, PrimitiveContactsOutsideAZoneAgreeWithFcl) {
   ContactOutsideRequest req;
   int outsideCount = 0, insideCount = 0;
   for (int trial = 0; trial < 3000; ++trial) {
-    std::shared_ptr<fcl::CollisionGeometryd> g;
-    switch (trial % 3) {
-      case 0:
-        g = std::make_shared<fcl::Boxd>(rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.1));
-        break;
-      case 1:
-        g = std::make_shared<fcl::Cylinderd>(rng.uniform(0.01, 0.1), rng.uniform(0.02, 0.4));
-        break;
-      default:
-        g = std::make_shared<fcl::Sphered>(rng.uniform(0.01, 0.15));
-    }
+    const std::shared_ptr<fcl::CollisionGeometryd> g = randomPrimitive(trial, rng, 0.1);
     Iso3 X = Iso3::Identity();
     if (trial % 2)
       X.linear() = Quat(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalized().toRotationMatrix();
