@@ -1,7 +1,5 @@
 #include "acyclic/contact/contact_acceptance.hpp"
 
-#include <fcl/narrowphase/collision.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -127,9 +125,8 @@ struct ZoneRegion final : ContactRegion {
   std::vector<const LimbContact*> zones;
 
   double outside(const Vec3& p_W) const override {
-    double best = std::numeric_limits<double>::infinity();
-    for (const LimbContact* c : zones)
-      best = std::min(best, outsideContactZone(robot->limbs[static_cast<std::size_t>(c->limb)], *c, p_W));
+    double best;
+    nearest(p_W, best);
     return best;
   }
   bool containsBall(const Vec3& centre_W, double radius) const override {
@@ -147,9 +144,9 @@ struct ZoneRegion final : ContactRegion {
     }
     return false;
   }
-  // The limb whose zone is nearest to p_W (diagnostics).
-  int nearestLimb(const Vec3& p_W) const {
-    double best = std::numeric_limits<double>::infinity();
+  // The limb whose zone is nearest to p_W, and the distance outside it (0 inside).
+  int nearest(const Vec3& p_W, double& best) const {
+    best = std::numeric_limits<double>::infinity();
     int limb = -1;
     for (const LimbContact* c : zones) {
       const double o = outsideContactZone(robot->limbs[static_cast<std::size_t>(c->limb)], *c, p_W);
@@ -157,6 +154,32 @@ struct ZoneRegion final : ContactRegion {
     }
     return limb;
   }
+};
+
+// Self-collision pairs proved apart by GJK on the two geometries' convex hulls (the shared
+// SamplingHullCache; each hull taken on first use: a warm run tests few pairs closely enough to
+// need one). Hulls contain their meshes, so a proof is the exact test's answer.
+struct HullPrefilter final : SelfCollisionPrefilter {
+  const SamplingHullCache* hulls = nullptr;  // not null when in use
+  std::vector<const ConvexSupport*> supports;
+  std::vector<char> known;
+  std::vector<int> hints;  // per pair, both sides' last support vertices
+
+  const ConvexSupport* support(std::size_t g) {
+    if (!known[g]) {
+      known[g] = 1;
+      supports[g] = hulls->get(static_cast<int>(g)).support.get();
+    }
+    return supports[g];
+  }
+  bool apart(std::size_t pair, const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) override {
+    const auto [ia, ib] = (*pairs)[pair];
+    const ConvexSupport* sa = support(static_cast<std::size_t>(ia));
+    const ConvexSupport* sb = sa ? support(static_cast<std::size_t>(ib)) : nullptr;
+    return sa && sb &&
+           !gjkMayIntersect(*sa, a.getTransform(), hints[2 * pair], *sb, b.getTransform(), hints[2 * pair + 1]);
+  }
+  const std::vector<std::pair<int, int>>* pairs = nullptr;  // the model's self-collision pairs
 };
 }  // namespace
 
@@ -179,21 +202,9 @@ struct ContactAcceptance::Scratch {
   RobotSceneResult res;
   NearestPointRequest npreq;
   NearestPointResult npres;
-  // Self-collision: per geometry its convex support (null: none), per pair the GJK hints.
-  // (computed on first use: a warm run tests few pairs closely enough to need them).
-  const SamplingHullCache* hulls = nullptr;
-  std::vector<const ConvexSupport*> supports;
-  std::vector<char> supportKnown;
-  const ConvexSupport* support(std::size_t g) {
-    if (!supportKnown[g]) {
-      supportKnown[g] = 1;
-      if (hulls) supports[g] = hulls->get(static_cast<int>(g)).support.get();
-    }
-    return supports[g];
-  }
-  std::vector<int> hints;
-  std::vector<char> mask;
-  long gjkProofs = 0;
+  SelfCollisionRequest sreq;
+  SelfCollisionResult sres;
+  HullPrefilter prefilter;
 };
 
 ContactAcceptance::ContactAcceptance(const RobotDescription& d, const Scene& scene, const AcceptanceParameters& p)
@@ -223,11 +234,15 @@ ContactAcceptance::ContactAcceptance(const RobotDescription& d, const Scene& sce
   for (std::size_t i = 0; i < scene.size(); ++i) any |= (nonContact[i] = !scene.obstacle(i).contact());
   if (any) s.nonContactReq.collision.filter.mask = std::move(nonContact);
   s.plain.reserve(s.geomLimbs.size());
-  s.hulls = hullsFor(p.hulls, d);
-  s.supports.assign(static_cast<std::size_t>(d.collision.ngeometries()), nullptr);
-  s.supportKnown.assign(static_cast<std::size_t>(d.collision.ngeometries()), 0);
-  s.hints.assign(2 * d.collision.selfCollisionPairs().size(), 0);
-  s.mask.assign(static_cast<std::size_t>(d.collision.ngeometries()), 0);
+  if (const SamplingHullCache* hulls = hullsFor(p.hulls, d)) {
+    HullPrefilter& f = s.prefilter;
+    f.hulls = hulls;
+    f.pairs = &d.collision.selfCollisionPairs();
+    f.supports.assign(static_cast<std::size_t>(d.collision.ngeometries()), nullptr);
+    f.known.assign(static_cast<std::size_t>(d.collision.ngeometries()), 0);
+    f.hints.assign(2 * f.pairs->size(), 0);
+    s.sreq.prefilter = &f;
+  }
   s.zoned.reserve(s.geomLimbs.size());
 }
 
@@ -268,42 +283,13 @@ bool ContactAcceptance::collisionFree(const std::vector<int>* geometries, const 
                                       Rejection& why) {
   Scratch& s = *s_;
   const RobotDescription& d = *robot_;
-  // Self-collision: the model's pairs (those with a geometry of `geometries`), each proved
-  // apart by GJK on the two convex hulls when it can be, else tested exactly (selfCollision's
-  // answer either way: hulls contain their meshes).
-  if (geometries)
-    for (int g : *geometries) s.mask[static_cast<std::size_t>(g)] = 1;
-  const auto& pairs = d.collision.selfCollisionPairs();
-  int hitA = -1, hitB = -1;
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    const auto [a, b] = pairs[i];
-    const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
-    if (geometries && !s.mask[ua] && !s.mask[ub]) continue;
-    const auto& oa = s.cdata.objects[ua];
-    const auto& ob = s.cdata.objects[ub];
-    if (!oa.getAABB().overlap(ob.getAABB())) continue;
-    const ConvexSupport* sa = s.support(ua);
-    const ConvexSupport* sb = sa ? s.support(ub) : nullptr;
-    if (sa && sb &&
-        !gjkMayIntersect(*sa, oa.getTransform(), s.hints[2 * i], *sb, ob.getTransform(), s.hints[2 * i + 1])) {
-      ++s.gjkProofs;
-      continue;
-    }
-    s.cdata.result.clear();
-    fcl::collide(&oa, &ob, s.cdata.request, s.cdata.result);
-    if (s.cdata.result.isCollision()) {
-      hitA = a;
-      hitB = b;
-      break;
-    }
-  }
-  if (geometries)
-    for (int g : *geometries) s.mask[static_cast<std::size_t>(g)] = 0;
-  if (hitA >= 0) {
+  s.sreq.geometries = geometries;
+  selfCollision(d.model, d.collision, s.cdata, s.sreq, s.sres);
+  if (s.sres.collision) {
     why = Rejection();
     why.status = ContactStatus::Collision;
-    why.geometry = hitA;
-    why.otherGeometry = hitB;
+    why.geometry = s.sres.first;
+    why.otherGeometry = s.sres.second;
     return false;
   }
   // Split the geometries: those of a limb in contact obey its zone, the rest touch nothing.
@@ -348,7 +334,8 @@ bool ContactAcceptance::collisionFree(const std::vector<int>* geometries, const 
       why.obstacle = s.zoneHit.obstacle;
       why.triangle = s.zoneHit.triangle;
       why.point = s.zoneHit.point;
-      why.zoneLimb = s.region.nearestLimb(s.zoneHit.point);
+      double gap;
+      why.zoneLimb = s.region.nearest(s.zoneHit.point, gap);
       why.outside = outside;
       return false;
     }

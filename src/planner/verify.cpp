@@ -160,8 +160,10 @@ std::string sceneCollision(const RobotDescription& robot, const Scene& scene, co
     const Obstacle& obstacle = scene.obstacle(o);
     if (!object.getAABB().overlap(obstacle.collisionObject().getAABB())) continue;
     const bool zoned = !zones.empty() && obstacle.contact();
+    const fcl::CollisionGeometryd* obstacleGeometry = obstacle.collisionObject().collisionGeometry().get();
     const bool meshes = object.collisionGeometry()->getNodeType() == fcl::BV_OBBRSS &&
-                        obstacle.collisionObject().collisionGeometry()->getNodeType() == fcl::BV_OBBRSS;
+                        obstacleGeometry->getNodeType() == fcl::BV_OBBRSS;
+    const Iso3 X_WO = obstacle.collisionObject().getTransform(), X_WM = object.getTransform();
     const std::size_t cap = !zoned ? 1 : (meshes ? kMaxPairs : kMaxContacts);
     fcl::CollisionRequestd request(cap, zoned && !meshes);
     fcl::CollisionResultd result;
@@ -174,10 +176,8 @@ std::string sceneCollision(const RobotDescription& robot, const Scene& scene, co
       const fcl::Contactd& ct = result.getContact(i);
       points.clear();
       if (meshes) {
-        const auto& ob =
-            static_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(*obstacle.collisionObject().collisionGeometry());
+        const auto& ob = static_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(*obstacleGeometry);
         const auto& mb = static_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(*object.collisionGeometry());
-        const Iso3 X_WO = obstacle.collisionObject().getTransform(), X_WM = object.getTransform();
         const fcl::Triangle& ti = ob.tri_indices[ct.b1];
         const fcl::Triangle& mi = mb.tri_indices[ct.b2];
         const Vec3 P[3] = {X_WO * ob.vertices[ti[0]], X_WO * ob.vertices[ti[1]], X_WO * ob.vertices[ti[2]]};

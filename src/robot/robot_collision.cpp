@@ -204,12 +204,15 @@ void selfCollision(const RobotModel& model, const RobotCollisionModel& collision
   const bool subset = request.geometries != nullptr;
   if (subset)
     for (int g : *request.geometries) collisionData.mask[g] = 1;
-  for (const auto& [a, b] : collisionModel.selfCollisionPairs()) {
+  const auto& pairs = collisionModel.selfCollisionPairs();
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const auto [a, b] = pairs[i];
     if (subset && !collisionData.mask[a] && !collisionData.mask[b]) continue;
     ++result.pairsTested;
     const auto& oa = collisionData.objects[a];
     const auto& ob = collisionData.objects[b];
     if (!oa.getAABB().overlap(ob.getAABB())) continue;
+    if (request.prefilter && request.prefilter->apart(i, oa, ob)) continue;
     collisionData.result.clear();
     fcl::collide(&oa, &ob, collisionData.request, collisionData.result);
     if (collisionData.result.isCollision()) {

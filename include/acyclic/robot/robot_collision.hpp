@@ -95,10 +95,23 @@ struct RobotCollisionData {
   fcl::CollisionResultd result;
 };
 
+/// An optional proof stage of selfCollision (e.g. GJK on convex hulls): apart() is true only
+/// when pair `pair` (an index into RobotCollisionModel::selfCollisionPairs()) is known not to
+/// collide at the objects' current placements; the exact test is then skipped.
+class SelfCollisionPrefilter {
+ public:
+  virtual bool apart(std::size_t pair, const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) = 0;
+
+ protected:
+  ~SelfCollisionPrefilter() = default;
+};
+
 struct SelfCollisionRequest {
   /// Optional subset of geometry ids: only pairs with at least one geometry in the subset are
   /// tested (e.g. a moving limb against the whole robot). nullptr: all pairs.
   const std::vector<int>* geometries = nullptr;
+  /// Optional proof stage run before each exact pair test (nullptr: none).
+  SelfCollisionPrefilter* prefilter = nullptr;
 };
 
 struct SelfCollisionResult {
