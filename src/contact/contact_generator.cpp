@@ -112,14 +112,17 @@ bool ContactGenerator::accept(int limbIndex, const LimbContact& contact, bool ch
       if (c.limb != limbIndex) s.contacts.push_back(c);
   }
   s.contacts.push_back(contact);
+  // The equilibrium LP (a few microseconds) before the collision tests (tens of microseconds
+  // on meshes): a candidate is accepted when both hold, so the order changes only which test a
+  // rejected candidate is counted under.
+  if (checkEquilibrium) {
+    if (!acc.inEquilibrium(s.contacts, why, s.eqr)) return false;
+    result.b0 = s.eqr.b0;
+    result.robustness = s.eqr.robustness;
+  }
   // Only the limb moved: its geometries against the robot and the scene (the others' were
   // accepted with their own contacts).
-  if (!acc.collisionFree(&acc.limbGeometries(limbIndex), s.contacts, why)) return false;
-  if (!checkEquilibrium) return true;
-  if (!acc.inEquilibrium(s.contacts, why, s.eqr)) return false;
-  result.b0 = s.eqr.b0;
-  result.robustness = s.eqr.robustness;
-  return true;
+  return acc.collisionFree(&acc.limbGeometries(limbIndex), s.contacts, why);
 }
 
 namespace {
@@ -141,9 +144,9 @@ int stageRank(ContactStatus s) {
       return 1;
     case ContactStatus::Unsupported:
       return 2;
-    case ContactStatus::Collision:
-      return 3;
     case ContactStatus::Equilibrium:
+      return 3;
+    case ContactStatus::Collision:
       return 4;
     case ContactStatus::Success:
       return 5;

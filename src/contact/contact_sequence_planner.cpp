@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <string>
+#include <unordered_map>
 
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/log.hpp"
@@ -44,6 +46,13 @@ struct ContactSequencePlanner::Scratch {
   Rejection why;                            // the last rejection of a state or contact test
   ContactResult cres;
   Stopwatch clock;
+  // GenerateContact is a pure function of its request (no random choice, the scene and the
+  // databases fixed for a P2 run). Algorithm 1's retries and the key repair ask the same
+  // question again from the same state (HyQ on rubble: up to half of the calls), so the answers
+  // of a run are kept, keyed by the request's bytes; a repeated call counts its outcome again.
+  std::unordered_map<std::string, ContactResult> generated;
+  std::string key;                // the request's bytes (reused buffer)
+  ContactOutcomeCounts replayed;  // outcomes of the answers given again
 };
 
 ContactSequencePlanner::ContactSequencePlanner(const RobotDescription& d, const Scene& scene,
@@ -126,8 +135,41 @@ bool ContactSequencePlanner::limbCollides(int limb, const VecX& q) {
 ContactStatus ContactSequencePlanner::generateContact(const ContactRequest& request, ContactResult& result) {
   // The generator applies the acceptance rule itself (contact_acceptance.hpp).
   ScopedTimer t(diagnostics_.generateSeconds);
+  Scratch& s = *s_;
+  std::string& k = s.key;
+  k.clear();
+  auto add = [&k](const void* data, std::size_t n) { k.append(static_cast<const char*>(data), n); };
+  add(&request.limb, sizeof request.limb);
+  if (request.configuration)
+    add(request.configuration->data(), sizeof(double) * static_cast<std::size_t>(request.configuration->size()));
+  const char previous = request.hasPreviousRoot ? 1 : 0;
+  add(&previous, 1);
+  if (request.hasPreviousRoot) add(request.previousRoot.data(), 3 * sizeof(double));
+  if (request.contacts)
+    for (const LimbContact& c : *request.contacts) {
+      add(&c.limb, sizeof c.limb);
+      add(&c.type, sizeof c.type);
+      add(c.X_WC.data(), 16 * sizeof(double));
+      add(c.halfSize.data(), 2 * sizeof(double));
+      add(&c.mu, sizeof c.mu);
+      add(&c.obstacle, sizeof c.obstacle);
+      add(&c.triangle, sizeof c.triangle);
+    }
+  if (const auto it = s.generated.find(k); it != s.generated.end()) {
+    result = it->second;
+    s.replayed.record(result.status);
+    return result.status;
+  }
   generator_->generate(request, result);
+  if (s.generated.size() >= kMaxRemembered) s.generated.clear();  // bounded memory
+  s.generated.emplace(k, result);
   return result.status;
+}
+
+ContactOutcomeCounts ContactSequencePlanner::outcomes() const {
+  ContactOutcomeCounts o = generator_->counts();  // GenerateContact and MaintainContact calls
+  o += s_->replayed;
+  return o;
 }
 
 ContactStatus ContactSequencePlanner::maintainContact(const LimbContact& c, VecX& q,
@@ -190,20 +232,21 @@ bool ContactSequencePlanner::validState(State& state) {
     diagnostics_.reason = "joint limits";
     return false;
   }
+  s.acceptance.setConfiguration(state.q);
   {
-    ScopedTimer t(diagnostics_.collisionSeconds);
-    s.acceptance.setConfiguration(state.q);
-    if (!s.acceptance.collisionFree(nullptr, state.contacts, s.why)) {
+    // The equilibrium LP first: microseconds, against tens of them for the collision tests.
+    ScopedTimer t(diagnostics_.equilibriumSeconds);
+    state.com = s.acceptance.centerOfMass();
+    const bool ok = s.acceptance.inEquilibrium(state.contacts, s.why, s.eqr);
+    state.b0 = s.eqr.b0;
+    state.robustness = s.eqr.robustness;
+    if (!ok) {
       diagnostics_.reason = describe(description_, scene_, s.why);
       return false;
     }
   }
-  ScopedTimer t(diagnostics_.equilibriumSeconds);
-  state.com = s.acceptance.centerOfMass();
-  const bool ok = s.acceptance.inEquilibrium(state.contacts, s.why, s.eqr);
-  state.b0 = s.eqr.b0;
-  state.robustness = s.eqr.robustness;
-  if (!ok) {
+  ScopedTimer t(diagnostics_.collisionSeconds);
+  if (!s.acceptance.collisionFree(nullptr, state.contacts, s.why)) {
     diagnostics_.reason = describe(description_, scene_, s.why);
     return false;
   }
@@ -573,6 +616,7 @@ bool ContactSequencePlanner::repairFailedKey(SequenceResult& result, std::size_t
 
 SequenceResult ContactSequencePlanner::plan(const std::vector<RootConfiguration>& keys, const VecX* start) {
   s_->clock.restart();
+  s_->generated.clear();
   if (keys.empty()) throw InputError("", "keys", "expected at least one key root configuration");
   if (start && start->size() != description_.model.nq())
     throw InputError("", "start", "expected a configuration of size " + std::to_string(description_.model.nq()));

@@ -135,8 +135,13 @@ RootPath spliceRepairedKeys(const RootPath& guide, const std::vector<RootConfigu
   std::vector<double> kArc(original.size(), 0.0);
   for (std::size_t k = 0; k < original.size(); ++k) {
     double best = std::numeric_limits<double>::infinity();
+    const RootDistanceWeights w;
     for (int i = 0; i <= n; ++i) {
-      const double d = rootDistance(samples[static_cast<std::size_t>(i)], original[k]);
+      const RootConfiguration& x = samples[static_cast<std::size_t>(i)];
+      // The translation term alone bounds the distance from below (the other terms are >= 0,
+      // and adding them cannot round below it): most samples are skipped without the rotation.
+      if (w.translation * (original[k].position - x.position).norm() >= best) continue;
+      const double d = rootDistance(x, original[k], w);
       if (d < best) {
         best = d;
         kArc[k] = length * i / n;

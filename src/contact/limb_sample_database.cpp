@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <mutex>
 #include <numeric>
 #include <optional>
 #include <sstream>
@@ -200,6 +201,22 @@ void LimbSampleDatabase::sortByVoxel() {
   permute(jjt_, 6);
 }
 
+const octomap::OcTree& LimbSampleDatabase::octree() const {
+  static std::mutex fill;
+  const std::lock_guard<std::mutex> lock(fill);
+  if (!octreeFilled_) {
+    for (int i = 0; i < size(); ++i) {
+      const Vec3 x = position(i);
+      // Lazy evaluation: no pruning, so every occupied voxel stays a depth-16 leaf. Every
+      // position was checked to be inside the tree's range by index().
+      octree_->updateNode(octree_->coordToKey(x.x(), x.y(), x.z()), true, true);
+    }
+    octree_->updateInnerOccupancy();
+    octreeFilled_ = true;
+  }
+  return *octree_;
+}
+
 void LimbSampleDatabase::index() {
   const int n = size();
   octree_ = std::make_unique<octomap::OcTree>(resolution_);
@@ -212,8 +229,6 @@ void LimbSampleDatabase::index() {
     octomap::OcTreeKey k;
     if (!octree_->coordToKeyChecked(x.x(), x.y(), x.z(), k))
       throw Error("limb '" + limbName_ + "': sample outside the octree's range");
-    // Lazy evaluation: no pruning, so every occupied voxel stays a depth-16 leaf.
-    octree_->updateNode(k, true, true);
     const std::uint64_t m = mortonCode(k);
     if (!voxelKeys_.empty() && m < voxelKeys_.back())
       throw Error("limb '" + limbName_ + "': samples are not stored in voxel order");
@@ -223,7 +238,7 @@ void LimbSampleDatabase::index() {
     }
   }
   voxelStart_.push_back(n);
-  octree_->updateInnerOccupancy();
+  octreeFilled_ = false;
   voxelKeys_.shrink_to_fit();
   voxelStart_.shrink_to_fit();
   // Float copies of the positions, for candidate retrieval.
@@ -365,7 +380,7 @@ std::size_t LimbSampleDatabase::memoryBytes() const {
   for (const std::vector<IndexNode>& level : index_) b += level.capacity() * sizeof(IndexNode);
   for (const IndexBoxes& f : indexBoxes_)
     for (int a = 0; a < 3; ++a) b += (f.c[a].capacity() + f.h[a].capacity()) * sizeof(float);
-  if (octree_) b += octree_->memoryUsage();
+  if (octree_ && octreeFilled_) b += octree_->memoryUsage();
   return b;
 }
 

@@ -66,7 +66,7 @@ std::string readFile(const std::string& path, std::size_t maxBytes) {
   }
   std::string out;
   try {
-    out.resize(size);
+    out.resize(size + 1);  // one byte more: the read that sees the end does not grow the buffer
   } catch (const std::bad_alloc&) {
     ::close(fd);
     throw Error(path + ": out of memory reading " + megabytes(size));

@@ -6,6 +6,9 @@
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/detail/gjk_solver_libccd.h>
+#include <fcl/narrowphase/detail/traversal/collision/mesh_shape_collision_traversal_node.h>
+#include <fcl/narrowphase/detail/traversal/collision_node.h>
 
 #include <algorithm>
 #include <cmath>
@@ -63,6 +66,63 @@ bool primitiveShape(const fcl::CollisionGeometryd& g, detail::CcdShape& shape, d
   }
 }
 
+// fcl::collide(mesh, shape) for an OBBRSS mesh and a box, cylinder or sphere, step for step
+// (collision-inl.h, collision_func_matrix-inl.h: the libccd solver with the request's
+// tolerance, the oriented mesh-shape traversal node, the same traversal), except the shape's
+// bounding volume. fcl::collide fits a generic OBBRSS to the shape's bounding vertices on every
+// call (a covariance and an eigen decomposition, a third of the planner's time on HyQ); the
+// node's BV test reads only the OBB part (OBBRSS-inl.h overlap), and FCL's own OBB of these
+// shapes is exact. The exact OBB lies inside the fitted one, so the traversal visits, in the same
+// order, the leaves whose triangles can touch the shape.
+template <class Shape>
+std::size_t meshShapeCollide(const fcl::BVHModel<fcl::OBBRSSd>& mesh, const fcl::Transform3d& tf1, const Shape& shape,
+                             const fcl::Transform3d& tf2, const fcl::CollisionRequestd& request,
+                             fcl::CollisionResultd& result) {
+  using Solver = fcl::detail::GJKSolver_libccd<double>;
+  Solver solver;
+  solver.collision_tolerance = request.gjk_tolerance;
+  fcl::detail::MeshShapeCollisionTraversalNodeOBBRSS<Shape, Solver> node;
+  node.model1 = &mesh;
+  node.tf1 = tf1;
+  node.model2 = &shape;
+  node.tf2 = tf2;
+  node.nsolver = &solver;
+  fcl::computeBV(shape, tf2, node.model2_bv.obb);
+  node.vertices = mesh.vertices;
+  node.tri_indices = mesh.tri_indices;
+  node.request = request;
+  node.result = &result;
+  node.cost_density = mesh.cost_density * shape.cost_density;
+  fcl::detail::collide(&node);
+  return result.numContacts();
+}
+
+// fcl::collide(sceneObject, query) for a mesh obstacle; the exact-OBB path above for primitives.
+std::size_t collideWithObstacle(const fcl::CollisionObjectd& sceneObject, const fcl::CollisionObjectd& query,
+                                const fcl::CollisionRequestd& request, fcl::CollisionResultd& result) {
+  const fcl::CollisionGeometryd& o = *sceneObject.collisionGeometry();
+  const fcl::CollisionGeometryd& g = *query.collisionGeometry();
+  const bool plain = request.gjk_solver_type == fcl::GST_LIBCCD && !request.enable_cost && request.num_max_contacts > 0;
+  if (plain && o.getNodeType() == fcl::BV_OBBRSS && !result.isCollision()) {
+    const auto& bvh = static_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(o);
+    if (bvh.getModelType() == fcl::BVH_MODEL_TRIANGLES) {
+      const fcl::Transform3d& tf1 = sceneObject.getTransform();
+      const fcl::Transform3d& tf2 = query.getTransform();
+      switch (g.getNodeType()) {
+        case fcl::GEOM_SPHERE:
+          return meshShapeCollide(bvh, tf1, static_cast<const fcl::Sphered&>(g), tf2, request, result);
+        case fcl::GEOM_CYLINDER:
+          return meshShapeCollide(bvh, tf1, static_cast<const fcl::Cylinderd&>(g), tf2, request, result);
+        case fcl::GEOM_BOX:
+          return meshShapeCollide(bvh, tf1, static_cast<const fcl::Boxd&>(g), tf2, request, result);
+        default:
+          break;
+      }
+    }
+  }
+  return fcl::collide(&sceneObject, &query, request, result);
+}
+
 // The dynamic AABB tree calls back with (scene object, query object); which one is the
 // query is checked by address rather than assumed.
 bool collideCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* cdata) {
@@ -102,7 +162,7 @@ bool collideCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* c
   req.enable_contact = c.request->contactPoints;
   res.clear();
   // Obstacle first so that b1 is always the obstacle triangle.
-  if (fcl::collide(sceneObject, c.query, req, res) == 0) return false;
+  if (collideWithObstacle(*sceneObject, *c.query, req, res) == 0) return false;
   for (std::size_t k = 0; k < res.numContacts() && r.hits.size() < wanted; ++k) {
     const fcl::Contactd& ct = res.getContact(k);
     SceneHit h;
@@ -166,16 +226,16 @@ bool outsideCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* c
         });
     return c.found;
   }
-  // Any other pair: FCL's contact points, as `acyclic verify` reads them. (Calling FCL's
-  // shape-triangle solver here on the triangles near the shape, which would avoid the OBBRSS
-  // fit fcl::collide makes of the shape, gave other points than fcl::collide's traversal on the
-  // same triangles, so the two rules drifted apart: not done.)
+  // Any other pair: FCL's contact points, as `acyclic verify` reads them (through fcl::collide's
+  // own traversal without its OBBRSS fit of the shape, collideWithObstacle). (Calling FCL's
+  // shape-triangle solver per triangle near the shape instead gave other points than the
+  // traversal on the same triangles, so the two rules drifted apart: not done.)
   auto& req = c.data->fclCollisionRequest;
   auto& res = c.data->fclCollisionResult;
   req.num_max_contacts = std::max<std::size_t>(1, c.request->maxContacts);
   req.enable_contact = true;
   res.clear();
-  if (fcl::collide(sceneObject, c.query, req, res) == 0) return false;
+  if (collideWithObstacle(*sceneObject, *c.query, req, res) == 0) return false;
   const bool complete = res.numContacts() < req.num_max_contacts;
   for (std::size_t k = 0; k < res.numContacts(); ++k) {
     const fcl::Contactd& ct = res.getContact(k);

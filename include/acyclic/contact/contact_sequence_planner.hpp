@@ -134,10 +134,9 @@ class ContactSequencePlanner {
   struct Scratch;
   bool freeLimbFree(int limb, VecX& q);  // gives a free limb a collision-free configuration
   ContactStatus generateContact(const ContactRequest& request, ContactResult& result);
-  ContactOutcomeCounts outcomes() const {
-    return generator_->counts();  // GenerateContact and MaintainContact calls
-  }
-  bool limbCollides(int limb, const VecX& q);  // limb geometries vs scene and robot
+  ContactOutcomeCounts outcomes() const;                  // GenerateContact and MaintainContact calls
+  static constexpr std::size_t kMaxRemembered = 1 << 14;  // GenerateContact answers kept per run
+  bool limbCollides(int limb, const VecX& q);             // limb geometries vs scene and robot
   void fail(int key, int limb, std::string reason);
   bool timeUp() const;
   bool repairFailedKey(SequenceResult& result, std::size_t key);  // key_repair.hpp; true: states appended

@@ -96,8 +96,9 @@ class LimbSampleDatabase {
   /// J J^T of the position Jacobian, in L.
   Mat3 jjt(int i) const;
 
-  /// The octree of effector positions (occupied leaf = at least one sample inside).
-  const octomap::OcTree& octree() const { return *octree_; }
+  /// The octree of effector positions (occupied leaf = at least one sample inside). Filled on
+  /// the first call (the planner reads the linear index and the voxel table, not this tree).
+  const octomap::OcTree& octree() const;
   /// Number of occupied leaves (voxels).
   int voxelCount() const { return static_cast<int>(voxelKeys_.size()); }
   /// Samples of the voxel with OctoMap key k (depth 16): samples are stored in voxel order
@@ -153,7 +154,7 @@ class LimbSampleDatabase {
   friend LimbSampleDatabase loadOrBuildSampleDatabase(const RobotDescription&, int, const SampleDatabaseParameters&,
                                                       const std::string&, SampleCacheStatus*);
   void sortByVoxel();  // reorders the samples by voxel (build only)
-  void index();        // octree + voxel table from the positions
+  void index();        // voxel table and linear octree from the positions
 
   std::string limbName_;
   int limbIndex_ = -1;
@@ -162,7 +163,8 @@ class LimbSampleDatabase {
   double resolution_ = 0.03;
   long attempts_ = 0;
   std::vector<double> q_, pos_, rot_, manip_, jjt_;  // N*nj, 3N, 4N (x y z w), N, 6N (xx xy xz yy yz zz)
-  std::unique_ptr<octomap::OcTree> octree_;
+  std::unique_ptr<octomap::OcTree> octree_;          // its key arithmetic; the nodes when octreeFilled_
+  mutable bool octreeFilled_ = false;
   std::vector<std::uint64_t> voxelKeys_;       // Morton codes of the occupied voxels, increasing
   std::vector<int> voxelStart_;                // size voxels + 1
   std::vector<float> xs_, ys_, zs_;            // positions as floats, N + kFloatPadding each
