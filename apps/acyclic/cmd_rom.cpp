@@ -25,6 +25,7 @@ void registerRom(CLI::App& app, Runner& run) {
   static int faces = 38;
   static std::uint64_t seed = 0;
   static double convergence = RomParameters().convergence;
+  static int supportDirections = RomParameters().supportDirections;
   static std::string meshTest = "exact";
   static bool coverage = false;
   static long referenceSamples = 1000000;
@@ -32,8 +33,13 @@ void registerRom(CLI::App& app, Runner& run) {
   sub->add_option("--limb", limbs, "limb to build (repeatable; default: every limb)");
   sub->add_option("--samples", samples, "most collision-free configurations sampled per limb")->capture_default_str();
   sub->add_option("--convergence", convergence,
-                  "stop sampling once the hull volume grew by less than this share between two checkpoints "
-                  "(4096 samples, then each doubling); 0: exactly --samples")
+                  "refine from 4096 uniform samples (draws around the hull's vertices) until a round grows the "
+                  "hull volume by less than this share; 0: exactly --samples uniform samples")
+      ->capture_default_str();
+  sub->add_option("--support-directions", supportDirections,
+                  "after the refinement, push the hull outwards along this many directions (steepest ascent in "
+                  "joint space); 0: no push")
+      ->check(CLI::Range(0, 100000))
       ->capture_default_str();
   sub->add_option("--mesh-test", meshTest,
                   "mesh geometries: hulls first then meshes when the hulls touch (exact), or hulls only (hull, "
@@ -79,6 +85,7 @@ void registerRom(CLI::App& app, Runner& run) {
       p.faces = faces;
       p.seed = seed;
       p.convergence = convergence;
+      p.supportDirections = supportDirections;
       p.meshTest = meshTest == "hull" ? MeshTest::Hull : MeshTest::Exact;
       p.progress = true;
       if (!(convergence >= 0)) throw InputError("", "--convergence", "expected a share >= 0");

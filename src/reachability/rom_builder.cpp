@@ -125,12 +125,75 @@ RomBuildResult buildRom(const RobotDescription& d, int limbIndex, const RomParam
   // around theirs (normal, sigma a share of each joint's range, shrinking each round) push the
   // hull outwards far faster than uniform draws, whose hull grows as n^(-1/2) towards its
   // limit. Rounds stop when the volume grew by less than `convergence` of itself.
+  // Support push (part of the refinement): the refinement's draws are local, and its rounds
+  // stop while the hull of a many-jointed limb still grows slowly. Along each direction u of a
+  // Fibonacci sphere, from the configuration of the point farthest along u, steepest ascent of
+  // u . p(q): the gradient J^T u (J: the point's 3 x n Jacobian in L), a step of at most 0.2 rad
+  // on a joint, clamped to the limits, halved when the point does not move out or the
+  // configuration collides. No draw: the random stream is the refinement's.
+  Mat6X J;
+  std::vector<double> best(nj), gradient(nj);
+  constexpr std::size_t kPushStarts = 3;  // ascents per direction, from the 3 farthest samples
+  auto push = [&]() {
+    const int nd = p.supportDirections;
+    for (int di = 0; di < nd && static_cast<long>(out.points.size()) < p.samples; ++di) {
+      const double z = 1.0 - (2.0 * di + 1.0) / nd;
+      const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
+      const double phi = di * 2.399963229728653;  // golden angle
+      const Vec3 u(r * std::cos(phi), r * std::sin(phi), z);
+      // The farthest few samples along u (distinct starts: the extent has local maxima in
+      // joint space where self-collision cuts the reachable set).
+      std::array<std::size_t, kPushStarts> starts{};
+      std::array<double, kPushStarts> extents;
+      extents.fill(-HUGE_VAL);
+      for (std::size_t i = 0; i < out.points.size(); ++i) {
+        const double e = u.dot(out.points[i]);
+        if (e <= extents.back()) continue;
+        std::size_t k = kPushStarts - 1;
+        for (; k > 0 && extents[k - 1] < e; --k) {
+          extents[k] = extents[k - 1];
+          starts[k] = starts[k - 1];
+        }
+        extents[k] = e;
+        starts[k] = i;
+      }
+      for (std::size_t si = 0; si < kPushStarts && extents[si] > -HUGE_VAL; ++si) {
+        const std::size_t start = starts[si];
+        double reach = extents[si];
+        std::copy(configs.begin() + static_cast<long>(start * nj),
+                  configs.begin() + static_cast<long>((start + 1) * nj), best.begin());
+        double step = 0.2;
+        for (int it = 0; it < 24 && step >= 1e-3 && static_cast<long>(out.points.size()) < p.samples; ++it) {
+          for (std::size_t i = 0; i < nj; ++i) q[limb.qIndices[i]] = best[i];
+          forwardKinematics(model, data, q);
+          frameJacobian(model, data, limb.effectorFrame, J, limb.effectorOffset);
+          const Iso3 X_WL = data.X_WJ[static_cast<std::size_t>(rootJoint.parent)] * rootJoint.X_PJ;
+          const Vec3 uW = X_WL.linear() * u;
+          double gmax = 0;
+          for (std::size_t i = 0; i < nj; ++i) {
+            gradient[i] = uW.dot(J.block<3, 1>(0, limb.vIndices[i]));
+            gmax = std::max(gmax, std::abs(gradient[i]));
+          }
+          if (!(gmax > 1e-12)) break;
+          for (std::size_t i = 0; i < nj; ++i) ql[i] = std::clamp(best[i] + step * gradient[i] / gmax, lo[i], hi[i]);
+          const std::size_t n0 = out.points.size();
+          if (tryConfiguration() && u.dot(out.points[n0]) > reach + 1e-9) {
+            reach = u.dot(out.points[n0]);
+            std::copy(ql.begin(), ql.end(), best.begin());
+          } else {
+            step *= 0.5;
+          }
+        }
+      }
+    }
+  };
   if (refine) {
     constexpr std::size_t kMaxSeeds = 512;
     std::vector<Vec3> hullPoints;
     std::vector<double> hullConfigs;
     long hulled = 0;
     double lastVolume = -1, sigma = 0.1;
+    bool pushed = false;
     for (int round = 0; round < 64; ++round) {
       const long n = static_cast<long>(out.points.size());
       hullPoints.insert(hullPoints.end(), out.points.begin() + hulled, out.points.end());
@@ -145,6 +208,15 @@ RomBuildResult buildRom(const RobotDescription& d, int limbIndex, const RomParam
       }
       out.checkpoints.emplace_back(n, v);
       if (lastVolume > 0 && v > 0 && (v - lastVolume) < p.convergence * v) {
+        if (!pushed && p.supportDirections > 0 && static_cast<int>(nj) >= p.supportMinJoints && n < p.samples) {
+          // Converged once: push the hull along the directions, then refine around its new
+          // vertices from the first spread again, until a round grows it by little again.
+          pushed = true;
+          push();
+          lastVolume = -1;
+          sigma = 0.1;
+          continue;
+        }
         out.converged = true;
         break;
       }
@@ -248,7 +320,8 @@ std::string romCacheKey(const RobotDescription& d, int limbIndex, const RomParam
     os << d.model.joint(j).name << ' ' << d.model.joint(j).lower << ' ' << d.model.joint(j).upper << '\n';
   os << d.defaultConfiguration().transpose() << '\n';
   os << p.samples << ' ' << p.seed << ' ' << p.faces << ' ' << p.selfCollision << ' ' << p.convergence << ' '
-     << p.firstCheckpoint << ' ' << static_cast<int>(p.meshTest) << ' ' << p.maxAttemptsFactor << '\n';
+     << p.firstCheckpoint << ' ' << static_cast<int>(p.meshTest) << ' ' << p.maxAttemptsFactor << ' '
+     << p.supportDirections << ' ' << p.supportMinJoints << '\n';
   const std::string text = os.str();
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a(text)));

@@ -156,7 +156,7 @@ TEST(RomBuilder, ConvergesBeforeTheSampleCapAndCoversTheReference) {
     SCOPED_TRACE(d->name + " " + d->limbs[static_cast<std::size_t>(k)].name);
     const RomBuildResult r = buildRom(*d, k, p);
     EXPECT_TRUE(r.converged);
-    EXPECT_LT(static_cast<long>(r.points.size()), p.samples / 4);
+    EXPECT_LT(static_cast<long>(r.points.size()), p.samples / 3);  // HRP-2's arm: 26 424 with the push
     for (std::size_t i = 1; i < r.checkpoints.size(); ++i) {
       EXPECT_GT(r.checkpoints[i].first, r.checkpoints[i - 1].first);
       EXPECT_GE(r.checkpoints[i].second, r.checkpoints[i - 1].second - 1e-12);
@@ -172,6 +172,32 @@ TEST(RomBuilder, ConvergesBeforeTheSampleCapAndCoversTheReference) {
     const std::vector<Vec3> few(r.points.begin(), r.points.begin() + 500);
     EXPECT_LT(hullCoverage(convexHull(few), reference), 0.9);
   }
+}
+
+TEST(RomBuilder, SupportPushOnlyAddsPointsAndSkipsShortLimbs) {
+  // HRP-2's right leg (6 joints) is pushed: the points of the build without the push come first,
+  // unchanged (the push draws nothing from the random stream), the hull only grows, and more
+  // than a little. HyQ's legs (3 joints) are below supportMinJoints: the same build either way.
+  RomParameters with, without;
+  without.supportDirections = 0;
+  {
+    const RomBuildResult a = buildRom(hrp2(), 0, without), b = buildRom(hrp2(), 0, with);
+    ASSERT_GT(b.points.size(), a.points.size());
+    for (std::size_t i = 0; i < a.points.size(); ++i) ASSERT_EQ(a.points[i], b.points[i]) << i;
+    for (const auto& x : a.points) ASSERT_TRUE(b.hull.contains(x, 1e-9));
+    for (const auto& x : b.points) ASSERT_TRUE(b.hull.contains(x, 1e-9));
+    EXPECT_TRUE(b.converged);
+    EXPECT_GT(b.hull.volume(), 1.02 * a.hull.volume());
+    EXPECT_LE(b.rom.faceCount(), 38);
+    std::printf("hrp2 rleg: %zu -> %zu samples, hull %.4f -> %.4f m^3\n", a.points.size(), b.points.size(),
+                a.hull.volume(), b.hull.volume());
+  }
+  ASSERT_LT(static_cast<int>(hyq().limbs[0].joints.size()), with.supportMinJoints);
+  const RomBuildResult a = buildRom(hyq(), 0, without), b = buildRom(hyq(), 0, with);
+  EXPECT_EQ(a.points, b.points);
+  EXPECT_EQ(a.hull.volume(), b.hull.volume());
+  // Part of the cache key, so volumes built before the push are rebuilt.
+  EXPECT_NE(romCacheKey(hrp2(), 0, with), romCacheKey(hrp2(), 0, without));
 }
 
 TEST(RomBuilder, CoverageOfKnownPolytopes) {

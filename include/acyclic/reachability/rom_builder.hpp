@@ -28,6 +28,17 @@ struct RomParameters {
   /// the criterion and the coverage it gives). 0: uniform only.
   double convergence = 0.01;
   long firstCheckpoint = 4096;
+  /// > 0 (with convergence > 0), for limbs of at least supportMinJoints joints: when the
+  /// refinement first converges, the hull is pushed outwards along this many directions (a
+  /// Fibonacci sphere; from the sample farthest along each, steepest ascent of the effector's
+  /// extent along it in joint space within the limits, each step a configuration checked like
+  /// any other), then refined again until a round grows it by less than `convergence`
+  /// (docs/reachability.md). 0: no push.
+  int supportDirections = 256;
+  /// Limbs with fewer joints are not pushed: the refinement alone covers >= 98 % of the
+  /// reference for 3-joint legs (HyQ, Solo12), where the push doubles the samples for < 1 % of
+  /// volume; 6-joint limbs (Talos' legs: 93 % without it) need it.
+  int supportMinJoints = 6;
   int faces = 38;             ///< face bound of the simplified hull; the paper's 38 for HRP-2
   std::uint64_t seed = 0;     ///< seeds the core Rng drawing the configurations
   bool selfCollision = true;  ///< reject samples where the limb hits the robot (reference posture)
