@@ -9,13 +9,15 @@
 ///     the surface normal, the IK converged (1e-4 m / 1e-3 rad) and the joint limits hold;
 ///  2. support (surface contacts): the sole's four corners lie on a usable surface within
 ///     supportTolerance, on triangles whose normal is within supportAngle of the contact normal;
-///  3. collision: the limb is free of the rest of the robot (self-collision pairs with the limb's
-///     geometries) and of the scene, with one exception: the geometries of the effector link
-///     (Limb::effectorFrame) are not tested against the obstacle supporting the contact. The
-///     same rule is applied by ContactSequencePlanner and, independently, by verifyPlan;
-///  4. equilibrium: the whole robot (COM from forward kinematics of the full configuration,
+///  3. equilibrium: the whole robot (COM from forward kinematics of the full configuration,
 ///     total mass) with the other limbs' contacts and the new one is in robust static
-///     equilibrium, r = k b0 >= robustnessThreshold (equilibrium module, robustEnough).
+///     equilibrium, r = k b0 >= robustnessThreshold (equilibrium module, robustEnough). Before
+///     the collision tests: the LP costs microseconds, the mesh tests tens of them, and a
+///     candidate must pass both, so the order changes only the reason a rejection is counted
+///     under;
+///  4. collision: the contact-acceptance rule (contact_acceptance.hpp): the limb free of the rest
+///     of the robot, and touching the scene only inside the contact zones of its contacts. The
+///     same rule is applied by ContactSequencePlanner and, independently, by verifyPlan.
 /// Failures are counted by reason: the paper's Table III (success / kinematic / equilibrium),
 /// plus the candidates-less, support and collision reasons.
 ///
