@@ -122,7 +122,7 @@ void ContactSequencePlanner::fail(int key, int limb, std::string reason) {
 }
 
 bool ContactSequencePlanner::timeUp() const {
-  return std::isfinite(parameters_.timeLimit) && s_->clock.seconds() > parameters_.timeLimit;
+  return (std::isfinite(parameters_.timeLimit) && s_->clock.seconds() > parameters_.timeLimit) || parameters_.stop();
 }
 
 bool ContactSequencePlanner::limbCollides(int limb, const VecX& q) {
@@ -563,6 +563,8 @@ SequenceResult ContactSequencePlanner::interpolate(const State& initial, const s
   result.keys = keys;
   for (std::size_t i = 1; i < keys.size(); ++i) {
     const int key = static_cast<int>(i);
+    if (parameters_.onKey)
+      parameters_.onKey(key, static_cast<int>(keys.size()), static_cast<int>(result.states.size()));
     for (int tries = 0;; ++tries) {
       if (timeUp()) {
         fail(key, -1, "time limit reached");

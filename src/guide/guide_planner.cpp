@@ -415,7 +415,12 @@ GuideResult GuidePlanner::plan(const RootConfiguration& start, const RootConfigu
   const auto now = std::chrono::steady_clock::now();
   m.validator->setDeadline(now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                      std::chrono::duration<double>(parameters_.timeLimit)));
-  const ob::PlannerStatus st = m.planner->solve(ob::timedPlannerTerminationCondition(parameters_.timeLimit));
+  const ob::PlannerTerminationCondition timed = ob::timedPlannerTerminationCondition(parameters_.timeLimit);
+  const TerminationCondition& stop = parameters_.stop;
+  const ob::PlannerStatus st = stop.active()
+                                   ? m.planner->solve(ob::plannerOrTerminationCondition(
+                                         timed, ob::PlannerTerminationCondition([&stop]() { return stop(); })))
+                                   : m.planner->solve(timed);
   m.validator->setDeadline(std::chrono::steady_clock::time_point::max());
   std::string closest;  // where the search got stuck: the start tree's state nearest the goal
   {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <exception>
 #include <memory>
+#include <mutex>
 #include <thread>
 
 #include "acyclic/contact/contact_sequence_planner.hpp"
@@ -32,6 +33,22 @@ const char* toString(PlanStatus s) {
       return "invalid_start";
     case PlanStatus::InvalidGoal:
       return "invalid_goal";
+    case PlanStatus::Stopped:
+      return "stopped";
+  }
+  return "?";
+}
+
+const char* toString(PlanProgress::Phase phase) {
+  switch (phase) {
+    case PlanProgress::Phase::SetUp:
+      return "set_up";
+    case PlanProgress::Phase::Guide:
+      return "guide";
+    case PlanProgress::Phase::Contacts:
+      return "contacts";
+    case PlanProgress::Phase::Done:
+      return "done";
   }
   return "?";
 }
@@ -117,16 +134,23 @@ TerminationCondition Planner::timeLimitCondition(const Problem& problem) const {
 }
 
 PlanResult timeLimitResult(const Problem& problem, const std::string& where, double loadSeconds, double setupSeconds) {
+  return stoppedEarly(problem, PlanStatus::TimeLimit,
+                      "time limit of " + std::to_string(problem.parameters.timeLimit) + " s reached " + where,
+                      loadSeconds, setupSeconds);
+}
+
+PlanResult stoppedEarly(const Problem& problem, PlanStatus status, const std::string& message, double loadSeconds,
+                        double setupSeconds) {
   PlanResult result;
-  result.status = PlanStatus::TimeLimit;
-  result.message = "time limit of " + std::to_string(problem.parameters.timeLimit) + " s reached " + where;
+  result.status = status;
+  result.message = message;
   result.diagnostics.reason = result.message;
   Plan& plan = result.plan;
   plan.problem = problem.name;
   plan.problemFile = problem.file;
   if (problem.robot) plan.robot = problem.robot->model.name();
   plan.seed = problem.parameters.seed;
-  plan.status = toString(PlanStatus::TimeLimit);
+  plan.status = toString(status);
   plan.timings["load"] = loadSeconds;
   plan.timings["setup"] = setupSeconds;
   plan.timings["guide"] = 0;
@@ -198,10 +222,22 @@ PlanResult Planner::solve(const Problem& problem) const {
   if (load >= problem.parameters.timeLimit) return timeLimitResult(problem, "while loading", load, 0.0);
   Stopwatch clock;
   std::shared_ptr<const PlannerSetup> setup;
+  const TerminationCondition limit = timeLimitCondition(problem);
+  const TerminationCondition& user = options_.stop;
   try {
-    setup = prepare(problem, timeLimitCondition(problem));
+    setup =
+        prepare(problem, user.active() ? TerminationCondition([&user]() { return user(); }, limit.deadline()) : limit);
   } catch (const Interrupted& e) {
+    if (user())
+      return stoppedEarly(problem, PlanStatus::Stopped, std::string("stopped during set-up (") + e.what() + ")", load,
+                          clock.seconds());
     return timeLimitResult(problem, std::string("during set-up (") + e.what() + ")", load, clock.seconds());
+  }
+  if (options_.onProgress) {
+    PlanProgress pr;
+    pr.phase = PlanProgress::Phase::SetUp;
+    pr.seconds = load + clock.seconds();
+    options_.onProgress(pr);
   }
   return solve(problem, *setup, setup->seconds, load);
 }
@@ -245,6 +281,13 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
   sp.contacts.hulls = setup.hulls;
   const VecX* start = problem.startConfiguration ? &problem.startConfiguration->q : nullptr;
 
+  // Progress reports, one at a time (attempts may run on several threads).
+  std::mutex progressMutex;
+  auto report = [&](PlanProgress pr) {
+    const std::lock_guard<std::mutex> lock(progressMutex);
+    options_.onProgress(pr);
+  };
+  const TerminationCondition& user = options_.stop;
   auto finish = [&](PlanStatus status, std::string message) {
     result.status = status;
     result.message = std::move(message);
@@ -263,6 +306,13 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
     plan.counters["contact_changes"] = changes;
     plan.counters["key_configurations"] = static_cast<double>(plan.keyConfigurations.size());
     recordP2(plan, p2);
+    if (options_.onProgress) {
+      PlanProgress pr;
+      pr.phase = PlanProgress::Phase::Done;
+      pr.status = status;
+      pr.seconds = total.seconds();
+      report(pr);
+    }
     return result;
   };
 
@@ -279,14 +329,34 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
     GuideParameters gp = baseGuide;
     gp.seed = guideSeed(pp.seed, attempt);
     gp.timeLimit = std::min(pp.guideTimeLimit, remaining);
+    gp.stop = user;
     problem.setTerrainProjection(gp);
+    if (options_.onProgress) {
+      PlanProgress pr;
+      pr.phase = PlanProgress::Phase::Guide;
+      pr.attempt = attempt;
+      pr.seconds = total.seconds();
+      report(pr);
+    }
     Stopwatch gw;
     GuidePlanner guide(reachabilityValidity(checker, reachability), gp, static_cast<int>(robot.extraRootJoints.size()));
     a.guide = guide.plan(problem.start, problem.goal);
     a.guideSeconds = gw.seconds();
-    if (!a.guide.solved()) return;
+    if (!a.guide.solved() || user()) return;
     SequencePlannerParameters local = sp;
     local.timeLimit = std::max(0.0, remaining - a.guideSeconds);
+    local.stop = user;
+    if (options_.onProgress)
+      local.onKey = [&, attempt](int key, int keys, int states) {
+        PlanProgress pr;
+        pr.phase = PlanProgress::Phase::Contacts;
+        pr.attempt = attempt;
+        pr.keyConfiguration = key;
+        pr.keyConfigurations = keys;
+        pr.states = states;
+        pr.seconds = total.seconds();
+        report(pr);
+      };
     setKeyRepairBounds(local.repair, gp, reachabilityValidity(checker, reachability));
     Stopwatch cw;
     ContactSequencePlanner sequence(robot, scene, databases, local);
@@ -301,6 +371,7 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
   const int threads = std::max(1, pp.threads);
   const int attempts = std::max(0, pp.maxReplans) + 1;
   for (int first = 0; first < attempts;) {
+    if (user()) return finish(PlanStatus::Stopped, "stopped before guide " + std::to_string(first));
     const double remaining = pp.timeLimit - total.seconds();
     if (remaining <= 0)
       return finish(PlanStatus::TimeLimit, "time limit of " + std::to_string(pp.timeLimit) + " s reached");
@@ -328,6 +399,18 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
       const GuideResult& g = a.guide;
       guideSeconds += a.guideSeconds;
       ++result.diagnostics.guides;
+      if (user() && !(a.ranP2 && a.p2.success())) {
+        // Stopped: the plan as far as this attempt got.
+        if (a.ranP2) {
+          contactSeconds += a.contactSeconds;
+          p2.outcomes += a.p2.diagnostics.outcomes;
+          plan.states.clear();
+          for (const State& st : a.p2.states) plan.states.push_back(toPlanState(robot, scene, st));
+          plan.keyConfigurations = g.keyConfigurations;
+          plan.guide = g.path;
+        }
+        return finish(PlanStatus::Stopped, "stopped during guide " + std::to_string(first + i));
+      }
       if (g.status == GuideStatus::InvalidStart) return finish(PlanStatus::InvalidStart, "invalid start: " + g.message);
       if (g.status == GuideStatus::InvalidGoal) return finish(PlanStatus::InvalidGoal, "invalid goal: " + g.message);
       if (!g.solved()) {

@@ -242,7 +242,9 @@ PlanResult Replanner::replan(const Plan& current, int k) const {
   }
 
   const int attempts = std::max(0, pp.maxReplans) + 1;
+  const TerminationCondition& user = options_.stop;
   for (int attempt = 0; attempt < attempts; ++attempt) {
+    if (user()) return finish(PlanStatus::Stopped, "stopped before guide " + std::to_string(attempt));
     const double remaining = pp.timeLimit - total.seconds();
     if (remaining <= 0)
       return finish(PlanStatus::TimeLimit, "time limit of " + std::to_string(pp.timeLimit) + " s reached");
@@ -250,12 +252,14 @@ PlanResult Replanner::replan(const Plan& current, int k) const {
     GuideParameters gp = problem.guideParameters();
     gp.seed = guideSeed(pp.seed, attempt);
     gp.timeLimit = std::min(pp.guideTimeLimit, remaining);
+    gp.stop = user;
     problem.setTerrainProjection(gp);
     Stopwatch gw;
     GuidePlanner guide(reachabilityValidity(checker, reachability), gp, static_cast<int>(robot.extraRootJoints.size()));
     const GuideResult g = guide.plan(initial.root, problem.goal);
     guideSeconds += gw.seconds();
     ++result.diagnostics.guides;
+    if (user()) return finish(PlanStatus::Stopped, "stopped during guide " + std::to_string(attempt));
     if (g.status == GuideStatus::InvalidStart)
       return finish(PlanStatus::InvalidStart, "invalid start: state " + std::to_string(k) + ": " + g.message);
     if (g.status == GuideStatus::InvalidGoal) return finish(PlanStatus::InvalidGoal, "invalid goal: " + g.message);
@@ -267,6 +271,7 @@ PlanResult Replanner::replan(const Plan& current, int k) const {
     }
     SequencePlannerParameters local = sp;
     local.timeLimit = std::max(0.0, remaining - gw.seconds());
+    local.stop = user;
     setKeyRepairBounds(local.repair, gp, reachabilityValidity(checker, reachability));
     Stopwatch cw;
     ContactSequencePlanner sequence(robot, scene, d_->setup->databases, local);
@@ -296,6 +301,7 @@ PlanResult Replanner::replan(const Plan& current, int k) const {
       result.diagnostics.reason.clear();
       return finish(PlanStatus::Solved, "solved");
     }
+    if (user()) return finish(PlanStatus::Stopped, "stopped during guide " + std::to_string(attempt));
     if (s.status == SequenceStatus::TimeLimit)
       return finish(PlanStatus::TimeLimit,
                     "time limit reached at key configuration " + std::to_string(s.diagnostics.keyConfiguration));

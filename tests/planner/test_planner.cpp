@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -299,5 +300,94 @@ TEST(PlannerSetup, TimeLimitHoldsDuringSetUp) {
         EXPECT_NO_THROW(LimbSampleDatabase::deserialize(readFile(e.path().string()), 0, name)) << name;
     }
   }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(PlannerEmbedding, ProgressReportsEveryPhaseInOrderAndChangesNothing) {
+  const Problem problem = hrp2Stairs(1);
+  std::vector<PlanProgress> seen;
+  PlannerOptions o;
+  o.onProgress = [&seen](const PlanProgress& p) { seen.push_back(p); };
+  const PlanResult with = Planner(o).solve(problem);
+  const PlanResult without = Planner().solve(problem);
+  ASSERT_TRUE(with.solved()) << with.message;
+  expectSamePlan(with.plan, without.plan);
+  ASSERT_GE(seen.size(), 4u);
+  EXPECT_EQ(seen.front().phase, PlanProgress::Phase::SetUp);
+  EXPECT_EQ(seen.back().phase, PlanProgress::Phase::Done);
+  EXPECT_EQ(seen.back().status, PlanStatus::Solved);
+  int guides = 0, lastKey = 0, keys = 0;
+  double lastSeconds = 0;
+  for (const PlanProgress& p : seen) {
+    EXPECT_GE(p.seconds, lastSeconds);
+    lastSeconds = p.seconds;
+    if (p.phase == PlanProgress::Phase::Guide) {
+      ++guides;
+      lastKey = 0;
+    }
+    if (p.phase == PlanProgress::Phase::Contacts) {
+      EXPECT_EQ(p.attempt, guides - 1);
+      EXPECT_GT(p.keyConfiguration, lastKey);  // each key once, in order, from 1
+      EXPECT_LT(p.keyConfiguration, p.keyConfigurations);
+      lastKey = p.keyConfiguration;
+      keys = p.keyConfigurations;
+    }
+  }
+  EXPECT_EQ(guides, with.diagnostics.guides);
+  // The solved attempt reported every key configuration after the start.
+  EXPECT_EQ(lastKey, keys - 1);
+  EXPECT_EQ(static_cast<std::size_t>(keys), with.plan.keyConfigurations.size());
+  EXPECT_STREQ(toString(PlanProgress::Phase::Contacts), "contacts");
+}
+
+TEST(PlannerEmbedding, StopEndsTheSolveWithTheStatusStopped) {
+  const Problem problem = hrp2Stairs(1);
+  // Fired from the start (warm cache: the set-up is loaded, not built): nothing planned.
+  {
+    PlannerOptions o;
+    o.stop = TerminationCondition([]() { return true; });
+    const PlanResult r = Planner(o).solve(problem);
+    EXPECT_EQ(r.status, PlanStatus::Stopped);
+    EXPECT_EQ(r.plan.status, "stopped");
+    EXPECT_TRUE(r.plan.states.empty());
+    EXPECT_EQ(r.diagnostics.guides, 0) << r.message;
+  }
+  // Fired by the progress callback at the third key configuration: P2 stops there, the plan
+  // keeps the states reached, and they are the first states of the full plan.
+  const PlanResult full = Planner().solve(problem);
+  ASSERT_TRUE(full.solved());
+  std::atomic<bool> fire{false};
+  PlannerOptions o;
+  o.stop = TerminationCondition([&fire]() { return fire.load(); });
+  o.onProgress = [&fire](const PlanProgress& p) {
+    if (p.phase == PlanProgress::Phase::Contacts && p.keyConfiguration == 3) fire = true;
+  };
+  const PlanResult r = Planner(o).solve(problem);
+  EXPECT_EQ(r.status, PlanStatus::Stopped) << r.message;
+  EXPECT_EQ(r.plan.status, "stopped");
+  ASSERT_FALSE(r.plan.states.empty());
+  ASSERT_LT(r.plan.states.size(), full.plan.states.size());
+  for (std::size_t i = 0; i < r.plan.states.size(); ++i) EXPECT_EQ(r.plan.states[i].q, full.plan.states[i].q) << i;
+}
+
+TEST(PlannerEmbedding, StopDuringSetUpCachesNothing) {
+  Problem problem = hyqFlat(0.8, 0);
+  const std::string dir = ::testing::TempDir() + "/acyclic_setup_stop";
+  std::filesystem::remove_all(dir);
+  PlannerOptions o;
+  o.romCacheDir = dir + "/roms";
+  o.sampleCacheDir = dir + "/samples";
+  o.rom.convergence = 0;  // 100000 uniform samples per limb: long enough to be stopped
+  std::atomic<int> polls{0};
+  o.stop = TerminationCondition([&polls]() { return ++polls > 200; });
+  const PlanResult r = Planner(o).solve(problem);
+  EXPECT_EQ(r.status, PlanStatus::Stopped);
+  EXPECT_NE(r.message.find("during set-up"), std::string::npos) << r.message;
+  EXPECT_TRUE(r.plan.states.empty());
+  std::error_code ec;
+  for (const char* sub : {"/roms", "/samples"})
+    if (std::filesystem::exists(dir + sub, ec))
+      for (const auto& e : std::filesystem::directory_iterator(dir + sub))
+        EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
   std::filesystem::remove_all(dir);
 }

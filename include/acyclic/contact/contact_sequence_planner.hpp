@@ -22,6 +22,7 @@
 ///
 /// Holds references to the description, scene and databases (immutable, shared) and its own
 /// ContactGenerator and scratch: one planner per thread. Deterministic: no random choice.
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
@@ -30,6 +31,7 @@
 #include "acyclic/contact/contact_generator.hpp"
 #include "acyclic/contact/key_repair.hpp"
 #include "acyclic/contact/state.hpp"
+#include "acyclic/core/termination.hpp"
 
 namespace acyclic {
 
@@ -53,6 +55,13 @@ struct SequencePlannerParameters {
   /// Planning stops (status TimeLimit) when the steady clock passes this many seconds from the
   /// call of plan(); infinity: no limit.
   double timeLimit = std::numeric_limits<double>::infinity();
+  /// Also ends P2 when it fires (checked with the time limit: before each attempt at a key
+  /// configuration); the result is then SequenceStatus::TimeLimit. Planner::solve passes
+  /// PlannerOptions::stop.
+  TerminationCondition stop;
+  /// Called before each key configuration is planned: (key index, number of keys, states so
+  /// far). Planner::solve turns it into PlanProgress (planner.hpp).
+  std::function<void(int key, int keys, int states)> onKey;
   /// GenFullBody extension: when every contact is maintained but the state is not valid (the
   /// COM left the support), reposition the oldest contact that can be at the new root.
   bool repositionAtNewRoot = true;

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "acyclic/core/termination.hpp"
 #include "acyclic/core/types.hpp"
 #include "acyclic/guide/root_path.hpp"
 #include "acyclic/reachability/reachability_checker.hpp"
@@ -40,6 +41,10 @@ struct GuideParameters {
   /// Bounds of the extra root joints (size = number of extra root joints).
   VecX extraLower, extraUpper;
   double timeLimit = 10.0;  ///< s, for the RRTConnect search (simplification has its own)
+  /// Also ends the search when it fires (OMPL's PlannerTerminationCondition, or-ed with the
+  /// time limit); the result is then GuideStatus::Timeout. Planner::solve passes
+  /// PlannerOptions::stop.
+  TerminationCondition stop;
   std::uint64_t seed = 0;
   /// RRTConnect's range (longest tree edge, weighted distance); 0: OMPL's default, 0.2 times
   /// the space's extent.

@@ -12,21 +12,23 @@
 /// the time limit).
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "acyclic/contact/contact_generator.hpp"
+#include "acyclic/core/termination.hpp"
 #include "acyclic/planner/plan.hpp"
 #include "acyclic/planner/problem.hpp"
 #include "acyclic/reachability/rom_builder.hpp"
 
 namespace acyclic {
 
-enum class PlanStatus { Solved, GuideFailed, ContactPlanningFailed, TimeLimit, InvalidStart, InvalidGoal };
+enum class PlanStatus { Solved, GuideFailed, ContactPlanningFailed, TimeLimit, InvalidStart, InvalidGoal, Stopped };
 /// "solved", "guide_failed", "contact_planning_failed", "time_limit", "invalid_start",
-/// "invalid_goal" (also Plan::status).
+/// "invalid_goal", "stopped" (PlannerOptions::stop fired) (also Plan::status).
 const char* toString(PlanStatus status);
 
 /// Where planning failed and the outcome counts (the paper's Table III).
@@ -46,6 +48,25 @@ struct PlanResult {
   bool solved() const { return status == PlanStatus::Solved; }
 };
 
+/// Where a solve is, for PlannerOptions::onProgress.
+struct PlanProgress {
+  enum class Phase {
+    SetUp,     ///< the ROMs and sample databases are ready (loaded or built)
+    Guide,     ///< a guide (P1) is being planned: `attempt`
+    Contacts,  ///< P2 of guide `attempt` is at key configuration `keyConfiguration` of `keyConfigurations`
+    Done       ///< solve returns (`status`)
+  };
+  Phase phase = Phase::SetUp;
+  int attempt = 0;                         ///< guide attempt (0: the first guide, then the replans)
+  int keyConfiguration = -1;               ///< Contacts: the key configuration about to be reached (1 ..)
+  int keyConfigurations = 0;               ///< Contacts: key configurations of the attempt's guide
+  int states = 0;                          ///< Contacts: states of the attempt so far
+  PlanStatus status = PlanStatus::Solved;  ///< Done: the outcome
+  double seconds = 0;                      ///< since the run started (load and set-up included)
+};
+/// "set_up", "guide", "contacts", "done".
+const char* toString(PlanProgress::Phase phase);
+
 struct PlannerOptions {
   RomParameters rom;               ///< W^k built from the URDF (the shipped ROMs use the defaults)
   std::string romCacheDir;         ///< "" : defaultRomCacheDir()
@@ -59,6 +80,16 @@ struct PlannerOptions {
   /// plan's timings["load"] is the time from here to solve() (the CLI sets it before loading
   /// the problem, so `total` includes loading). Unset: from the start of solve().
   std::optional<std::chrono::steady_clock::time_point> start;
+  /// Cancellation (OMPL's PlannerTerminationCondition is the model, core/termination.hpp):
+  /// polled by every phase (set-up builds every 16 draws, the guide search through OMPL, P2
+  /// before each key configuration attempt, between guides); when it fires, solve returns
+  /// PlanStatus::Stopped with the plan as far as it got, and nothing half-built is cached.
+  /// Callable from the planning threads. Default: never fires.
+  TerminationCondition stop;
+  /// Progress of a solve (PlanProgress): set-up done, each guide, each key configuration of P2,
+  /// done. Calls are serialised (never two at once) but come from the planning threads when
+  /// `threads` > 1; keep it short, it runs inside the planner. Unset: none.
+  std::function<void(const PlanProgress&)> onProgress;
 };
 
 /// What a solve needs besides the scene and that depends on the robot only: the limb volumes W^k
@@ -109,6 +140,9 @@ PlanState toPlanState(const RobotDescription& robot, const Scene& scene, const S
 /// The result of a run stopped by its time limit before planning (during loading or set-up):
 /// status time_limit, no states, timings load / setup / total.
 PlanResult timeLimitResult(const Problem& problem, const std::string& where, double loadSeconds, double setupSeconds);
+/// The same for any status (Stopped: PlannerOptions::stop fired before planning).
+PlanResult stoppedEarly(const Problem& problem, PlanStatus status, const std::string& message, double loadSeconds,
+                        double setupSeconds);
 
 /// Not solved: where and why (result.message, the failed test with its colliding pair, the
 /// limb, the key configuration) into plan.diagnostics; solved: cleared.
