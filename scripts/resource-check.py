@@ -80,8 +80,8 @@ def main():
         "as shipped": "",
         "samples 1e6": "  samples: 1000000\n",
         "validation_resolution 1e-4": "  validation_resolution: 0.0001\n",
-        "step 1e-3": "  step: 0.001\n",
-        "max_replans 100000": "  max_replans: 100000\n",
+        "step 2e-3": "  step: 0.002\n",  # the range is (0.001, 10]
+        "max_replans 1000": "  max_replans: 1000\n",  # limits::kMaxReplans
     }
     tmp = tempfile.mkdtemp(prefix="acyclic-resource-")
     n_plan = 0

@@ -168,7 +168,13 @@ LimbSampleDatabase LimbSampleDatabase::build(const RobotDescription& d, int limb
     if (progress && (db.manip_.size() & 255) == 0) progress->update(static_cast<double>(db.manip_.size()));
   }
   if (progress) progress->finish();
+  // The post-processing of 10^6 samples takes about a second: polled between its steps too.
+  auto poll = [&]() {
+    if (p.stop()) throw Interrupted("samples " + limb.name + ": stopped after sampling");
+  };
+  poll();
   db.sortByVoxel();
+  poll();
   db.index();
   return db;
 }
@@ -421,7 +427,10 @@ std::string LimbSampleDatabase::serialize() const {
 }
 
 LimbSampleDatabase LimbSampleDatabase::deserialize(const std::string& bytes, std::uint64_t expectedKey,
-                                                   const std::string& source) {
+                                                   const std::string& source, const TerminationCondition& stop) {
+  auto poll = [&]() {
+    if (stop()) throw Interrupted(source + ": stopped while loading the sample database");
+  };
   Reader r{bytes, 0, bytes.size(), source};
   r.need(sizeof kMagic, "magic");
   if (std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
@@ -444,6 +453,7 @@ LimbSampleDatabase LimbSampleDatabase::deserialize(const std::string& bytes, std
   std::memcpy(&checksum, bytes.data() + start + payloadSize, 8);
   if (checksum != fnv1a(bytes.data() + start, payloadSize))
     throw Error(source + ": corrupt sample database (checksum mismatch)");
+  poll();
   r.end = start + payloadSize;
   LimbSampleDatabase db;
   db.key_ = key;
@@ -466,6 +476,7 @@ LimbSampleDatabase LimbSampleDatabase::deserialize(const std::string& bytes, std
   r.doubles(db.manip_, N, "manipulability");
   r.doubles(db.jjt_, 6 * N, "J J^T");
   if (r.pos != r.end) throw Error(source + ": corrupt sample database (trailing payload bytes)");
+  poll();
   db.index();
   return db;
 }
@@ -518,9 +529,10 @@ LimbSampleDatabase loadOrBuildSampleDatabase(const RobotDescription& d, int limb
   st.path = sampleDatabaseCachePath(d, limbIndex, p, cacheDir);
   const std::uint64_t key = sampleDatabaseKey(d, limbIndex, p);
   if (fileExists(st.path)) {
+    if (p.stop()) throw Interrupted("samples " + d.limbs[static_cast<std::size_t>(limbIndex)].name + ": stopped");
     try {
       LimbSampleDatabase db =
-          LimbSampleDatabase::deserialize(readFile(st.path, limits::kMaxCacheFileBytes), key, st.path);
+          LimbSampleDatabase::deserialize(readFile(st.path, limits::kMaxCacheFileBytes), key, st.path, p.stop);
       if (db.size() == p.samples &&
           db.jointCount() == static_cast<int>(d.limbs[static_cast<std::size_t>(limbIndex)].joints.size())) {
         // Keyed by content: a renamed or reordered limb reuses the file under its current name.
@@ -531,12 +543,16 @@ LimbSampleDatabase loadOrBuildSampleDatabase(const RobotDescription& d, int limb
         return db;
       }
       st.rebuildReason = st.path + ": sample database does not match the request (limb or sample count)";
+    } catch (const Interrupted&) {
+      throw;  // stopped: neither a stale file nor a reason to rebuild
     } catch (const Error& e) {
       st.rebuildReason = e.what();
     }
     ACYCLIC_WARN("rebuilding the limb sample database: " << st.rebuildReason);
   }
   LimbSampleDatabase db = LimbSampleDatabase::build(d, limbIndex, p);
+  // Writing 10^6 samples takes a while too: a stopped run does not start it (and caches nothing).
+  if (p.stop()) throw Interrupted("samples " + db.limbName() + ": stopped before caching");
   std::error_code ec;
   fs::create_directories(fs::path(st.path).parent_path(), ec);
   try {

@@ -261,5 +261,17 @@ TEST(SampleCache, AnInterruptedBuildLeavesNothingInTheCache) {
   EXPECT_FALSE(st.fromCache);
   loadOrBuildSampleDatabase(test::hyq(), 0, p, dir, &st);
   EXPECT_TRUE(st.fromCache);
+  // Loading a cached file is stopped too (a 10^6-sample file takes half a second), and the file
+  // is neither rebuilt nor removed: it is loaded whole by the next run.
+  std::atomic<int> loadPolls{0};
+  p.stop = TerminationCondition([&loadPolls]() { return ++loadPolls > 1; });
+  EXPECT_THROW(loadOrBuildSampleDatabase(test::hyq(), 0, p, dir, &st), Interrupted);
+  EXPECT_EQ(loadPolls.load(), 2);
+  p.stop = TerminationCondition();
+  EXPECT_EQ(loadOrBuildSampleDatabase(test::hyq(), 0, p, dir, &st).size(), 5000);
+  EXPECT_TRUE(st.fromCache);
+  const std::string bytes = readFile(st.path);
+  EXPECT_THROW(LimbSampleDatabase::deserialize(bytes, 0, "f.samples", TerminationCondition([]() { return true; })),
+               Interrupted);
   fs::remove_all(dir);
 }

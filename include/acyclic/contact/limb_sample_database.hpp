@@ -72,9 +72,11 @@ class LimbSampleDatabase {
   /// The binary cache representation (deterministic: equal databases give equal bytes).
   std::string serialize() const;
   /// Parses serialize()'s output. @throws Error naming `source` and what is wrong (magic,
-  /// version, key mismatch when expectedKey != 0, truncated, checksum, inconsistent sizes).
+  /// version, key mismatch when expectedKey != 0, truncated, checksum, inconsistent sizes);
+  /// Interrupted when `stop` fires (polled between the checksum, the parse and the index: a
+  /// 10^6-sample file takes about half a second).
   static LimbSampleDatabase deserialize(const std::string& bytes, std::uint64_t expectedKey = 0,
-                                        const std::string& source = "<bytes>");
+                                        const std::string& source = "<bytes>", const TerminationCondition& stop = {});
 
   const std::string& limbName() const { return limbName_; }
   int limbIndex() const { return limbIndex_; }
