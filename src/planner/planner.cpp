@@ -283,7 +283,16 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
 
   // Progress reports, one at a time (attempts may run on several threads).
   std::mutex progressMutex;
-  auto report = [&](PlanProgress pr) {
+  auto report = [&](PlanProgress::Phase phase, int attempt, PlanStatus status, int key, int keys, int states) {
+    if (!options_.onProgress) return;
+    PlanProgress pr;
+    pr.phase = phase;
+    pr.attempt = attempt;
+    pr.status = status;
+    pr.keyConfiguration = key;
+    pr.keyConfigurations = keys;
+    pr.states = states;
+    pr.seconds = total.seconds();
     const std::lock_guard<std::mutex> lock(progressMutex);
     options_.onProgress(pr);
   };
@@ -306,13 +315,7 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
     plan.counters["contact_changes"] = changes;
     plan.counters["key_configurations"] = static_cast<double>(plan.keyConfigurations.size());
     recordP2(plan, p2);
-    if (options_.onProgress) {
-      PlanProgress pr;
-      pr.phase = PlanProgress::Phase::Done;
-      pr.status = status;
-      pr.seconds = total.seconds();
-      report(pr);
-    }
+    report(PlanProgress::Phase::Done, result.diagnostics.guides - 1, status, -1, 0, 0);
     return result;
   };
 
@@ -331,13 +334,7 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
     gp.timeLimit = std::min(pp.guideTimeLimit, remaining);
     gp.stop = user;
     problem.setTerrainProjection(gp);
-    if (options_.onProgress) {
-      PlanProgress pr;
-      pr.phase = PlanProgress::Phase::Guide;
-      pr.attempt = attempt;
-      pr.seconds = total.seconds();
-      report(pr);
-    }
+    report(PlanProgress::Phase::Guide, attempt, PlanStatus::Solved, -1, 0, 0);
     Stopwatch gw;
     GuidePlanner guide(reachabilityValidity(checker, reachability), gp, static_cast<int>(robot.extraRootJoints.size()));
     a.guide = guide.plan(problem.start, problem.goal);
@@ -348,14 +345,7 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
     local.stop = user;
     if (options_.onProgress)
       local.onKey = [&, attempt](int key, int keys, int states) {
-        PlanProgress pr;
-        pr.phase = PlanProgress::Phase::Contacts;
-        pr.attempt = attempt;
-        pr.keyConfiguration = key;
-        pr.keyConfigurations = keys;
-        pr.states = states;
-        pr.seconds = total.seconds();
-        report(pr);
+        report(PlanProgress::Phase::Contacts, attempt, PlanStatus::Solved, key, keys, states);
       };
     setKeyRepairBounds(local.repair, gp, reachabilityValidity(checker, reachability));
     Stopwatch cw;
