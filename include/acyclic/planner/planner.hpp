@@ -57,10 +57,10 @@ struct PlanProgress {
     Done       ///< solve returns (`status`)
   };
   Phase phase = Phase::SetUp;
-  int attempt = 0;                         ///< guide attempt (0: the first guide, then the replans)
-  int keyConfiguration = -1;               ///< Contacts: the key configuration about to be reached (1 ..)
-  int keyConfigurations = 0;               ///< Contacts: key configurations of the attempt's guide
-  int states = 0;                          ///< Contacts: states of the attempt so far
+  int attempt = 0;            ///< guide attempt (0: the first guide, then the replans; Done: the last one, -1: none)
+  int keyConfiguration = -1;  ///< Contacts: the key configuration about to be reached (1 ..)
+  int keyConfigurations = 0;  ///< Contacts: key configurations of the attempt's guide
+  int states = 0;             ///< Contacts: states of the attempt so far
   PlanStatus status = PlanStatus::Solved;  ///< Done: the outcome
   double seconds = 0;                      ///< since the run started (load and set-up included)
 };
