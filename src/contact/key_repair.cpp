@@ -133,9 +133,9 @@ RootPath spliceRepairedKeys(const RootPath& guide, const std::vector<RootConfigu
   samples.reserve(static_cast<std::size_t>(n) + 1);
   for (int i = 0; i <= n; ++i) samples.push_back(guide.at(length * i / n));
   std::vector<double> kArc(original.size(), 0.0);
+  const RootDistanceWeights w;
   for (std::size_t k = 0; k < original.size(); ++k) {
     double best = std::numeric_limits<double>::infinity();
-    const RootDistanceWeights w;
     for (int i = 0; i <= n; ++i) {
       const RootConfiguration& x = samples[static_cast<std::size_t>(i)];
       // The translation term alone bounds the distance from below (the other terms are >= 0,

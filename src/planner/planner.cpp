@@ -389,18 +389,8 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
       const GuideResult& g = a.guide;
       guideSeconds += a.guideSeconds;
       ++result.diagnostics.guides;
-      if (user() && !(a.ranP2 && a.p2.success())) {
-        // Stopped: the plan as far as this attempt got.
-        if (a.ranP2) {
-          contactSeconds += a.contactSeconds;
-          p2.outcomes += a.p2.diagnostics.outcomes;
-          plan.states.clear();
-          for (const State& st : a.p2.states) plan.states.push_back(toPlanState(robot, scene, st));
-          plan.keyConfigurations = g.keyConfigurations;
-          plan.guide = g.path;
-        }
-        return finish(PlanStatus::Stopped, "stopped during guide " + std::to_string(first + i));
-      }
+      const std::string stopped = "stopped during guide " + std::to_string(first + i);
+      if (!g.solved() && user()) return finish(PlanStatus::Stopped, stopped);
       if (g.status == GuideStatus::InvalidStart) return finish(PlanStatus::InvalidStart, "invalid start: " + g.message);
       if (g.status == GuideStatus::InvalidGoal) return finish(PlanStatus::InvalidGoal, "invalid goal: " + g.message);
       if (!g.solved()) {
@@ -409,6 +399,7 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
         if (g.status == GuideStatus::Timeout) return finish(PlanStatus::GuideFailed, "guide failed: " + g.message);
         continue;  // an invalid key configuration: another guide
       }
+      if (!a.ranP2) return finish(PlanStatus::Stopped, stopped);  // stopped between the guide and P2
       const SequenceResult& s = a.p2;
       plan.guide = spliceRepairedKeys(g.path, g.keyConfigurations, s.keys, s.repairedKeys);
       plan.keyConfigurations = s.keys.empty() ? g.keyConfigurations : s.keys;
@@ -430,6 +421,7 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
         result.diagnostics.reason.clear();
         return finish(PlanStatus::Solved, "solved");
       }
+      if (user()) return finish(PlanStatus::Stopped, stopped);  // the plan as far as P2 got
       if (s.status == SequenceStatus::InvalidStart)
         return finish(PlanStatus::InvalidStart, "invalid start: " + s.diagnostics.reason);
       if (s.status == SequenceStatus::TimeLimit)

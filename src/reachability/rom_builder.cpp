@@ -121,10 +121,6 @@ RomBuildResult buildRom(const RobotDescription& d, int limbIndex, const RomParam
     for (std::size_t i = 0; i < nj; ++i) ql[i] = rng.uniform(lo[i], hi[i]);
     tryConfiguration();
   }
-  // Phase 2 (refinement): the hull's vertices are the extreme samples; configurations drawn
-  // around theirs (normal, sigma a share of each joint's range, shrinking each round) push the
-  // hull outwards far faster than uniform draws, whose hull grows as n^(-1/2) towards its
-  // limit. Rounds stop when the volume grew by less than `convergence` of itself.
   // Support push (part of the refinement): the refinement's draws are local, and its rounds
   // stop while the hull of a many-jointed limb still grows slowly. Along each direction u of a
   // Fibonacci sphere, from the configuration of the point farthest along u, steepest ascent of
@@ -187,6 +183,10 @@ RomBuildResult buildRom(const RobotDescription& d, int limbIndex, const RomParam
       }
     }
   };
+  // Phase 2 (refinement): the hull's vertices are the extreme samples; configurations drawn
+  // around theirs (normal, sigma a share of each joint's range, shrinking each round) push the
+  // hull outwards far faster than uniform draws, whose hull grows as n^(-1/2) towards its
+  // limit. Rounds stop when the volume grew by less than `convergence` of itself.
   if (refine) {
     constexpr std::size_t kMaxSeeds = 512;
     std::vector<Vec3> hullPoints;
