@@ -554,16 +554,18 @@ PYBIND11_MODULE(acyclic, m) {
       .def("__bool__", &VerifyReport::ok);
   m.def(
       "verify",
-      [](const Problem& p, const Plan& plan, double contactTolerance, double normalTolerance) {
+      [](const Problem& p, const Plan& plan, double contactTolerance, double normalTolerance, double supportAngle) {
         VerifyOptions o;
         o.contactTolerance = contactTolerance;
         o.normalTolerance = normalTolerance;
+        o.supportAngle = supportAngle;
         py::gil_scoped_release nogil;
         return verifyPlan(p, plan, o);
       },
       py::arg("problem"), py::arg("plan"), py::kw_only(),
       py::arg("contact_tolerance") = VerifyOptions{}.contactTolerance,
       py::arg("normal_tolerance") = VerifyOptions{}.normalTolerance,
+      py::arg("support_angle") = VerifyOptions{}.supportAngle,
       "Re-checks a plan independently of the planner, as `acyclic verify` (docs/plan-format.md), against the "
       "problem's scene as it is now. Completeness is plan.status == 'solved'.");
   m.def(

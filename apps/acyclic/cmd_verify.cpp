@@ -27,6 +27,10 @@ void registerVerify(CLI::App& app, Runner& run) {
   sub->add_option("--normal-tolerance", options.normalTolerance, "degrees: normals alignment")
       ->capture_default_str()
       ->check(FinitePositive(90.0));
+  sub->add_option("--support-angle", options.supportAngle,
+                  "degrees: a sole corner's supporting triangle vs the contact normal (the contact model's bound)")
+      ->capture_default_str()
+      ->check(FinitePositive(90.0));
   sub->add_flag("-q,--quiet", quiet, "Print nothing; the exit code tells");
   static bool allowPartial = false;
   sub->add_flag("--allow-partial", allowPartial,

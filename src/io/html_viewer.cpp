@@ -189,10 +189,10 @@ std::string planToHtml(const Problem& problem, const Plan& plan, const HtmlViewe
     };
     for (const PlanState& s : plan.states) {
       const Iso3 X_WR = s.root.placement();
-      for (const TrunkBox& b : boxes) push(X_WR * b.X_RB);
+      if (s.root.extraJoints.size() != rv.extraJointCount())
+        throw InputError(planName, "states.root", "extra root joints do not match the reachability volumes");
+      for (std::size_t b = 0; b < boxes.size(); ++b) push(X_WR * rv.trunk().boxInRoot(b, s.root.extraJoints));
       for (int k = 0; k < rv.limbCount(); ++k) {
-        if (s.root.extraJoints.size() != rv.extraJointCount())
-          throw InputError(planName, "states.root", "extra root joints do not match the reachability volumes");
         push(rv.limbRootPlacement(k, s.root));
       }
     }

@@ -110,6 +110,7 @@ void addLimbLinksToTrunk(RobotDescription& robot, const std::vector<int>& limbs,
       tb.X_RB = Iso3::Identity();
       tb.X_RB.translation() = box.center();
       tb.size = box.sizes();
+      tb.joint = joint;
       tb.source = source;
       robot.trunkVolume.push_back(tb);
     }

@@ -325,12 +325,14 @@ VerifyReport verifyPlan(const Problem& problem, const Plan& plan, const VerifyOp
       nreq.filter.contactOnly = true;
       for (std::size_t pi = 0; pi < points.size(); ++pi) {
         NearestPointResult nres;
+        const double angle = pi == 0 ? o.normalTolerance : o.supportAngle;
+        nreq.maxNormalAngle = angle * kDeg;
         nearestSurfacePoint(scene, points[pi], nreq, nres, query);
         if (!nres.found)
           fail(si, "contact",
                c.limb + (pi == 0 ? ": contact point" : ": sole corner " + std::to_string(pi)) +
                    " is not on a usable scene surface aligned with the normal (within " +
-                   num(o.contactTolerance * 1e3) + " mm, " + num(o.normalTolerance) + " deg)");
+                   num(o.contactTolerance * 1e3) + " mm, " + num(angle) + " deg)");
       }
       if (limb->contactType == ContactType::Surface)
         contacts.addSurface(c.placement, hx, hy, c.friction);

@@ -187,7 +187,7 @@ bool ReachabilityChecker::trunkFree(const RootConfiguration& q0, double scale) {
   const Iso3 X_WR = q0.placement();
   const auto& boxes = volumes_.trunk().boxes;
   for (std::size_t i = 0; i < boxes.size(); ++i) {
-    if (trunkHit(static_cast<int>(i), X_WR * boxes[i].X_RB) >= 0) return false;
+    if (trunkHit(static_cast<int>(i), X_WR * volumes_.trunk().boxInRoot(i, q0.extraJoints)) >= 0) return false;
   }
   return true;
 }
@@ -221,7 +221,7 @@ bool ReachabilityChecker::check(const RootConfiguration& q0, const ReachabilityR
   const Iso3 X_WR = q0.placement();
   const auto& boxes = volumes_.trunk().boxes;
   for (std::size_t i = 0; i < boxes.size(); ++i) {
-    const int hit = trunkHit(static_cast<int>(i), X_WR * boxes[i].X_RB);
+    const int hit = trunkHit(static_cast<int>(i), X_WR * volumes_.trunk().boxInRoot(i, q0.extraJoints));
     if (hit >= 0) {
       result.trunkCollision = true;
       result.trunkBox = static_cast<int>(i);

@@ -12,7 +12,9 @@ std::vector<TrunkBox> TrunkVolume::scaled(double s) const {
   return out;
 }
 
-Iso3 LimbVolume::limbRootInRoot(const ExtraRootJoints& r) const {
+Iso3 LimbVolume::limbRootInRoot(const ExtraRootJoints& r) const { return chainPlacement(chain, r) * X_PL; }
+
+Iso3 chainPlacement(const std::vector<ChainJoint>& chain, const ExtraRootJoints& r) {
   Iso3 X = Iso3::Identity();
   for (const auto& c : chain) {
     const double q = c.extraIndex >= 0 && c.extraIndex < r.size() ? r[c.extraIndex] : c.reference;
@@ -23,17 +25,20 @@ Iso3 LimbVolume::limbRootInRoot(const ExtraRootJoints& r) const {
       X.rotate(Eigen::AngleAxisd(q, c.axis));
     }
   }
-  return X * X_PL;
+  return X;
 }
 
 std::vector<ChainJoint> limbRootChain(const RobotDescription& d, int limb, Iso3& X_PL) {
-  const RobotModel& m = d.model;
-  const Limb& l = d.limbs.at(static_cast<std::size_t>(limb));
-  const Joint& root = m.joint(l.rootJoint);
+  const Joint& root = d.model.joint(d.limbs.at(static_cast<std::size_t>(limb)).rootJoint);
   X_PL = root.X_PJ;
+  return bodyChain(d, root.parent);
+}
+
+std::vector<ChainJoint> bodyChain(const RobotDescription& d, int joint) {
+  const RobotModel& m = d.model;
   std::vector<ChainJoint> chain;
   const VecX& q = d.defaultConfiguration();
-  for (int j = root.parent; j > 0; j = m.joint(j).parent) {
+  for (int j = joint; j > 0; j = m.joint(j).parent) {
     const Joint& J = m.joint(j);
     ChainJoint c;
     c.joint = j;
@@ -56,6 +61,17 @@ ReachabilityVolumes::ReachabilityVolumes(const RobotDescription& d, std::vector<
         std::to_string(d.limbs.size()) + " limbs but " + std::to_string(roms.size()) + " reachable volumes");
   }
   trunk_.boxes = d.trunkVolume;
+  for (const TrunkBox& b : trunk_.boxes) {
+    std::vector<ChainJoint> chain = b.joint > 0 ? bodyChain(d, b.joint) : std::vector<ChainJoint>{};
+    const bool moves = std::any_of(chain.begin(), chain.end(), [](const ChainJoint& c) { return c.extraIndex >= 0; });
+    if (!moves) chain.clear();
+    // X_JB from the default posture, where X_RB(reference values) = X_RB as described.
+    ExtraRootJoints reference(static_cast<Eigen::Index>(d.extraRootJoints.size()));
+    for (const ChainJoint& c : chain)
+      if (c.extraIndex >= 0) reference[c.extraIndex] = c.reference;
+    trunk_.X_JB.push_back(moves ? chainPlacement(chain, reference).inverse() * b.X_RB : Iso3::Identity());
+    trunk_.chains.push_back(std::move(chain));
+  }
   extraJoints_ = static_cast<int>(d.extraRootJoints.size());
   if (extraJoints_ > kMaxExtraRootJoints) {
     throw InputError(d.file, "extra_root_joints",

@@ -339,6 +339,7 @@ RobotDescription parse(const YamlReader& y, const std::string& path) {
         TrunkBox tb;
         tb.X_RB = makeIso(box.center());
         tb.size = box.sizes();
+        tb.joint = d.model.frame(f).joint;
         tb.source = "link " + d.model.frame(f).name;
         d.trunkVolume.push_back(tb);
       }
@@ -353,6 +354,7 @@ RobotDescription parse(const YamlReader& y, const std::string& path) {
         TrunkBox tb;
         tb.X_RB = data.X_WF[f] * makeIso(r.getVec3("center", Vec3::Zero()));
         tb.size = size;
+        tb.joint = d.model.frame(f).joint;
         tb.source = "box " + d.model.frame(f).name;
         d.trunkVolume.push_back(tb);
       }

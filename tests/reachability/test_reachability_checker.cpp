@@ -78,6 +78,42 @@ TEST(ReachabilityVolumes, LimbRootPlacementMatchesForwardKinematics) {
   }
 }
 
+// W0 boxes on bodies below the extra root joints (HRP-2: CHEST_LINK1 and HEAD_LINK1 below
+// CHEST_JOINT0/1) follow those joints: the box keeps its place on its body, as forward
+// kinematics places the body; boxes on the root body (BODY, upper legs) do not move.
+TEST(ReachabilityVolumes, TrunkBoxesFollowTheExtraRootJoints) {
+  const Robot& r = hrp2();
+  const TrunkVolume& w0 = r.v.trunk();
+  ASSERT_EQ(w0.boxes.size(), 5u);
+  RobotData ref(r.d.model), data(r.d.model);
+  VecX q = r.d.defaultConfiguration();
+  setRootPlacement(r.d.model, q, Iso3::Identity());
+  forwardKinematics(r.d.model, ref, q);
+  Rng rng(9);
+  int moved = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    ExtraRootJoints e(2);
+    e << rng.uniform(-0.5, 0.5), rng.uniform(0.1, 0.8);
+    VecX qe = q;
+    for (int i = 0; i < 2; ++i) qe[r.d.model.joint(r.d.extraRootJoints[i]).idxQ] = e[i];
+    forwardKinematics(r.d.model, data, qe);
+    for (std::size_t b = 0; b < w0.boxes.size(); ++b) {
+      const int j = w0.boxes[b].joint;
+      // The body's motion from the default posture, applied to the default box.
+      const Iso3 expected =
+          data.X_WJ[static_cast<std::size_t>(j)] * ref.X_WJ[static_cast<std::size_t>(j)].inverse() * w0.boxes[b].X_RB;
+      EXPECT_TRUE(w0.boxInRoot(b, e).isApprox(expected, 1e-12)) << w0.boxes[b].source;
+      const bool onChest = w0.boxes[b].source == "link CHEST_LINK1" || w0.boxes[b].source == "link HEAD_LINK1";
+      EXPECT_EQ(!w0.chains[b].empty(), onChest) << w0.boxes[b].source;
+      moved += (w0.boxInRoot(b, e).translation() - w0.boxes[b].X_RB.translation()).norm() > 0.02;
+    }
+  }
+  EXPECT_GE(moved, 10);  // the head moves by centimetres when the chest pitches
+  // At the default values every box is where the description put it.
+  for (std::size_t b = 0; b < w0.boxes.size(); ++b)
+    EXPECT_TRUE(w0.boxInRoot(b, ExtraRootJoints::Zero(2)).isApprox(w0.boxes[b].X_RB, 1e-12));
+}
+
 TEST(ReachabilityChecker, FloatingInTheAirIsInvalid) {
   const Robot& r = hrp2();
   const Scene scene = flatGround();
@@ -280,9 +316,10 @@ TEST(ReachabilityChecker, AgreesWithFclSceneQueries) {
       touching += fclTouch;
     }
     bool fclHit = false;
-    for (const auto& b : r.v.trunk().scaled(1.2)) {
-      fcl::CollisionObjectd o(std::make_shared<fcl::Boxd>(b.size));
-      o.setTransform(fcl::Transform3d((q.placement() * b.X_RB).matrix()));
+    const std::vector<TrunkBox> scaled = r.v.trunk().scaled(1.2);
+    for (std::size_t i = 0; i < scaled.size(); ++i) {
+      fcl::CollisionObjectd o(std::make_shared<fcl::Boxd>(scaled[i].size));
+      o.setTransform(fcl::Transform3d((q.placement() * r.v.trunk().boxInRoot(i, q.extraJoints)).matrix()));
       o.computeAABB();
       res.clear();
       fclHit |= collide(scene, o, CollisionRequest{}, res, data);

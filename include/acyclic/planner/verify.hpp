@@ -22,8 +22,13 @@
 namespace acyclic {
 
 struct VerifyOptions {
-  double contactTolerance = 1e-3;      ///< m: contact point to surface, FK to placement, sole corners
-  double normalTolerance = 1.0;        ///< degrees: contact normal vs surface normal vs effector normal
+  double contactTolerance = 1e-3;  ///< m: contact point to surface, FK to placement, sole corners
+  double normalTolerance = 1.0;    ///< degrees: contact normal vs surface normal vs effector normal
+  /// Degrees: a sole corner's supporting triangle normal vs the contact normal. The contact
+  /// model's own bound (ContactParameters::supportAngle, docs/contact-generation.md): a sole
+  /// may rest across a crease of a real mesh (a cabin floor of a few facets) as long as every
+  /// corner is on the surface (contactTolerance) and its triangle is within this angle.
+  double supportAngle = 5.0;
   double limitTolerance = 1e-6;        ///< rad or m beyond a joint limit
   double rootTolerance = 1e-3;         ///< weighted distance: root to the guide, first to start, last to goal
   double equilibriumTolerance = 1e-6;  ///< N below the robustness threshold still accepted

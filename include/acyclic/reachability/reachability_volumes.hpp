@@ -19,14 +19,7 @@
 
 namespace acyclic {
 
-/// W0: boxes in the root frame (RobotDescription::trunkVolume), unscaled.
-struct TrunkVolume {
-  std::vector<TrunkBox> boxes;
-  /// The boxes scaled by s about their centres (s > 0; the paper uses 1.2 for HRP-2).
-  std::vector<TrunkBox> scaled(double s) const;
-};
-
-/// A joint between the root body and a limb's root joint, as needed to place W^k.
+/// A joint between the root body and a body carried by it, as needed to place W^k or a W0 box.
 struct ChainJoint {
   int joint = -1;
   JointType type = JointType::Revolute;
@@ -34,6 +27,27 @@ struct ChainJoint {
   Vec3 axis = Vec3::UnitZ();
   int extraIndex = -1;     ///< index in the extra root joints, -1: fixed at `reference`
   double reference = 0.0;  ///< value in the default posture
+};
+
+/// X_RJ of the chain's last body for extra-root-joint values r (the other joints at their
+/// reference values).
+Iso3 chainPlacement(const std::vector<ChainJoint>& chain, const ExtraRootJoints& r);
+
+/// W0: boxes in the root frame (RobotDescription::trunkVolume), unscaled. A box on a body
+/// below an extra root joint (HRP-2's chest and head below CHEST_JOINT0/1) moves with it:
+/// X_RB(r) = X_RJ(r) * X_JB, X_JB fixed from the default posture.
+struct TrunkVolume {
+  std::vector<TrunkBox> boxes;
+  /// Per box: the joints from R (excluded) to the box's body (included), root first; empty
+  /// when none of them is an extra root joint (the box is rigid in R).
+  std::vector<std::vector<ChainJoint>> chains;
+  std::vector<Iso3> X_JB;  ///< per box, in its body's frame (used with a non-empty chain)
+  /// The boxes scaled by s about their centres (s > 0; the paper uses 1.2 for HRP-2).
+  std::vector<TrunkBox> scaled(double s) const;
+  /// X_RB of box i for extra-root-joint values r.
+  Iso3 boxInRoot(std::size_t i, const ExtraRootJoints& r) const {
+    return chains[i].empty() ? boxes[i].X_RB : chainPlacement(chains[i], r) * X_JB[i];
+  }
 };
 
 /// W^k of one limb.
@@ -77,5 +91,7 @@ class ReachabilityVolumes {
 
 /// The chain placing limb `limb`'s root frame (exposed for RomBuilder and tests).
 std::vector<ChainJoint> limbRootChain(const RobotDescription& description, int limb, Iso3& X_PL);
+/// The joints from the root body (excluded) to body `joint` (included), root first.
+std::vector<ChainJoint> bodyChain(const RobotDescription& description, int joint);
 
 }  // namespace acyclic

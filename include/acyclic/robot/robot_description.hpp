@@ -16,7 +16,8 @@ namespace acyclic {
 
 /// A box of the trunk volume W0, in the root frame (placed at the default posture).
 struct TrunkBox {
-  Iso3 X_RB = Iso3::Identity();  ///< box centre and axes in the root (joint 0 body) frame
+  Iso3 X_RB = Iso3::Identity();  ///< box centre and axes in the root (joint 0 body) frame, default posture
+  int joint = 0;                 ///< body (joint id) the box moves with: it follows the extra root joints above it
   Vec3 size = Vec3::Zero();      ///< full size along the box axes
   std::string source;            ///< "link LINK" (AABB of the link's geometry) or "box FRAME"
 };
