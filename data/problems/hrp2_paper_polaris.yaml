@@ -29,3 +29,10 @@ parameters:
   samples: 10000
   seed: 0
   max_tries: 8
+  # The egress is a long guide over four floor levels (footwell 0.47, platform 0.37, steps 0.22
+  # and 0.12, ground): P2 repairs many keys where the root is too high above the next floor
+  # (legs at full stretch); the default 6 repaired keys per guide ended most guides.
+  key_repairs: 40
+  # The door is a narrow passage for W0 at s = 1.2 (the head box between the roof pillar and
+  # the seat back): a guide takes up to ~20 s on some seeds.
+  guide_time_limit: 20

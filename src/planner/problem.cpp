@@ -51,6 +51,8 @@ ContactGeneratorParameters Problem::contactParameters() const {
 SequencePlannerParameters Problem::sequenceParameters() const {
   SequencePlannerParameters sp;
   sp.maxTries = parameters.maxTries;
+  sp.repair.maxRepairs = parameters.keyRepairs;
+  sp.repair.enabled = parameters.keyRepairs > 0;
   sp.limbs = limbs;
   sp.heuristics = heuristics;
   sp.contacts = contactParameters();

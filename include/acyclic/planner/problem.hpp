@@ -50,6 +50,9 @@ struct ProblemParameters {
   /// W0 also holds the first `trunkLimbLinks` bodies of every planned limb at the reference
   /// posture (0: the robot description's W0 only), so the guide keeps the upper limbs clear.
   int trunkLimbLinks = 0;
+  /// P2 key repair (docs/key-repair.md): at most this many repaired key configurations per
+  /// guide (KeyRepairParameters::maxRepairs); 0 turns the repair off (the paper's Algorithm 1).
+  int keyRepairs = 6;
 };
 
 /// One scene edit event of the problem file (`edits`, docs/problem-format.md): when the plan
