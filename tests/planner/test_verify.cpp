@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "acyclic/planner/verify.hpp"
 #include "acyclic/robot/kinematics.hpp"
 #include "planner/plan_fixture.hpp"
@@ -103,4 +106,84 @@ TEST(Verify, TouchOutsideTheContactZoneIsACollisionNamingTheGeometry) {
   g.plan.states[1].contacts.erase(g.plan.states[1].contacts.begin());
   const VerifyReport r2 = verifyPlan(g.problem, g.plan);
   EXPECT_TRUE(has(r2, 1, "collision", "collides with obstacle 'floor'")) << dump(r2);
+}
+
+// HRP-2 standing with both soles on a floor mesh that bends down by `angle` beyond a crease
+// 2 cm behind the front of the soles: the front corners are then 0.02 tan(angle) above the
+// tilted facet (no penetration). The contact points stay on the flat part (1 deg rule);
+// the corners are checked against the contact model's support angle (5 deg by default).
+namespace {
+struct CreasedFloorPlan {
+  Problem problem;
+  Plan plan;
+  explicit CreasedFloorPlan(double angleDeg) {
+    auto robot = std::make_shared<RobotDescription>(
+        loadRobotDescription(std::string(ACYCLIC_DATA_DIR) + "/robots/hrp2/hrp2.yaml"));
+    const RobotModel& m = robot->model;
+    const VecX q = robot->defaultConfiguration();
+    RobotData data(m);
+    forwardKinematics(m, data, q);
+    PlanState s;
+    s.q = q;
+    s.com = centerOfMass(m, data);
+    double front = 0;
+    for (const char* name : {"rleg", "lleg"}) {
+      const Limb& l =
+          *std::find_if(robot->limbs.begin(), robot->limbs.end(), [&](const Limb& x) { return x.name == name; });
+      PlanContact c;
+      c.limb = l.name;
+      const Iso3 X = data.X_WF[l.effectorFrame];
+      c.placement = makeIso(X * l.effectorOffset);
+      c.placement.linear() = X.linear();
+      c.normal = Vec3::UnitZ();
+      c.friction = 0.5;
+      c.obstacle = "floor";
+      s.contacts.push_back(c);
+      front = c.placement.translation().x() + 0.5 * l.soleSize.x();
+    }
+    const double xc = front - 0.02, t = std::tan(angleDeg * 3.14159265358979323846 / 180.0);
+    TriangleMesh mesh;
+    mesh.vertices = {{-2, -2, 0}, {xc, -2, 0}, {xc, 2, 0}, {-2, 2, 0}, {xc + 1, -2, -t}, {xc + 1, 2, -t}};
+    mesh.triangles = {{0, 1, 2}, {0, 2, 3}, {1, 4, 5}, {1, 5, 2}};
+    auto scene = std::make_shared<Scene>();
+    scene->add(Obstacle("floor", std::move(mesh)));
+    problem.name = "hrp2_crease";
+    problem.robot = robot;
+    problem.scene = scene;
+    problem.limbs = {0, 1};
+    const Iso3 X = rootPlacement(m, q);
+    problem.start = RootConfiguration(X.translation(), Quat(X.linear()));
+    problem.start.extraJoints = ExtraRootJoints::Zero(static_cast<Eigen::Index>(robot->extraRootJoints.size()));
+    problem.goal = problem.start;
+    problem.positionBounds = Eigen::AlignedBox3d(Vec3(-2, -2, 0), Vec3(2, 2, 1.5));
+    problem.rpyLower = Vec3::Constant(-3.2);
+    problem.rpyUpper = Vec3::Constant(3.2);
+    s.root = problem.start;
+    plan.problem = problem.name;
+    plan.robot = m.name();
+    plan.status = "solved";
+    plan.guide.waypoints = {problem.start, problem.goal};
+    plan.keyConfigurations = {problem.start};
+    plan.states = {s};
+  }
+};
+}  // namespace
+
+TEST(Verify, SoleCornersAcrossAShallowCreaseUseTheSupportAngle) {
+  const CreasedFloorPlan flat(0.0);
+  VerifyReport r = verifyPlan(flat.problem, flat.plan);
+  ASSERT_TRUE(r.ok()) << dump(r);
+
+  // 2.5 deg: the corners are 0.9 mm from the floor plane, on the tilted facet.
+  const CreasedFloorPlan crease(2.5);
+  r = verifyPlan(crease.problem, crease.plan);
+  EXPECT_TRUE(r.ok()) << dump(r);
+  VerifyOptions strict;
+  strict.supportAngle = 2.0;
+  r = verifyPlan(crease.problem, crease.plan, strict);
+  EXPECT_TRUE(has(r, 0, "contact", "rleg: sole corner")) << dump(r);
+  EXPECT_TRUE(has(r, 0, "contact", "is not on a usable scene surface aligned with the normal (within 1 mm, 2 deg)"))
+      << dump(r);
+  // The contact point itself is on the flat part: never reported.
+  EXPECT_FALSE(has(r, 0, "contact", "contact point")) << dump(r);
 }
