@@ -28,11 +28,16 @@ SCENARIOS="${SCENARIOS:-hrp2_stairs hrp2_standing hrp2_car_egress hyq_rubble hyq
 # Issue 17's terrains, benched with --verify (TERRAIN_RUNS each, default RUNS; SKIP_TERRAINS=1 to
 # skip). The paper-era mesh problems need the shared scene folder beside the clone
 # (../shared/scenes, see data/scenes/paper_*.yaml) and are skipped without it.
-TERRAINS="${TERRAINS:-hyq_ramp_20 hyq_ramp_25 hyq_ramp_20_down hrp2_gap_30 hrp2_gap_40 hrp2_steps_20 hyq_stepping_stones hrp2_paper_polaris hrp2_paper_stair_bauzil hyq_paper_darpa}"
+TERRAINS="${TERRAINS:-hyq_ramp_20 hyq_ramp_25 hyq_ramp_20_down hrp2_gap_30 hrp2_gap_40 hrp2_steps_20 hyq_stepping_stones hrp2_paper_polaris hrp2_paper_stair_bauzil hyq_paper_darpa solo12_darpareduced}"
 TERRAIN_RUNS="${TERRAIN_RUNS:-$RUNS}"
 export ACYCLIC STORY_SEEDS CAL_SAMPLES
 [[ -x "$ACYCLIC" ]] || { echo "reproduce-results: $ACYCLIC not found (build it, or set ACYCLIC=...)" >&2; exit 2; }
 mkdir -p "$OUT"
+# The public robots (solo12_darpareduced) resolve package:// URIs through ROS_PACKAGE_PATH.
+if [[ -d ../shared/robots ]]; then
+  ROS_PACKAGE_PATH="${ROS_PACKAGE_PATH:+$ROS_PACKAGE_PATH:}$(cd ../shared/robots && pwd)"
+  export ROS_PACKAGE_PATH
+fi
 
 load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
 started="$(date -u '+%Y-%m-%d %H:%M UTC')"
@@ -48,6 +53,10 @@ if [[ "${SKIP_TERRAINS:-0}" != "1" ]]; then
   for s in $TERRAINS; do
     if [[ "$s" == *_paper_* && ! -d ../shared/scenes/hpp-environments ]]; then
       echo "== $s skipped: ../shared/scenes/hpp-environments not found"
+      continue
+    fi
+    if [[ "$s" == solo12_* && ! -d ../shared/robots/example-robot-data ]]; then
+      echo "== $s skipped: ../shared/robots/example-robot-data not found"
       continue
     fi
     echo "== bench $s ($TERRAIN_RUNS runs, verified)"

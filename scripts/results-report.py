@@ -38,7 +38,7 @@ SCENARIOS = ["hrp2_stairs", "hrp2_standing", "hrp2_car_egress", "hyq_rubble", "h
 # Issue 17's terrains (benched with --verify) and their targets (% solved and verified).
 TERRAINS = {"hyq_ramp_20": 95, "hyq_ramp_25": 95, "hyq_ramp_20_down": 95, "hrp2_gap_30": 95, "hrp2_gap_40": 95,
             "hrp2_steps_20": 95, "hyq_stepping_stones": 95, "hrp2_paper_polaris": 90,
-            "hrp2_paper_stair_bauzil": 95, "hyq_paper_darpa": 95}
+            "hrp2_paper_stair_bauzil": 95, "hyq_paper_darpa": 95, "solo12_darpareduced": 95}
 STAGES = [("guide", "guide"), ("equilibrium", "equilibrium"), ("collision", "collision"), ("ik", "IK"),
           ("total", "total")]
 
