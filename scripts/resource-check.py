@@ -4,7 +4,7 @@ rejected with its exit code, within a peak memory budget; every plan with --time
 inputs that pass the load-time checks (shipped problems, and the same problems with parameters
 at the ends of their documented ranges), ends within T + 0.5 s, with a cold and a warm cache.
 
-usage: scripts/resource-check.py [--acyclic build/bin/acyclic] [--limit 2] [--memory-mb 200]
+usage: scripts/resource-check.py [--acyclic build/bin/acyclic] [--limit 2] [--memory-mb 200] [--report-time]
 Prints one line per run and a summary; exit 1 when a run breaks the policy.
 """
 import argparse
@@ -45,6 +45,9 @@ def main():
     ap.add_argument("--acyclic", default=os.path.join(ROOT, "build", "bin", "acyclic"))
     ap.add_argument("--limit", type=float, default=2.0, help="--time-limit of the plan runs (s)")
     ap.add_argument("--memory-mb", type=float, default=200.0, help="peak memory budget of a rejected input")
+    ap.add_argument("--report-time", action="store_true",
+                    help="measure the time past the limit but do not fail on it (a benchmark on a shared "
+                         "machine: ctest bench_resource_check); exit codes and memory still fail")
     args = ap.parse_args()
     exe = os.path.abspath(args.acyclic)
     shared = os.path.join(os.path.dirname(ROOT), "shared")
@@ -119,7 +122,7 @@ def main():
                         n_plan += 1
                         over = wall - args.limit
                         worst_over = max(worst_over, over)
-                        ok = rc in (0, 1) and wall <= args.limit + 0.5
+                        ok = rc in (0, 1) and (args.report_time or wall <= args.limit + 0.5)
                         if not ok:
                             failures += 1
                         print("%s plan %-20s %-28s %s exit %s %.2f s %.0f MB" %

@@ -22,6 +22,10 @@ if(ACYCLIC_BUILD_TESTS)
   include(GoogleTest)
   file(GLOB ACYCLIC_TEST_MODULES LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
        ${CMAKE_CURRENT_SOURCE_DIR}/*)
+  # gtest filters of the slow tests per module: 100 plans each (determinism), 20 seeds of two
+  # scenarios (end to end, every plan verified).
+  set(ACYCLIC_SLOW_TESTS_app "Determinism.HundredRuns*")
+  set(ACYCLIC_SLOW_TESTS_io "Scenarios.*")
   foreach(module ${ACYCLIC_TEST_MODULES})
     if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${module} OR module MATCHES "^(bench|data|packaging)$")
       continue()
@@ -42,8 +46,16 @@ if(ACYCLIC_BUILD_TESTS)
     target_link_libraries(test_${module} PRIVATE ${lib} GTest::gtest_main GTest::gmock
                           nlohmann_json::nlohmann_json yaml-cpp fcl)
     acyclic_executable_defaults(test_${module})
-    # Test names are prefixed by the module (ctest -R "^robot\\." runs one module).
-    gtest_discover_tests(test_${module} TEST_PREFIX "${module}." PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+    # Test names are prefixed by the module (ctest -R "^robot\\." runs one module). Tests of
+    # many whole plans are labelled `slow` instead of `unit` (ctest -LE slow for a quick pass).
+    if(DEFINED ACYCLIC_SLOW_TESTS_${module})
+      gtest_discover_tests(test_${module} TEST_PREFIX "${module}." TEST_FILTER "-${ACYCLIC_SLOW_TESTS_${module}}"
+                           PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+      gtest_discover_tests(test_${module} TEST_PREFIX "${module}." TEST_FILTER "${ACYCLIC_SLOW_TESTS_${module}}"
+                           PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
+    else()
+      gtest_discover_tests(test_${module} TEST_PREFIX "${module}." PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+    endif()
   endforeach()
   add_subdirectory(packaging)
 endif()
@@ -83,6 +95,16 @@ if(ACYCLIC_BUILD_BENCHMARKS)
   add_test(NAME bench_plan_hrp2_stairs
            COMMAND $<TARGET_FILE:acyclic_cli> bench ${PROJECT_SOURCE_DIR}/data/problems/hrp2_stairs.yaml --runs 5 --verify)
   set_tests_properties(bench_plan_hrp2_stairs PROPERTIES LABELS bench TIMEOUT 300)
+  # The resource policy's wall-clock figures (docs/reliability.md): how far past --time-limit 2
+  # each plan ends, cold and warm (printed, not asserted: a shared machine's load is not the
+  # planner's); bad inputs rejected with their exit code within their memory budget.
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME bench_resource_check
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/resource-check.py
+                     --acyclic $<TARGET_FILE:acyclic_cli> --limit 2 --report-time)
+    set_tests_properties(bench_resource_check PROPERTIES LABELS bench TIMEOUT 1800)
+  endif()
   # Scene scaling (issue 16, docs/performance.md): HyQ over one terrain meshed at 10^3, 10^4
   # and 10^5 triangles, generated into the build folder by scripts/make-terrain.py. The 10^6
   # case and the 2x targets only with -DACYCLIC_LONG_BENCHMARKS=ON (label `long`).

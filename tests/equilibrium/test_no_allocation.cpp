@@ -43,7 +43,9 @@ TEST(NoAllocation, RepeatedDenseQueriesAllocateNothing) {
       (void)eq.checkStaticEquilibrium(req);
     }
     EXPECT_EQ(gAllocations.load() - before, 0) << group;
-    EXPECT_GT(optimal + (group == "point1" || group == "point2" ? 200 : 0), 0) << group;
+    // One or two point contacts cannot hold a COM off their line: those groups have no optimal
+    // answer to expect, only the allocation count above; every other group must solve some.
+    if (group != "point1" && group != "point2") EXPECT_GT(optimal, 0) << group;
   }
 }
 
