@@ -50,7 +50,5 @@ acyclic_module(planner PUBLIC acyclic_contact acyclic_guide acyclic_equilibrium)
 acyclic_module(io PUBLIC acyclic_planner PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 
 # Unity builds (-DCMAKE_UNITY_BUILD=ON, as scripts/run-tests.sh builds) compile up to 8 sources of
-# a module as one translation unit; a file that defines a name of its anonymous namespace
-# differently from another file of its module compiles on its own (html_viewer.cpp and
-# plan_io.cpp: vec()).
-set_source_files_properties(io/html_viewer.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+# a module as one translation unit: names of a file's anonymous namespace must not repeat
+# another file's of the same module (a clash shows as a redefinition in Unity/unity_*.cxx).

@@ -7,15 +7,10 @@ set(ACYCLIC_TEST_DEFINES
   ACYCLIC_CLI_PATH="$<TARGET_FILE:acyclic_cli>")
 
 # Unity builds (-DCMAKE_UNITY_BUILD=ON, as scripts/run-tests.sh builds) compile up to 8 sources of
-# a test program as one translation unit. These files define a helper of their anonymous
-# namespace under the same name as another file of their program (CliRun, runCli, slurp, dump,
-# errorOf, hrp2, floorScene, boxObject), so they compile on their own; a new clash shows as a
-# redefinition error in a Unity/unity_*.cxx file: rename the helper or add the file here.
-set_source_files_properties(
-  app/test_calibrate_cli.cpp app/test_replanning_cli.cpp app/test_verify_cli.cpp app/test_determinism.cpp
-  io/test_problem_edits.cpp planner/test_replanning.cpp planner/test_verify.cpp
-  reachability/test_rom_builder.cpp scene/test_scene_io.cpp scene/test_scene_query.cpp
-  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+# a test program as one translation unit: helpers shared by several files live in a header
+# (app/cli_runner.hpp, planner/report_dump.hpp, ...), and names of a file's anonymous namespace
+# must not repeat another file's of its program (a clash shows as a redefinition in
+# Unity/unity_*.cxx: rename the helper or share it).
 
 if(ACYCLIC_BUILD_TESTS)
   find_package(GTest REQUIRED)

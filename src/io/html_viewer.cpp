@@ -28,7 +28,7 @@ nlohmann::json meshJson(const std::string& name, const TriangleMesh& mesh) {
   return {{"name", name}, {"vertices", viewer::base64(v)}, {"triangles", viewer::base64(t)}};
 }
 
-nlohmann::json vec(const Vec3& p) { return nlohmann::json::array({p.x(), p.y(), p.z()}); }
+nlohmann::json jsonVec3(const Vec3& p) { return nlohmann::json::array({p.x(), p.y(), p.z()}); }
 
 // Makes text safe inside a <script> element: "</" ends the element in HTML, whatever the
 // script's type (JSON's "\/" escape is equivalent, so the data stays valid JSON).
@@ -155,11 +155,11 @@ std::string planToHtml(const Problem& problem, const Plan& plan, const HtmlViewe
     nlohmann::json contacts = nlohmann::json::array();
     for (const PlanContact& c : s.contacts)
       contacts.push_back({{"limb", c.limb},
-                          {"p", vec(c.placement.translation())},
-                          {"n", vec(c.normal)},
+                          {"p", jsonVec3(c.placement.translation())},
+                          {"n", jsonVec3(c.normal)},
                           {"mu", c.friction},
                           {"obstacle", c.obstacle}});
-    states.push_back({{"root", vec(root)},
+    states.push_back({{"root", jsonVec3(root)},
                       {"broke", s.broke},
                       {"made", s.made},
                       {"robustness", std::isfinite(s.robustness) ? s.robustness : 0.0},
@@ -204,7 +204,7 @@ std::string planToHtml(const Problem& problem, const Plan& plan, const HtmlViewe
   data["states"] = std::move(states);
   data["poses"] = viewer::base64(poses);
   nlohmann::json guide = nlohmann::json::array();
-  for (const RootConfiguration& w : plan.guide.waypoints) guide.push_back(vec(w.position));
+  for (const RootConfiguration& w : plan.guide.waypoints) guide.push_back(jsonVec3(w.position));
   data["guide"] = std::move(guide);
 
   const auto& t = viewer::pageTemplate();

@@ -60,7 +60,7 @@ ExtraRootJoints readExtraJoints(const YamlReader& node, const RobotDescription& 
 
 // A root given as {root: POSE, extra_joints: {...}} or (start only) a full configuration
 // {configuration: {posture: NAME, root: POSE, joints: {NAME: value}}}.
-RootConfiguration readRoot(const YamlReader& node, const RobotDescription& robot, std::optional<VecX>* full) {
+RootConfiguration readProblemRoot(const YamlReader& node, const RobotDescription& robot, std::optional<VecX>* full) {
   if (full) {
     node.checkKeys({"root", "extra_joints", "configuration"});
   } else {
@@ -354,10 +354,10 @@ Problem parse(const YamlReader& top, const std::string& file) {
 
   std::optional<VecX> full;
   const YamlReader start = top["start"];
-  p.start = readRoot(start, robot, &full);
+  p.start = readProblemRoot(start, robot, &full);
   if (full) p.startConfiguration = StartConfiguration{*full};
   const YamlReader goal = top["goal"];
-  p.goal = readRoot(goal, robot, nullptr);
+  p.goal = readProblemRoot(goal, robot, nullptr);
   checkInBounds(start, p.start, p);
   checkInBounds(goal, p.goal, p);
   // Derived count: a guide is at least as long as the straight start-goal segment, so its key

@@ -23,13 +23,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
+struct LimitedRun {
   bool signaled = false;
   int code = -1;  ///< exit code, or the signal number when signaled
   std::string output;
 };
 
-std::string slurp(const fs::path& p) {
+std::string readAll(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream ss;
   ss << in.rdbuf();
@@ -38,7 +38,7 @@ std::string slurp(const fs::path& p) {
 
 // Runs the CLI with `args` (stdout and stderr through a pipe, which the limit does not apply
 // to), files limited to `maxBytes` bytes (0: no limit), SIGXFSZ ignored or not.
-Result runCli(const std::vector<std::string>& args, rlim_t maxBytes, bool ignoreXfsz) {
+LimitedRun runLimited(const std::vector<std::string>& args, rlim_t maxBytes, bool ignoreXfsz) {
   int pipefd[2];
   if (::pipe(pipefd) != 0) return {};
   const pid_t pid = fork();
@@ -61,7 +61,7 @@ Result runCli(const std::vector<std::string>& args, rlim_t maxBytes, bool ignore
     ::_exit(127);
   }
   ::close(pipefd[1]);
-  Result r;
+  LimitedRun r;
   char buf[4096];
   for (ssize_t n; (n = ::read(pipefd[0], buf, sizeof buf)) != 0;) {
     if (n < 0) {
@@ -100,41 +100,41 @@ class AtomicWrites : public ::testing::Test {
   // `args` writes `file` (in out/, which holds only it): it is written once without a limit,
   // then rewritten with a 64-byte limit, failing and killed; the first version must survive.
   void expectIntact(const std::vector<std::string>& args, const std::string& file) {
-    Result r = runCli(args, 0, false);
+    LimitedRun r = runLimited(args, 0, false);
     ASSERT_FALSE(r.signaled) << r.output;
     ASSERT_EQ(r.code, 0) << r.output;
-    const std::string previous = slurp(out / file);
+    const std::string previous = readAll(out / file);
     ASSERT_GT(previous.size(), 64u) << "the output must be larger than the limit";
     const std::set<std::string> before = entries(out);
 
-    r = runCli(args, 64, true);  // the write fails: EFBIG
+    r = runLimited(args, 64, true);  // the write fails: EFBIG
     EXPECT_FALSE(r.signaled);
     EXPECT_EQ(r.code, 1) << r.output;
     EXPECT_NE(r.output.find("cannot write: File too large"), std::string::npos) << r.output;
-    EXPECT_EQ(slurp(out / file), previous) << file << " changed by a failed write";
+    EXPECT_EQ(readAll(out / file), previous) << file << " changed by a failed write";
     EXPECT_EQ(entries(out), before) << "a failed write left a file behind";
 
-    r = runCli(args, 64, false);  // killed by SIGXFSZ in the middle of the write
+    r = runLimited(args, 64, false);  // killed by SIGXFSZ in the middle of the write
     EXPECT_TRUE(r.signaled) << r.output;
     EXPECT_EQ(r.code, SIGXFSZ);
-    EXPECT_EQ(slurp(out / file), previous) << file << " changed by an interrupted write";
+    EXPECT_EQ(readAll(out / file), previous) << file << " changed by an interrupted write";
     EXPECT_EQ(entries(out), before) << "an interrupted write left a file behind";
   }
 
   fs::path root, out;
 };
 
-const std::string kStairs = std::string(ACYCLIC_DATA_DIR) + "/problems/hrp2_stairs.yaml";
+const std::string kStairsProblem = std::string(ACYCLIC_DATA_DIR) + "/problems/hrp2_stairs.yaml";
 const std::string kHyqFlat = std::string(ACYCLIC_TEST_DATA_DIR) + "/planner/hyq_flat.yaml";
 
 }  // namespace
 
-TEST_F(AtomicWrites, Plan) { expectIntact({"plan", kStairs, "-o", (out / "plan.json").string()}, "plan.json"); }
+TEST_F(AtomicWrites, Plan) { expectIntact({"plan", kStairsProblem, "-o", (out / "plan.json").string()}, "plan.json"); }
 
 TEST_F(AtomicWrites, ViewerPage) {
   const fs::path plan = root / "plan.json";
-  ASSERT_EQ(runCli({"plan", kStairs, "-o", plan.string()}, 0, false).code, 0);
-  expectIntact({"view", kStairs, plan.string(), "-o", (out / "plan.html").string()}, "plan.html");
+  ASSERT_EQ(runLimited({"plan", kStairsProblem, "-o", plan.string()}, 0, false).code, 0);
+  expectIntact({"view", kStairsProblem, plan.string(), "-o", (out / "plan.html").string()}, "plan.html");
 }
 
 TEST_F(AtomicWrites, BenchReport) {

@@ -15,13 +15,13 @@
 
 namespace {
 
-struct CliRun {
+struct TimedRun {
   int code;
   std::string out;
   double seconds;
 };
 
-CliRun plan(const std::string& args) {
+TimedRun timedPlan(const std::string& args) {
   const std::string cmd = std::string(ACYCLIC_CLI_PATH) + " plan " + args + " 2>&1";
   const auto t0 = std::chrono::steady_clock::now();
   const acyclic::test::ShellRun r = acyclic::test::runShell(cmd);
@@ -37,13 +37,13 @@ TEST(TimeLimit, UnreachableGoalStopsAtTheLimitWithDiagnostics) {
   const std::string problem = std::string(ACYCLIC_TEST_DATA_DIR) + "/planner/hyq_unreachable.yaml";
   const std::string out = (dir / "unreachable.json").string();
   // Set-up first (ROM and sample caches on first use; not interruptible, see docs/reliability.md).
-  CliRun r = plan(problem + " --time-limit 0.000001 -o " + out);
+  TimedRun r = timedPlan(problem + " --time-limit 0.000001 -o " + out);
   ASSERT_EQ(r.code, 1) << r.out;
   EXPECT_NE(r.out.find("time_limit"), std::string::npos) << r.out;
 
   for (double limit : {5.0}) {
     SCOPED_TRACE(limit);
-    r = plan(problem + " --time-limit " + std::to_string(limit) + " -o " + out);
+    r = timedPlan(problem + " --time-limit " + std::to_string(limit) + " -o " + out);
     EXPECT_EQ(r.code, 1) << r.out;
     std::printf("time limit %.1f s: exit %d after %.3f s of wall-clock time (informative)\n", limit, r.code, r.seconds);
     // Where it failed: the guide (P1) found no path, after how long and how much search.

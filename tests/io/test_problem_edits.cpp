@@ -19,7 +19,7 @@ std::string problemWith(const std::string& edits) {
          "edits:\n" +
          edits;
 }
-std::string errorOf(const std::string& text) {
+std::string editErrorOf(const std::string& text) {
   try {
     loadProblemFromString(text, kBase + "inline.yaml");
   } catch (const InputError& e) {
@@ -58,20 +58,22 @@ TEST(ProblemEdits, ParsedInOrder) {
 }
 
 TEST(ProblemEdits, Errors) {
-  EXPECT_NE(errorOf(problemWith("  - at: {state: 3}\n    remove: [stepone]\n")).find("unknown obstacle 'stepone'"),
+  EXPECT_NE(editErrorOf(problemWith("  - at: {state: 3}\n    remove: [stepone]\n")).find("unknown obstacle 'stepone'"),
             std::string::npos);
   // Removed by the first edit: unknown to the second.
-  EXPECT_NE(errorOf(problemWith("  - at: {state: 1}\n    remove: [step1]\n"
-                                "  - at: {state: 2}\n    move: [{name: step1, pose: {xyz: [0, 0, 0]}}]\n"))
+  EXPECT_NE(editErrorOf(problemWith("  - at: {state: 1}\n    remove: [step1]\n"
+                                    "  - at: {state: 2}\n    move: [{name: step1, pose: {xyz: [0, 0, 0]}}]\n"))
                 .find("edits[1].move[0] (line"),
             std::string::npos);
-  EXPECT_NE(errorOf(problemWith("  - at: {state: 1}\n    add: [{name: floor, box: {size: [1, 1, 1]}}]\n"))
+  EXPECT_NE(editErrorOf(problemWith("  - at: {state: 1}\n    add: [{name: floor, box: {size: [1, 1, 1]}}]\n"))
                 .find("cannot add obstacle 'floor'"),
             std::string::npos);
-  EXPECT_NE(errorOf(problemWith("  - at: {state: 1, x: 2}\n    remove: [step1]\n")).find("exactly one of 'state'"),
+  EXPECT_NE(editErrorOf(problemWith("  - at: {state: 1, x: 2}\n    remove: [step1]\n")).find("exactly one of 'state'"),
             std::string::npos);
-  EXPECT_NE(errorOf(problemWith("  - at: {state: 1}\n")).find("at least one of remove, move, add"), std::string::npos);
-  EXPECT_NE(errorOf(problemWith("  - at: {state: 1}\n    delete: [step1]\n")).find("unknown key"), std::string::npos);
+  EXPECT_NE(editErrorOf(problemWith("  - at: {state: 1}\n")).find("at least one of remove, move, add"),
+            std::string::npos);
+  EXPECT_NE(editErrorOf(problemWith("  - at: {state: 1}\n    delete: [step1]\n")).find("unknown key"),
+            std::string::npos);
 }
 
 TEST(ProblemEdits, ShippedReplanningStory) {

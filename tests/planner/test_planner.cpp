@@ -16,17 +16,14 @@
 #include "acyclic/planner/planner.hpp"
 #include "acyclic/planner/verify.hpp"
 #include "acyclic/scene/scene_io.hpp"
+#include "planner/report_dump.hpp"
 #include "planner/scenario_problems.hpp"
 
 using namespace acyclic;
 
 namespace {
 
-std::string dump(const VerifyReport& r) {
-  std::string out;
-  for (const auto& v : r.violations) out += "[" + std::to_string(v.state) + " " + v.check + "] " + v.message + "\n";
-  return out;
-}
+using acyclic::test::dump;
 
 std::shared_ptr<const RobotDescription> robot(const std::string& name) { return test::scenarioRobot(name); }
 

@@ -6,16 +6,13 @@
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/se3.hpp"
 #include "acyclic/planner/verify.hpp"
+#include "planner/report_dump.hpp"
 #include "planner/scenario_problems.hpp"
 
 using namespace acyclic;
 
 namespace {
-std::string dump(const VerifyReport& r) {
-  std::string out;
-  for (const auto& v : r.violations) out += "[" + std::to_string(v.state) + " " + v.check + "] " + v.message + "\n";
-  return out;
-}
+using acyclic::test::dump;
 
 void expectSameState(const PlanState& a, const PlanState& b) {
   EXPECT_EQ(a.q, b.q);

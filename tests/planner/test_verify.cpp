@@ -6,6 +6,7 @@
 #include "acyclic/planner/verify.hpp"
 #include "acyclic/robot/kinematics.hpp"
 #include "planner/plan_fixture.hpp"
+#include "planner/report_dump.hpp"
 
 using namespace acyclic;
 
@@ -16,11 +17,7 @@ bool has(const VerifyReport& r, int state, const std::string& check, const std::
     if (v.state == state && v.check == check && v.message.find(text) != std::string::npos) return true;
   return false;
 }
-std::string dump(const VerifyReport& r) {
-  std::string out;
-  for (const auto& v : r.violations) out += "[" + std::to_string(v.state) + " " + v.check + "] " + v.message + "\n";
-  return out;
-}
+using acyclic::test::dump;
 }  // namespace
 
 TEST(Verify, HandBuiltPlanPasses) {

@@ -20,7 +20,7 @@ const RobotDescription& hyq() {
   static const RobotDescription d = loadRobotDescription(ACYCLIC_DATA_DIR "/robots/hyq/hyq.yaml");
   return d;
 }
-const RobotDescription& hrp2() {
+const RobotDescription& hrp2Description() {
   static const RobotDescription d = loadRobotDescription(ACYCLIC_DATA_DIR "/robots/hrp2/hrp2.yaml");
   return d;
 }
@@ -36,7 +36,7 @@ TEST(RomBuilder, EverySampleInsideHullAndRomInsideHull) {
   p.samples = 5000;
   p.convergence = 0;  // uniform only: exactly `samples` valid configurations
   p.seed = 3;
-  for (const RobotDescription* d : {&hyq(), &hrp2()}) {
+  for (const RobotDescription* d : {&hyq(), &hrp2Description()}) {
     for (int k = 0; k < static_cast<int>(d->limbs.size()); ++k) {
       SCOPED_TRACE(d->name + " " + d->limbs[static_cast<std::size_t>(k)].name);
       const RomBuildResult r = buildRom(*d, k, p);
@@ -152,7 +152,7 @@ TEST(RomBuilder, ConvergesBeforeTheSampleCapAndCoversTheReference) {
   // and covers at least 97 % of a reference hull of many more uniform samples (10^6 in
   // docs/reachability.md; 2 10^5 here to keep the test short).
   RomParameters p;
-  for (const auto& [d, k] : {std::pair<const RobotDescription*, int>{&hyq(), 0}, {&hrp2(), 2}}) {
+  for (const auto& [d, k] : {std::pair<const RobotDescription*, int>{&hyq(), 0}, {&hrp2Description(), 2}}) {
     SCOPED_TRACE(d->name + " " + d->limbs[static_cast<std::size_t>(k)].name);
     const RomBuildResult r = buildRom(*d, k, p);
     EXPECT_TRUE(r.converged);
@@ -181,7 +181,7 @@ TEST(RomBuilder, SupportPushOnlyAddsPointsAndSkipsShortLimbs) {
   RomParameters with, without;
   without.supportDirections = 0;
   {
-    const RomBuildResult a = buildRom(hrp2(), 0, without), b = buildRom(hrp2(), 0, with);
+    const RomBuildResult a = buildRom(hrp2Description(), 0, without), b = buildRom(hrp2Description(), 0, with);
     ASSERT_GT(b.points.size(), a.points.size());
     for (std::size_t i = 0; i < a.points.size(); ++i) ASSERT_EQ(a.points[i], b.points[i]) << i;
     for (const auto& x : a.points) ASSERT_TRUE(b.hull.contains(x, 1e-9));
@@ -197,7 +197,7 @@ TEST(RomBuilder, SupportPushOnlyAddsPointsAndSkipsShortLimbs) {
   EXPECT_EQ(a.points, b.points);
   EXPECT_EQ(a.hull.volume(), b.hull.volume());
   // Part of the cache key, so volumes built before the push are rebuilt.
-  EXPECT_NE(romCacheKey(hrp2(), 0, with), romCacheKey(hrp2(), 0, without));
+  EXPECT_NE(romCacheKey(hrp2Description(), 0, with), romCacheKey(hrp2Description(), 0, without));
 }
 
 TEST(RomBuilder, CoverageOfKnownPolytopes) {
@@ -247,7 +247,7 @@ TEST(RomCache, KeyedByContentNotByNames) {
   RomParameters p;
   EXPECT_EQ(romCacheKey(renamed, 1, p), romCacheKey(hyq(), 1, p));
   EXPECT_EQ(robotContentHash(renamed), robotContentHash(hyq()));
-  EXPECT_NE(robotContentHash(hrp2()), robotContentHash(hyq()));
+  EXPECT_NE(robotContentHash(hrp2Description()), robotContentHash(hyq()));
   // The limb definition and result-changing parameters are in the key.
   renamed.limbs[1].effectorOffset.z() -= 0.01;
   EXPECT_NE(romCacheKey(renamed, 1, p), romCacheKey(hyq(), 1, p));

@@ -56,7 +56,7 @@ Leg makeLeg() {
   return Leg(RobotModel::fromUrdfString(urdf, "leg.urdf"));
 }
 
-Scene floorScene() {
+Scene floorAndWall() {
   Scene s;
   s.add(Obstacle::box("floor", Vec3(4, 4, 0.1), makeIso(Vec3(0, 0, -0.05))));
   s.add(Obstacle::box("wall", Vec3(0.1, 4, 2), makeIso(Vec3(1, 0, 1))));
@@ -67,7 +67,7 @@ Scene floorScene() {
 TEST(RobotScene, StandingAboveTheFloorIsFreeAndLoweredCollidesWithTheFoot) {
   Leg leg = makeLeg();
   ASSERT_EQ(leg.collision.ngeometries(), 3);
-  const Scene s = floorScene();
+  const Scene s = floorAndWall();
   SceneQueryData data;
   RobotSceneResult r;
   // Foot bottom is 0.6 m below the root (shank bottom 0.5 m): root at 0.7 leaves 10 cm.
@@ -111,7 +111,7 @@ TEST(RobotScene, StandingAboveTheFloorIsFreeAndLoweredCollidesWithTheFoot) {
 
 TEST(RobotScene, SwingingTheLegIntoTheWall) {
   Leg leg = makeLeg();
-  const Scene s = floorScene();
+  const Scene s = floorAndWall();
   SceneQueryData data;
   RobotSceneResult r;
   // Root 0.55 m in front of the wall (its face at x = 0.95), well above the floor; the hip

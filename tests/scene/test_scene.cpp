@@ -11,7 +11,7 @@
 using namespace acyclic;
 
 namespace {
-fcl::CollisionObjectd boxObject(const Vec3& size, const Iso3& X) {
+fcl::CollisionObjectd boxCollisionObject(const Vec3& size, const Iso3& X) {
   fcl::CollisionObjectd o(std::make_shared<fcl::Boxd>(size), X);
   o.computeAABB();
   return o;
@@ -104,7 +104,7 @@ TEST(Scene, EditsUpdateTheBroadPhase) {
   s.add(Obstacle::box("floor", Vec3(4, 4, 0.1), makeIso(Vec3(0, 0, -0.05))));
   SceneQueryData data;
   CollisionResult r;
-  const fcl::CollisionObjectd probe = boxObject(Vec3(0.2, 0.2, 0.2), makeIso(Vec3(5, 0, 0)));
+  const fcl::CollisionObjectd probe = boxCollisionObject(Vec3(0.2, 0.2, 0.2), makeIso(Vec3(5, 0, 0)));
   EXPECT_FALSE(collide(s, probe, CollisionRequest{}, r, data));
 
   // Added after construction: found without any rebuild call.
@@ -116,7 +116,7 @@ TEST(Scene, EditsUpdateTheBroadPhase) {
   const Iso3 X = makeIso(Vec3(-5, 0, 0.075), Quat(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitX())));
   s.setPose("step", X);
   EXPECT_FALSE(collide(s, probe, CollisionRequest{}, r, data));
-  const fcl::CollisionObjectd probe2 = boxObject(Vec3(0.2, 0.2, 0.2), makeIso(Vec3(-5, 0, 0.1)));
+  const fcl::CollisionObjectd probe2 = boxCollisionObject(Vec3(0.2, 0.2, 0.2), makeIso(Vec3(-5, 0, 0.1)));
   ASSERT_TRUE(collide(s, probe2, CollisionRequest{}, r, data));
   EXPECT_EQ(r.obstacle, 1);
   const Obstacle& step = s.obstacle("step");
@@ -153,8 +153,10 @@ TEST(Scene, CloneIsIndependent) {
   EXPECT_EQ(s.obstacle("a").bvh(), c.obstacle("a").bvh());  // immutable BVH shared
   SceneQueryData data;
   CollisionResult r;
-  EXPECT_TRUE(collide(c, boxObject(Vec3::Constant(0.1), makeIso(Vec3(10.5, 0, 0))), CollisionRequest{}, r, data));
-  EXPECT_FALSE(collide(s, boxObject(Vec3::Constant(0.1), makeIso(Vec3(10.5, 0, 0))), CollisionRequest{}, r, data));
+  EXPECT_TRUE(
+      collide(c, boxCollisionObject(Vec3::Constant(0.1), makeIso(Vec3(10.5, 0, 0))), CollisionRequest{}, r, data));
+  EXPECT_FALSE(
+      collide(s, boxCollisionObject(Vec3::Constant(0.1), makeIso(Vec3(10.5, 0, 0))), CollisionRequest{}, r, data));
 }
 
 TEST(Scene, CollisionIsSurfaceBased) {
@@ -164,7 +166,7 @@ TEST(Scene, CollisionIsSurfaceBased) {
   s.add(Obstacle::box("big", Vec3::Ones()));
   SceneQueryData data;
   CollisionResult r;
-  EXPECT_FALSE(collide(s, boxObject(Vec3::Constant(0.1), Iso3::Identity()), CollisionRequest{}, r, data));
+  EXPECT_FALSE(collide(s, boxCollisionObject(Vec3::Constant(0.1), Iso3::Identity()), CollisionRequest{}, r, data));
   NearestPointResult n;
   ASSERT_TRUE(nearestSurfacePoint(s, Vec3::Zero(), NearestPointRequest{}, n, data));
   EXPECT_NEAR(n.distance, 0.5, 1e-12);

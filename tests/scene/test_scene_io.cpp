@@ -15,7 +15,7 @@ const std::string kData = ACYCLIC_TEST_DATA_DIR;
 const std::string kMeshes = kData + "/meshes";
 
 // The InputError message of loading `text` (base folder: the test meshes).
-std::string errorOf(const std::string& text) {
+std::string sceneErrorOf(const std::string& text) {
   try {
     loadSceneFromString(text, "s.yaml", kMeshes);
   } catch (const InputError& e) {
@@ -96,7 +96,7 @@ TEST(SceneIo, ExampleScenesLoad) {
 TEST(SceneIo, RelativePathsAreRelativeToTheFileOrBaseDir) {
   const Scene s = loadSceneFromString("obstacles:\n  - {name: m, mesh: cube.obj}\n", "inline", kMeshes);
   EXPECT_EQ(s.obstacle("m").sourcePath(), kMeshes + "/cube.obj");
-  EXPECT_EQ(errorOf("obstacles:\n  - {name: m, mesh: ../meshes/cube.obj}\n"), "(no InputError)");
+  EXPECT_EQ(sceneErrorOf("obstacles:\n  - {name: m, mesh: ../meshes/cube.obj}\n"), "(no InputError)");
 }
 
 TEST(SceneIo, EmptyObstacleListIsAnEmptyScene) {
@@ -104,51 +104,52 @@ TEST(SceneIo, EmptyObstacleListIsAnEmptyScene) {
 }
 
 TEST(SceneIo, ErrorsNameTheFileAndTheField) {
-  EXPECT_EQ(errorOf("obstacles:\n  - {name: a, mesh: nope.stl}\n"),
+  EXPECT_EQ(sceneErrorOf("obstacles:\n  - {name: a, mesh: nope.stl}\n"),
             "s.yaml: obstacles[0].mesh (line 2): mesh file not found ('" + kMeshes + "/nope.stl')");
   // A file without triangles: assimp's or core's message, always at the field, naming the file.
-  const std::string empty = errorOf("obstacles:\n  - {name: a, mesh: empty.obj}\n");
+  const std::string empty = sceneErrorOf("obstacles:\n  - {name: a, mesh: empty.obj}\n");
   EXPECT_EQ(empty.rfind("s.yaml: obstacles[0].mesh (line 2): ", 0), 0u) << empty;
   EXPECT_NE(empty.find("('" + kMeshes + "/empty.obj')"), std::string::npos) << empty;
-  EXPECT_NE(errorOf("obstacles:\n  - {name: a, mesh: garbage.stl}\n").find("s.yaml: obstacles[0].mesh (line 2): "),
+  EXPECT_NE(sceneErrorOf("obstacles:\n  - {name: a, mesh: garbage.stl}\n").find("s.yaml: obstacles[0].mesh (line 2): "),
             std::string::npos);
-  EXPECT_EQ(errorOf("obstacles:\n  - {name: a, box: {size: [1, 1, 1]}}\n  - {name: a, box: {size: [1, 1, 1]}}\n"),
+  EXPECT_EQ(sceneErrorOf("obstacles:\n  - {name: a, box: {size: [1, 1, 1]}}\n  - {name: a, box: {size: [1, 1, 1]}}\n"),
             "s.yaml: obstacles[1].name (line 3): duplicate obstacle name 'a' (names must be unique in a scene)");
-  EXPECT_EQ(errorOf("obstacles:\n  - {name: a, box: {size: [1, -1, 1]}}\n"),
+  EXPECT_EQ(sceneErrorOf("obstacles:\n  - {name: a, box: {size: [1, -1, 1]}}\n"),
             "s.yaml: obstacles[0].box.size (line 2): expected three positive numbers up to 1e4, got [1, -1, 1]");
-  EXPECT_EQ(errorOf("obstacles:\n  - {name: a, cylinder: {radius: 0, length: 1}}\n"),
+  EXPECT_EQ(sceneErrorOf("obstacles:\n  - {name: a, cylinder: {radius: 0, length: 1}}\n"),
             "s.yaml: obstacles[0].cylinder.radius (line 2): expected a positive number, got 0");
-  EXPECT_EQ(errorOf("obstacles:\n  - {name: a, cylinder: {radius: 1}}\n"),
+  EXPECT_EQ(sceneErrorOf("obstacles:\n  - {name: a, cylinder: {radius: 1}}\n"),
             "s.yaml: obstacles[0].cylinder.length: missing required field");
-  EXPECT_EQ(errorOf("obstacles:\n  - {name: a, box: {size: [1, .nan, 1]}}\n"),
+  EXPECT_EQ(sceneErrorOf("obstacles:\n  - {name: a, box: {size: [1, .nan, 1]}}\n"),
             "s.yaml: obstacles[0].box.size[1] (line 2): expected a finite number, got '.nan'");
-  EXPECT_EQ(errorOf("obstacles:\n  - {name: a, box: {size: [1, 1, 1]}, pose: {xyz: [0, 0, .inf]}}\n"),
+  EXPECT_EQ(sceneErrorOf("obstacles:\n  - {name: a, box: {size: [1, 1, 1]}, pose: {xyz: [0, 0, .inf]}}\n"),
             "s.yaml: obstacles[0].pose.xyz[2] (line 2): expected a finite number, got '.inf'");
-  EXPECT_EQ(errorOf("obstacles:\n  - {name: a, box: {size: [1, 1, 1]}, colour: red}\n"),
+  EXPECT_EQ(sceneErrorOf("obstacles:\n  - {name: a, box: {size: [1, 1, 1]}, colour: red}\n"),
             "s.yaml: obstacles[0].colour: unknown key (expected one of: name, box, cylinder, mesh, scale, pose, "
             "friction, contact)");
-  EXPECT_EQ(errorOf("obstacles:\n  - {name: a, box: {size: [1, 1, 1], radius: 2}}\n"),
+  EXPECT_EQ(sceneErrorOf("obstacles:\n  - {name: a, box: {size: [1, 1, 1], radius: 2}}\n"),
             "s.yaml: obstacles[0].box.radius: unknown key (expected one of: size)");
-  EXPECT_EQ(errorOf("obstacle: []\n"), "s.yaml: obstacle: unknown key (expected one of: obstacles)");
-  EXPECT_EQ(errorOf("obstacles:\n  - {name: a, box: {size: [1, 1, 1]}, mesh: cube.obj}\n"),
+  EXPECT_EQ(sceneErrorOf("obstacle: []\n"), "s.yaml: obstacle: unknown key (expected one of: obstacles)");
+  EXPECT_EQ(sceneErrorOf("obstacles:\n  - {name: a, box: {size: [1, 1, 1]}, mesh: cube.obj}\n"),
             "s.yaml: obstacles[0] (line 2): expected exactly one of box, cylinder, mesh for obstacle 'a', got 2");
-  EXPECT_EQ(errorOf("obstacles:\n  - {name: a}\n"),
+  EXPECT_EQ(sceneErrorOf("obstacles:\n  - {name: a}\n"),
             "s.yaml: obstacles[0] (line 2): expected exactly one of box, cylinder, mesh for obstacle 'a', got 0");
-  EXPECT_EQ(errorOf("obstacles:\n  - {box: {size: [1, 1, 1]}}\n"), "s.yaml: obstacles[0].name: missing required field");
-  EXPECT_EQ(errorOf("obstacles:\n  - {name: a, box: {size: [1, 1, 1]}, scale: [1, 1, 1]}\n"),
+  EXPECT_EQ(sceneErrorOf("obstacles:\n  - {box: {size: [1, 1, 1]}}\n"),
+            "s.yaml: obstacles[0].name: missing required field");
+  EXPECT_EQ(sceneErrorOf("obstacles:\n  - {name: a, box: {size: [1, 1, 1]}, scale: [1, 1, 1]}\n"),
             "s.yaml: obstacles[0].scale (line 2): scale applies to mesh obstacles only");
-  EXPECT_EQ(errorOf("obstacles:\n  - {name: a, mesh: cube.obj, scale: [1, 0, 1]}\n"),
+  EXPECT_EQ(sceneErrorOf("obstacles:\n  - {name: a, mesh: cube.obj, scale: [1, 0, 1]}\n"),
             "s.yaml: obstacles[0].scale (line 2): expected three positive numbers up to 1e4, got [1, 0, 1]");
-  EXPECT_EQ(errorOf("obstacles:\n  - {name: a, box: {size: [1, 1, 1]}, friction: -1}\n"),
+  EXPECT_EQ(sceneErrorOf("obstacles:\n  - {name: a, box: {size: [1, 1, 1]}, friction: -1}\n"),
             "s.yaml: obstacles[0].friction (line 2): expected a friction coefficient >= 0, got -1");
-  EXPECT_EQ(errorOf("obstacles:\n  - {name: a, box: {size: [1, 1, 1]}, contact: maybe}\n"),
+  EXPECT_EQ(sceneErrorOf("obstacles:\n  - {name: a, box: {size: [1, 1, 1]}, contact: maybe}\n"),
             "s.yaml: obstacles[0].contact (line 2): expected true or false, got 'maybe'");
-  EXPECT_EQ(errorOf("obstacles:\n  - {name: a, box: {size: [1, 1, 1]}, pose: {xyz: [0, 0, 0], quaternion: [0, 0, "
-                    "0, 2]}}\n")
+  EXPECT_EQ(sceneErrorOf("obstacles:\n  - {name: a, box: {size: [1, 1, 1]}, pose: {xyz: [0, 0, 0], quaternion: [0, 0, "
+                         "0, 2]}}\n")
                 .rfind("s.yaml: obstacles[0].pose", 0),
             0u);
-  EXPECT_EQ(errorOf("obstacles: {name: a}\n"), "s.yaml: obstacles (line 1): expected a list, got a map");
-  EXPECT_EQ(errorOf(""), "s.yaml: expected a map of fields, got nothing");
+  EXPECT_EQ(sceneErrorOf("obstacles: {name: a}\n"), "s.yaml: obstacles (line 1): expected a list, got a map");
+  EXPECT_EQ(sceneErrorOf(""), "s.yaml: expected a map of fields, got nothing");
   try {
     loadScene(kData + "/scenes/missing.yaml");
     FAIL() << "expected InputError";
