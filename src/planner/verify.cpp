@@ -45,20 +45,34 @@ double angleDeg(const Vec3& a, const Vec3& b) {
 
 // Smallest weighted distance from r to the guide polyline, and the arc length where it is
 // reached (the polyline sampled finely; the guide is piecewise interpolated).
-std::pair<double, double> distanceToGuide(const RootPath& guide, const RootConfiguration& r) {
+// Where root r lies on the guide, walking forward from arc length `from`: the first guide
+// point at or after `from` within `tolerance` of r (a guide may pass the same place twice: a
+// replan that steps back and then on again), else the nearest point of the whole guide.
+struct GuideMatch {
+  double distance = std::numeric_limits<double>::infinity();  ///< to the nearest guide point
+  double arc = 0;                                             ///< of the match
+  bool onGuideAhead = false;                                  ///< a point at or after `from` is within the tolerance
+};
+GuideMatch matchOnGuide(const RootPath& guide, const RootConfiguration& r, double from, double tolerance) {
   const double length = guide.length();
   const double h = 2e-4;
-  double best = std::numeric_limits<double>::infinity(), where = 0;
+  GuideMatch m;
   const int n = std::max(1, static_cast<int>(std::ceil(length / h)));
   for (int i = 0; i <= n; ++i) {
     const double s = length * i / n;
     const double d = rootDistance(guide.at(s), r);
-    if (d < best) {
-      best = d;
-      where = s;
+    if (s >= from && d <= tolerance) {
+      m.distance = std::min(m.distance, d);
+      m.arc = s;
+      m.onGuideAhead = true;
+      return m;
+    }
+    if (d < m.distance) {
+      m.distance = d;
+      m.arc = s;
     }
   }
-  return {best, where};
+  return m;
 }
 
 struct ActiveContact {
@@ -275,10 +289,14 @@ VerifyReport verifyPlan(const Problem& problem, const Plan& plan, const VerifyOp
     if (s.root.extraJoints.size() != fromQ.extraJoints.size() || rootDistance(fromQ, s.root) > o.rootTolerance)
       fail(si, "root", "the state's root does not match the root of its configuration");
     if (!plan.guide.empty()) {
-      const auto [d, arc] = distanceToGuide(plan.guide, fromQ);
-      if (d > o.rootTolerance) fail(si, "root", "root is " + num(d) + " (weighted) away from the guide path");
-      if (arc + o.rootTolerance < previousArc) fail(si, "root", "root moves backwards along the guide");
-      previousArc = std::max(previousArc, arc);
+      const GuideMatch m = matchOnGuide(plan.guide, fromQ, previousArc - o.rootTolerance, o.rootTolerance);
+      if (m.onGuideAhead) {
+        previousArc = std::max(previousArc, m.arc);
+      } else if (m.distance > o.rootTolerance) {
+        fail(si, "root", "root is " + num(m.distance) + " (weighted) away from the guide path");
+      } else {
+        fail(si, "root", "root moves backwards along the guide");
+      }
     }
     if (i == 0 && rootDistance(fromQ, problem.start) > o.rootTolerance)
       fail(si, "root", "the first state is not at the problem's start");

@@ -82,6 +82,40 @@ TEST(Verify, WrongBrokeMadeFieldsAndRootOffTheGuide) {
   EXPECT_TRUE(has(r2, 1, "root", "does not match the root of its configuration")) << dump(r2);
 }
 
+// A guide may pass the same roots twice (a replan that steps back, then on): each state is
+// matched forward along the guide from the previous one, not to the guide's nearest point.
+TEST(Verify, RootsFollowAGuideThatDoublesBack) {
+  auto roots = [](test::HyqPlanFixture& f, std::initializer_list<double> dx) {
+    const PlanState s0 = f.plan.states[0];
+    f.plan.states.clear();
+    for (double x : dx) {
+      PlanState s = s0;
+      s.q[0] += x;  // free-flyer x
+      s.root.position.x() += x;
+      f.plan.states.push_back(s);
+    }
+  };
+  auto rootViolations = [](const VerifyReport& r) {
+    std::string out;
+    for (const auto& v : r.violations)
+      if (v.check == "root") out += std::to_string(v.state) + ": " + v.message + "\n";
+    return out;
+  };
+  test::HyqPlanFixture f;
+  f.plan.status = "partial";  // the goal is not reached: only the path is checked here
+  RootConfiguration a = f.problem.start, b = a;
+  b.position.x() += 0.1;
+  f.plan.guide.waypoints = {a, b, a, b};
+  roots(f, {0, 0.05, 0.1, 0.05, 0, 0.05, 0.1});
+  EXPECT_EQ(rootViolations(verifyPlan(f.problem, f.plan)), "");
+
+  f.plan.guide.waypoints = {a, b};  // the same states on a guide that only goes forward
+  const VerifyReport r = verifyPlan(f.problem, f.plan);
+  EXPECT_TRUE(has(r, 3, "root", "root moves backwards along the guide")) << dump(r);
+  EXPECT_TRUE(has(r, 4, "root", "root moves backwards along the guide")) << dump(r);
+  EXPECT_FALSE(has(r, 2, "root", "")) << dump(r);
+}
+
 TEST(Verify, EmptyPlanIsAViolation) {
   test::HyqPlanFixture f;
   f.plan.states.clear();
