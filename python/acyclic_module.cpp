@@ -326,7 +326,11 @@ PYBIND11_MODULE(acyclic, m) {
       .def_readwrite("seed", &ProblemParameters::seed, "seeds every random choice")
       .def_readwrite("threads", &ProblemParameters::threads)
       .def_readwrite("simplify_guide", &ProblemParameters::simplifyGuide)
-      .def_readwrite("validation_resolution", &ProblemParameters::validationResolution);
+      .def_readwrite("validation_resolution", &ProblemParameters::validationResolution)
+      .def_readwrite("terrain_orientation", &ProblemParameters::terrainOrientation)
+      .def_readwrite("key_repairs", &ProblemParameters::keyRepairs, "P2 repaired keys per guide (0: off)")
+      .def_readonly("trunk_limb_links", &ProblemParameters::trunkLimbLinks,
+                    "applied when the problem file is loaded (W0 of the problem's copy of the robot)");
 
   py::class_<Problem, ProblemPtr>(m, "Problem",
                                   "A planning problem (docs/problem-format.md): robot, scene, start, goal, parameters.")

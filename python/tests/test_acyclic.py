@@ -98,6 +98,12 @@ def test_parameters_edited_in_place_and_time_limit(rubble):
     p.parameters.robustness = 5.0
     assert p.parameters.seed == 11 and rubble.parameters.seed == 0
     assert p.parameters.robustness == 5.0
+    assert p.parameters.key_repairs == 6 and p.parameters.terrain_orientation is False
+    p.parameters.key_repairs = 0  # the paper's Algorithm 1 (no key repair)
+    assert p.parameters.key_repairs == 0 and rubble.parameters.key_repairs == 6
+    assert p.parameters.trunk_limb_links == 0
+    with pytest.raises(AttributeError):
+        p.parameters.trunk_limb_links = 2  # applied at load: read-only here
     r = acyclic.plan(p, time_limit=1e-6)
     assert r.status == "time_limit", r.message
     assert p.parameters.time_limit == rubble.parameters.time_limit
