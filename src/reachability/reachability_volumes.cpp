@@ -65,11 +65,8 @@ ReachabilityVolumes::ReachabilityVolumes(const RobotDescription& d, std::vector<
     std::vector<ChainJoint> chain = b.joint > 0 ? bodyChain(d, b.joint) : std::vector<ChainJoint>{};
     const bool moves = std::any_of(chain.begin(), chain.end(), [](const ChainJoint& c) { return c.extraIndex >= 0; });
     if (!moves) chain.clear();
-    // X_JB from the default posture, where X_RB(reference values) = X_RB as described.
-    ExtraRootJoints reference(static_cast<Eigen::Index>(d.extraRootJoints.size()));
-    for (const ChainJoint& c : chain)
-      if (c.extraIndex >= 0) reference[c.extraIndex] = c.reference;
-    trunk_.X_JB.push_back(moves ? chainPlacement(chain, reference).inverse() * b.X_RB : Iso3::Identity());
+    // X_JB from the default posture (no extra values given: every joint at its reference).
+    trunk_.X_JB.push_back(moves ? chainPlacement(chain, ExtraRootJoints()).inverse() * b.X_RB : Iso3::Identity());
     trunk_.chains.push_back(std::move(chain));
   }
   extraJoints_ = static_cast<int>(d.extraRootJoints.size());
