@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace acyclic {
 
@@ -73,23 +74,233 @@ ACYCLIC_VECTOR_CLONES void childTests(bool edges, const float* __restrict cx, co
     childTestsT<false>(cx, cy, cz, hx, hy, hz, bounds, list, n, reach, keep);
 }
 
+// Obstacles with more triangles than this enter the query as their BVH's root node, refined
+// during the descent only where the octree's boxes are near (multi-resolution: the cost follows
+// the samples near the scene, not the triangle density). Smaller ones are read triangle by
+// triangle (trianglesNear), which costs less for them.
+constexpr std::size_t kNodeTriangles = 4096;
+
+// The box in L of a BVH node (its OBB in the obstacle frame O moved by X_LO), widened by a
+// rounding slack: it contains every triangle under the node.
+inline void nodeBox(const fcl::OBBd& obb, const CandidateQueryData::Frame& X_LO, Vec3& c, Vec3& h) {
+  c = X_LO.R * obb.To + X_LO.p;
+  h = (X_LO.R * obb.axis).cwiseAbs() * obb.extent;
+  h.array() += 1e-9 * (1 + c.cwiseAbs().maxCoeff() + h.maxCoeff());
+}
+
+// Triangle t of obstacle o (scene index) prepared for the query (in L) under its filters: world
+// AABB in the query's world box, normal in the cone, facing the limb root, AABB in L in the
+// database's box, not degenerate. One function for every caller: the same bits everywhere.
+bool prepareTriangle(const CandidateQueryData::Query& q, const Obstacle& ob, int o, std::size_t t,
+                     CandidateQueryData::Triangle& T, CandidateQueryData::Plane& P) {
+  const TriangleMesh& mesh = ob.worldMesh();
+  const Vec3& nW = ob.worldNormals()[t];
+  const Vec3i& tri = mesh.triangles[t];
+  const Vec3& a = mesh.vertices[static_cast<std::size_t>(tri[0])];
+  const Vec3& b = mesh.vertices[static_cast<std::size_t>(tri[1])];
+  const Vec3& c = mesh.vertices[static_cast<std::size_t>(tri[2])];
+  const Vec3 lo = a.cwiseMin(b).cwiseMin(c), hi = a.cwiseMax(b).cwiseMax(c);
+  if ((lo.array() > q.boxW.max().array()).any() || (hi.array() < q.boxW.min().array()).any()) return false;
+  if (q.cone && !(nW.dot(q.up) >= q.minDot)) return false;
+  if (q.facing && !(nW.dot(q.limbRootW - a) > 0)) return false;
+  T.a = q.X_LW * a;
+  T.b = q.X_LW * b;
+  T.c = q.X_LW * c;
+  T.n = q.X_LW.linear() * nW;
+  T.lo = T.a.cwiseMin(T.b).cwiseMin(T.c);
+  T.hi = T.a.cwiseMax(T.b).cwiseMax(T.c);
+  if ((T.lo.array() > q.boxL.max().array()).any() || (T.hi.array() < q.boxL.min().array()).any()) return false;
+  if (T.n.squaredNorm() < 0.5) return false;  // degenerate triangle: no surface, no normal
+  T.n.normalize();
+  T.nAbsSum = T.n.cwiseAbs().sum();
+  T.ea = T.n.cross(T.b - T.a).normalized();
+  T.eb = T.n.cross(T.c - T.b).normalized();
+  T.ec = T.n.cross(T.a - T.c).normalized();
+  if (T.ea.dot(T.c - T.a) < 0) {  // normal and winding disagree: flip the inside test
+    T.ea = -T.ea;
+    T.eb = -T.eb;
+    T.ec = -T.ec;
+  }
+  T.nW = nW;
+  T.obstacle = o;
+  T.triangle = static_cast<int>(t);
+  T.node = -1;
+  for (int k = 0; k < 3; ++k) {
+    P.n[k] = T.n[k];
+    P.ea[k] = T.ea[k];
+    P.eb[k] = T.eb[k];
+    P.ec[k] = T.ec[k];
+  }
+  P.na = T.n.dot(T.a);
+  P.ka = T.ea.dot(T.a);
+  P.kb = T.eb.dot(T.b);
+  P.kc = T.ec.dot(T.c);
+  return true;
+}
+
+// The float box (centre, half sizes rounded up, covering the centre's rounding) of [lo, hi].
+inline void floatBox(const Vec3& lo, const Vec3& hi, CandidateQueryData::NodeBound& B) {
+  for (int a = 0; a < 3; ++a) {
+    const double c = 0.5 * (lo[a] + hi[a]);
+    B.c[a] = static_cast<float>(c);
+    const double need = std::max(hi[a] - static_cast<double>(B.c[a]), static_cast<double>(B.c[a]) - lo[a]);
+    // Rounded up: the nearest float errs by at most 2^-24 relative, the factor adds 2^-22.
+    B.h[a] = static_cast<float>(need * (1 + 0x1p-22));
+  }
+}
+
+// Appends a prepared triangle to the query's elements. @return its index.
+int addTriangle(CandidateQueryData& data, const CandidateQueryData::Triangle& T, const CandidateQueryData::Plane& P) {
+  data.triangles.push_back(T);
+  CandidateQueryData::NodeBound B;
+  floatBox(T.lo, T.hi, B);
+  for (int a = 0; a < 3; ++a) {
+    B.n[a] = static_cast<float>(T.n[a]);
+    B.nAbs[a] = std::abs(B.n[a]);
+  }
+  B.na = static_cast<float>(P.na);
+  B.pad0 = 0;
+  const Vec3* edges[3] = {&T.ea, &T.eb, &T.ec};
+  const double offsets[3] = {P.ka, P.kb, P.kc};
+  for (int k = 0; k < 3; ++k) {
+    for (int a = 0; a < 3; ++a) {
+      B.e[k][a] = static_cast<float>((*edges[k])[a]);
+      B.eAbs[k][a] = std::abs(B.e[k][a]);
+    }
+    B.k[k] = static_cast<float>(offsets[k]);
+    B.pad1[k] = 0;
+  }
+  data.bounds.push_back(B);
+  data.planes.push_back(P);
+  CandidateQueryData::FloatPlane F;
+  const double values[16] = {P.n[0],  P.n[1],  P.n[2],  P.na, P.ea[0], P.ea[1], P.ea[2], P.ka,
+                             P.eb[0], P.eb[1], P.eb[2], P.kb, P.ec[0], P.ec[1], P.ec[2], P.kc};
+  for (int i = 0; i < 16; ++i) F.v[i] = static_cast<float>(values[i]);
+  data.floatPlanes.push_back(F);
+  return static_cast<int>(data.triangles.size() - 1);
+}
+
+// Appends BVH node `node` of obstacle o, of box (c, h) in L, as an element: the node tests see
+// only its AABB (no plane: zero normal, no edge: offsets far below any reach).
+int addNode(CandidateQueryData& data, int o, int node, const Vec3& c, const Vec3& h) {
+  // Only the fields a node uses are set (the triangle's are never read for a node).
+  CandidateQueryData::Triangle& T = data.triangles.emplace_back();
+  T.obstacle = o;
+  T.triangle = -1;
+  T.node = node;
+  T.lo = c - h;
+  T.hi = c + h;
+  CandidateQueryData::NodeBound& B = data.bounds.emplace_back();
+  floatBox(T.lo, T.hi, B);
+  for (int k = 0; k < 3; ++k) B.k[k] = -1e30f;
+  data.planes.emplace_back();
+  data.floatPlanes.emplace_back();
+  ++data.nodeElements;
+  return static_cast<int>(data.triangles.size() - 1);
+}
+
+// The gap between the box (c, h) and [lo, hi] along the axis farthest apart (<= 0: they overlap).
+inline double boxGap(const Vec3& c, const Vec3& h, const Vec3& lo, const Vec3& hi) {
+  const Vec3 pc = 0.5 * (lo + hi), ph = 0.5 * (hi - lo);
+  return ((c - pc).cwiseAbs() - (h + ph)).maxCoeff();
+}
+
 // Depth-first descent of the database's linear octree (nodes with the bounds of their
 // samples): keeps at each node the triangles that may be within eps of its samples' box and
 // records the nodes of level `blockLevel` as blocks.
 struct Traversal {
   const LimbSampleDatabase& db;
+  const Scene& scene;
   float reach;  // eps plus the float tests' error bound
   CandidateQueryData& data;
   CandidateResult& result;
   int blockLevel;
+
+  int* list(std::size_t at, std::size_t count) {
+    if (data.active.size() < at + count) data.active.resize(std::max(2 * data.active.size(), at + count));
+    return data.active.data() + at;
+  }
+
+  // Refines the node elements of [begin, end) larger than the biggest of the nodes
+  // [first, first + k) of `level` into their sub-nodes (or triangles) within reach of those
+  // nodes' union box, down to that size. @return the end of the new list written at `end`, or
+  // 0 when no element needed it.
+  std::size_t refine(int level, int first, int k, std::size_t begin, std::size_t end) {
+    const LimbSampleDatabase::IndexBoxes& f = db.indexBoxes(level);
+    const std::vector<LimbSampleDatabase::IndexNode>& nodes = db.indexLevel(level);
+    // Nodes are refined to the children's size, not below eps / 2: smaller ones would prune
+    // little more and only add elements (the exact test descends them per sample).
+    float size = 0.5f * reach;
+    Vec3 lo = Vec3::Constant(HUGE_VAL), hi = Vec3::Constant(-HUGE_VAL);
+    for (int j = 0; j < k; ++j) {
+      const auto o = static_cast<std::size_t>(first + j);
+      size = std::max({size, f.h[0][o], f.h[1][o], f.h[2][o]});
+      lo = lo.cwiseMin(Vec3(nodes[o].lo[0], nodes[o].lo[1], nodes[o].lo[2]));
+      hi = hi.cwiseMax(Vec3(nodes[o].hi[0], nodes[o].hi[1], nodes[o].hi[2]));
+    }
+    auto big = [&](int e) {
+      const CandidateQueryData::NodeBound& B = data.bounds[static_cast<std::size_t>(e)];
+      return data.triangles[static_cast<std::size_t>(e)].node >= 0 && std::max({B.h[0], B.h[1], B.h[2]}) > size;
+    };
+    bool any = false;
+    for (std::size_t i = begin; i < end && !any; ++i) any = big(data.active[i]);
+    if (!any) return 0;
+    std::size_t w = end;
+    auto push = [&](int e) { *list(w++, 1) = e; };
+    std::vector<int>& stack = data.bvhStack;
+    for (std::size_t i = begin; i < end; ++i) {
+      const int e = data.active[i];
+      if (!big(e)) {
+        push(e);
+        continue;
+      }
+      const int o = data.triangles[static_cast<std::size_t>(e)].obstacle;
+      const Obstacle& ob = scene.obstacle(static_cast<std::size_t>(o));
+      const ObstacleBvh& bvh = *ob.bvh();
+      const CandidateQueryData::Frame& X_LO = data.frames[static_cast<std::size_t>(o)];
+      stack.clear();
+      stack.push_back(data.triangles[static_cast<std::size_t>(e)].node);
+      while (!stack.empty()) {
+        const auto& node = bvh.getBV(stack.back());
+        stack.pop_back();
+        for (const int child : {node.leftChild(), node.rightChild()}) {
+          const auto& cb = bvh.getBV(child);
+          if (cb.isLeaf()) {
+            CandidateQueryData::Triangle T;
+            CandidateQueryData::Plane P;
+            if (!prepareTriangle(data.query, ob, o, static_cast<std::size_t>(cb.primitiveId()), T, P)) continue;
+            if (boxGap(0.5 * (T.lo + T.hi), 0.5 * (T.hi - T.lo), lo, hi) > reach) continue;
+            push(addTriangle(data, T, P));
+            continue;
+          }
+          Vec3 c, h;
+          nodeBox(cb.bv.obb, X_LO, c, h);
+          if (boxGap(c, h, lo, hi) > reach) continue;
+          if (h.maxCoeff() <= size)
+            push(addNode(data, o, child, c, h));
+          else
+            stack.push_back(child);
+        }
+      }
+    }
+    return w;
+  }
 
   // The nodes [first, last) (at most 8) of `level`, each with the triangles of
   // data.active[begin, end) that it may be within eps of; data.active[end, ...) is free
   // scratch. `same`: a single node holding the same samples as its parent, hence the same
   // box: no new test.
   void visit(int level, int first, int last, std::size_t begin, std::size_t end, bool same) {
-    const std::size_t n = end - begin;
     const int k = last - first;
+    if (!same && data.nodeElements > 0) {
+      const std::size_t w = refine(level, first, k, begin, end);
+      if (w > 0) {
+        begin = end;
+        end = w;
+      }
+    }
+    const std::size_t n = end - begin;
+    list(end, static_cast<std::size_t>(k) * n);  // room for the children's lists
     if (!same) {
       const LimbSampleDatabase::IndexBoxes& f = db.indexBoxes(level);
       if (data.keep.size() < 8 * n) data.keep.resize(8 * n);
@@ -127,11 +338,15 @@ struct Traversal {
         const std::size_t base = static_cast<std::size_t>(data.blockTriangleCount);
         if (data.blockTriangles.size() < base + counts[j])
           data.blockTriangles.resize(std::max(2 * data.blockTriangles.size(), base + counts[j]));
-        std::copy(data.active.begin() + static_cast<std::ptrdiff_t>(b),
-                  data.active.begin() + static_cast<std::ptrdiff_t>(e),
-                  data.blockTriangles.begin() + static_cast<std::ptrdiff_t>(base));
+        bool hasNodes = false;
+        for (std::size_t i = b; i < e; ++i) {
+          const int t = data.active[i];
+          data.blockTriangles[base + (i - b)] = t;
+          hasNodes = hasNodes || data.triangles[static_cast<std::size_t>(t)].node >= 0;
+        }
         data.blockTriangleCount += static_cast<int>(counts[j]);
-        data.blocks.push_back({node.first, node.last, static_cast<int>(base), static_cast<int>(base + counts[j])});
+        data.blocks.push_back(
+            {node.first, node.last, static_cast<int>(base), static_cast<int>(base + counts[j]), hasNodes});
         continue;
       }
       // A later sibling's list lies after this one: the descent's scratch starts past all k.
@@ -141,6 +356,7 @@ struct Traversal {
       } else {
         // Move the list to the scratch start so the child's own scratch does not overwrite
         // the siblings' lists.
+        list(scratch, counts[j]);
         std::copy(data.active.begin() + static_cast<std::ptrdiff_t>(b),
                   data.active.begin() + static_cast<std::ptrdiff_t>(e),
                   data.active.begin() + static_cast<std::ptrdiff_t>(scratch));
@@ -214,104 +430,54 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
   data.floatPlanes.clear();
   data.blocks.clear();
   data.blockTriangleCount = 0;
+  data.nodeElements = 0;
+  data.nearTriangles.clear();
   if (db.size() == 0 || scene.empty()) return;
   const double eps = std::max(0.0, request.epsilon);
   // The database's bounds inflated by eps, in L and as a world AABB.
-  Eigen::AlignedBox3d boxL = db.bounds();
-  boxL.min().array() -= eps;
-  boxL.max().array() += eps;
-  Eigen::AlignedBox3d boxW;
-  boxW.setEmpty();
-  for (int i = 0; i < 8; ++i) boxW.extend(X_WL * boxL.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)));
-  double offsets = 0;  // largest plane / edge offset of the kept triangles
+  CandidateQueryData::Query& q = data.query;
+  q.boxL = db.bounds();
+  q.boxL.min().array() -= eps;
+  q.boxL.max().array() += eps;
+  q.boxW.setEmpty();
+  for (int i = 0; i < 8; ++i) q.boxW.extend(X_WL * q.boxL.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)));
   const Iso3 X_LW = X_WL.inverse();
-  const bool coneFilter = request.maxNormalAngle < M_PI;
-  const double minDot = std::cos(request.maxNormalAngle);
-  const Vec3 up = request.normalDirection.normalized();
+  q.X_LW = X_LW;
+  q.limbRootW = X_WL.translation();
+  q.cone = request.maxNormalAngle < M_PI;
+  q.minDot = std::cos(request.maxNormalAngle);
+  q.up = request.normalDirection.normalized();
+  q.facing = request.facingLimbRoot;
+  double offsets = 0;  // largest plane / edge offset of the kept triangles
   for (std::size_t o = 0; o < scene.size(); ++o) {
     const Obstacle& ob = scene.obstacle(o);
-    if (!request.filter.accepts(ob) || !ob.bounds().intersects(boxW)) continue;
-    const TriangleMesh& mesh = ob.worldMesh();
-    const std::vector<Vec3>& normals = ob.worldNormals();
-    trianglesNear(ob, boxW, data.nearTriangles, data.bvhStack);
+    if (!request.filter.accepts(ob) || !ob.bounds().intersects(q.boxW)) continue;
+    if (ob.triangleCount() > kNodeTriangles) {
+      // The root node stands for the obstacle; the descent refines it near the samples. Every
+      // vertex lies in the obstacle's bounds: the norm of their farthest corner in L bounds the
+      // offsets of any triangle the refinement may add.
+      if (data.frames.size() < scene.size()) data.frames.resize(scene.size());
+      CandidateQueryData::Frame& F = data.frames[o];
+      F.R = X_LW.linear() * ob.pose().linear();
+      F.p = X_LW * ob.pose().translation();
+      for (int i = 0; i < 8; ++i)
+        offsets =
+            std::max(offsets, (X_LW * ob.bounds().corner(static_cast<Eigen::AlignedBox3d::CornerType>(i))).norm());
+      Vec3 c, h;
+      nodeBox(ob.bvh()->getBV(0).bv.obb, F, c, h);
+      if (boxGap(c, h, q.boxL.min(), q.boxL.max()) <= 0) addNode(data, static_cast<int>(o), 0, c, h);
+      continue;
+    }
+    trianglesNear(ob, q.boxW, data.nearTriangles, data.bvhStack);
     for (const int ti : data.nearTriangles) {
-      const auto t = static_cast<std::size_t>(ti);
-      const Vec3i& tri = mesh.triangles[t];
-      const Vec3& a = mesh.vertices[static_cast<std::size_t>(tri[0])];
-      const Vec3& b = mesh.vertices[static_cast<std::size_t>(tri[1])];
-      const Vec3& c = mesh.vertices[static_cast<std::size_t>(tri[2])];
-      const Vec3 lo = a.cwiseMin(b).cwiseMin(c), hi = a.cwiseMax(b).cwiseMax(c);
-      if ((lo.array() > boxW.max().array()).any() || (hi.array() < boxW.min().array()).any()) continue;
-      if (coneFilter && !(normals[t].dot(up) >= minDot)) continue;
-      if (request.facingLimbRoot && !(normals[t].dot(X_WL.translation() - a) > 0)) continue;
       CandidateQueryData::Triangle T;
-      T.a = X_LW * a;
-      T.b = X_LW * b;
-      T.c = X_LW * c;
-      T.n = X_LW.linear() * normals[t];
-      T.lo = T.a.cwiseMin(T.b).cwiseMin(T.c);
-      T.hi = T.a.cwiseMax(T.b).cwiseMax(T.c);
-      if ((T.lo.array() > boxL.max().array()).any() || (T.hi.array() < boxL.min().array()).any()) continue;
-      if (T.n.squaredNorm() < 0.5) continue;  // degenerate triangle: no surface, no normal
-      T.n.normalize();
-      T.nAbsSum = T.n.cwiseAbs().sum();
-      T.ea = T.n.cross(T.b - T.a).normalized();
-      T.eb = T.n.cross(T.c - T.b).normalized();
-      T.ec = T.n.cross(T.a - T.c).normalized();
-      if (T.ea.dot(T.c - T.a) < 0) {  // normal and winding disagree: flip the inside test
-        T.ea = -T.ea;
-        T.eb = -T.eb;
-        T.ec = -T.ec;
-      }
-      T.nW = normals[t];
-      T.obstacle = static_cast<int>(o);
-      T.triangle = static_cast<int>(t);
-      data.triangles.push_back(T);
-      CandidateQueryData::NodeBound B;
-      for (int a = 0; a < 3; ++a) {
-        const double c = 0.5 * (T.lo[a] + T.hi[a]);
-        B.c[a] = static_cast<float>(c);
-        // Half size rounded up, covering the centre's rounding: the float box contains the AABB.
-        const double need = std::max(T.hi[a] - static_cast<double>(B.c[a]), static_cast<double>(B.c[a]) - T.lo[a]);
-        // Rounded up: the nearest float errs by at most 2^-24 relative, the factor adds 2^-22.
-        B.h[a] = static_cast<float>(need * (1 + 0x1p-22));
-        B.n[a] = static_cast<float>(T.n[a]);
-        B.nAbs[a] = std::abs(B.n[a]);
-      }
-      B.na = static_cast<float>(T.n.dot(T.a));
-      B.pad0 = 0;
-      const Vec3* edges[3] = {&T.ea, &T.eb, &T.ec};
-      const Vec3* from[3] = {&T.a, &T.b, &T.c};
-      for (int k = 0; k < 3; ++k) {
-        for (int a = 0; a < 3; ++a) {
-          B.e[k][a] = static_cast<float>((*edges[k])[a]);
-          B.eAbs[k][a] = std::abs(B.e[k][a]);
-        }
-        B.k[k] = static_cast<float>(edges[k]->dot(*from[k]));
-        B.pad1[k] = 0;
-      }
-      data.bounds.push_back(B);
       CandidateQueryData::Plane P;
-      for (int a = 0; a < 3; ++a) {
-        P.n[a] = T.n[a];
-        P.ea[a] = T.ea[a];
-        P.eb[a] = T.eb[a];
-        P.ec[a] = T.ec[a];
-      }
-      P.na = T.n.dot(T.a);
-      P.ka = T.ea.dot(T.a);
-      P.kb = T.eb.dot(T.b);
-      P.kc = T.ec.dot(T.c);
-      data.planes.push_back(P);
-      CandidateQueryData::FloatPlane F;
-      const double values[16] = {P.n[0],  P.n[1],  P.n[2],  P.na, P.ea[0], P.ea[1], P.ea[2], P.ka,
-                                 P.eb[0], P.eb[1], P.eb[2], P.kb, P.ec[0], P.ec[1], P.ec[2], P.kc};
-      for (int i = 0; i < 16; ++i) F.v[i] = static_cast<float>(values[i]);
-      data.floatPlanes.push_back(F);
+      if (!prepareTriangle(q, ob, static_cast<int>(o), static_cast<std::size_t>(ti), T, P)) continue;
+      addTriangle(data, T, P);
       offsets = std::max({offsets, std::abs(P.na), std::abs(P.ka), std::abs(P.kb), std::abs(P.kc)});
     }
   }
-  result.trianglesConsidered = static_cast<int>(data.triangles.size());
+  result.trianglesConsidered = static_cast<int>(data.triangles.size()) - data.nodeElements;
   if (data.triangles.empty()) return;
   // The block filter's float distances n.p - k (|n| = 1) err by less than about 8 float
   // epsilons (6e-8) times |p|_1 + |k| (rounding of p, n and k, three products and sums, the
@@ -320,7 +486,7 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
   const Vec3 extent = db.bounds().min().cwiseAbs().cwiseMax(db.bounds().max().cwiseAbs());
   data.floatMargin = 1e-6 + 4e-6 * (extent.sum() + offsets);
   // Triangle lists: each level of the descent uses at most 9 lists of at most all the
-  // triangles (its nodes' lists and the next level's input).
+  // triangles (its nodes' lists and the next level's input); refined lists grow it on demand.
   const std::size_t nt = data.triangles.size();
   const int top = db.indexLevels() - 1;
   const std::size_t room = nt * (9 * static_cast<std::size_t>(top + 1) + 1);
@@ -329,11 +495,12 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
   // The float node tests err by less than floatMargin (as the block filter's distances):
   // widening their reach by it keeps every triangle the exact test could accept.
   const float reach = static_cast<float>(eps + kSlack + data.floatMargin);
-  Traversal tr{db, reach, data, result, std::min(top, std::max(0, request.blockLevels))};
+  Traversal tr{db, scene, reach, data, result, std::min(top, std::max(0, request.blockLevels))};
   // Children are visited in Morton order and samples are stored in that order: blocks come
   // out by increasing sample index.
   const int topCount = static_cast<int>(db.indexLevel(top).size());
   for (int i = 0; i < topCount; i += 8) tr.visit(top, i, std::min(topCount, i + 8), 0, nt, false);
+  result.trianglesConsidered = static_cast<int>(data.triangles.size()) - data.nodeElements;
 }
 
 namespace {
@@ -349,6 +516,11 @@ inline Vec3 pointOnTriangle(const CandidateQueryData& data, int ti, const Vec3& 
   }
   const CandidateQueryData::Triangle& T = data.triangles[static_cast<std::size_t>(ti)];
   return closestPointOnTriangle(p, T.a, T.b, T.c);
+}
+
+// Scene order of a triangle: ties between equally near triangles go to the lowest key.
+inline std::int64_t keyOf(const CandidateQueryData::Triangle& T) {
+  return (static_cast<std::int64_t>(T.obstacle) << 32) | static_cast<std::uint32_t>(T.triangle);
 }
 
 // Nearest of the triangles tris[0, count) to p within sqrt(best): updates best (squared
@@ -371,8 +543,9 @@ inline bool nearestTriangle(const CandidateQueryData& data, const int* tris, int
     if (dp * dp + out * out > best) continue;
     const Vec3 x = pointOnTriangle(data, ti, p, dp, out);
     const double d2 = (x - p).squaredNorm();
-    // Triangles are in scene order: on a tie the first (lowest obstacle, triangle) wins.
-    if (d2 < best || (d2 == best && !found && bestT < 0)) {
+    // On a tie the first in scene order (lowest obstacle, triangle) wins, whatever the list's order.
+    if (d2 < best || (d2 == best && (bestT < 0 || keyOf(data.triangles[static_cast<std::size_t>(ti)]) <
+                                                      keyOf(data.triangles[static_cast<std::size_t>(bestT)])))) {
       best = d2;
       bestT = ti;
       bestPoint = x;
@@ -382,9 +555,8 @@ inline bool nearestTriangle(const CandidateQueryData& data, const int* tris, int
   return found;
 }
 
-void fillCandidate(const Iso3& X_WL, const CandidateQueryData& data, int sample, double best, int bestT,
+void fillCandidate(const Iso3& X_WL, const CandidateQueryData::Triangle& T, int sample, double best,
                    const Vec3& bestPoint, Candidate& out) {
-  const CandidateQueryData::Triangle& T = data.triangles[static_cast<std::size_t>(bestT)];
   out.sample = sample;
   out.distance = std::sqrt(best);
   out.point = X_WL * bestPoint;
@@ -393,12 +565,98 @@ void fillCandidate(const Iso3& X_WL, const CandidateQueryData& data, int sample,
   out.normal = T.nW;
 }
 
+void fillCandidate(const Iso3& X_WL, const CandidateQueryData& data, int sample, double best, int bestT,
+                   const Vec3& bestPoint, Candidate& out) {
+  fillCandidate(X_WL, data.triangles[static_cast<std::size_t>(bestT)], sample, best, bestPoint, out);
+}
+
+// The nearest usable triangle of a block whose elements include BVH nodes (branch and bound in
+// their subtrees), by the exact arithmetic and tie rule of nearestTriangle.
+struct Nearest {
+  double best = 0;   // squared distance: eps^2, then the best's
+  int element = -1;  // the best's element index, or -1 when it came from a node's subtree
+  bool found = false;
+  CandidateQueryData::Triangle T;  // the best triangle and its plane (prepared for the query)
+  CandidateQueryData::Plane P;
+  Vec3 point;
+};
+
+inline void consider(const CandidateQueryData::Triangle& T, const CandidateQueryData::Plane& P, const Vec3& p,
+                     int element, Nearest& r) {
+  const double dp = dot3(P.n, p) - P.na;
+  if (dp * dp > r.best) return;
+  const double sa = dot3(P.ea, p) - P.ka, sb = dot3(P.eb, p) - P.kb, sc = dot3(P.ec, p) - P.kc;
+  const double out = std::min(std::min(sa, sb), std::min(sc, 0.0));
+  if (dp * dp + out * out > r.best) return;
+  const Vec3 x = out >= 0 ? Vec3(p - dp * Vec3(P.n[0], P.n[1], P.n[2])) : closestPointOnTriangle(p, T.a, T.b, T.c);
+  const double d2 = (x - p).squaredNorm();
+  if (d2 < r.best || (d2 == r.best && (!r.found || keyOf(T) < keyOf(r.T)))) {
+    r.best = d2;
+    r.element = element;
+    r.found = true;
+    r.T = T;
+    r.P = P;
+    r.point = x;
+  }
+}
+
+void nearestInBlock(const Scene& scene, const CandidateQueryData& data, const CandidateQueryData::Block& B,
+                    const Vec3& p, Nearest& r) {
+  std::vector<int>& stack = data.searchStack;
+  for (int k = B.triBegin; k < B.triEnd; ++k) {
+    const int e = data.blockTriangles[static_cast<std::size_t>(k)];
+    const CandidateQueryData::Triangle& E = data.triangles[static_cast<std::size_t>(e)];
+    if (E.node < 0) {
+      consider(E, data.planes[static_cast<std::size_t>(e)], p, e, r);
+      continue;
+    }
+    const Obstacle& ob = scene.obstacle(static_cast<std::size_t>(E.obstacle));
+    const ObstacleBvh& bvh = *ob.bvh();
+    const CandidateQueryData::Frame& X_LO = data.frames[static_cast<std::size_t>(E.obstacle)];
+    // The point in the obstacle frame: the distance to a node's OBB (in its own axes) bounds
+    // the distance to its triangles from below.
+    const Vec3 p_O = X_LO.R.transpose() * (p - X_LO.p);
+    const double slack = 1e-9 * (1 + p_O.cwiseAbs().maxCoeff());
+    stack.clear();
+    stack.push_back(E.node);
+    while (!stack.empty()) {
+      const auto& node = bvh.getBV(stack.back());
+      stack.pop_back();
+      for (const int child : {node.leftChild(), node.rightChild()}) {
+        const auto& cb = bvh.getBV(child);
+        const fcl::OBBd& obb = cb.bv.obb;
+        const Vec3 u = obb.axis.transpose() * (p_O - obb.To);
+        // Lower bound of the distance to the triangles under the child, less a rounding slack
+        // (equality kept: a tie may still win on its key).
+        const Vec3 excess = (u.cwiseAbs() - obb.extent - Vec3::Constant(slack)).cwiseMax(0.0);
+        if (excess.squaredNorm() > r.best) continue;
+        if (!cb.isLeaf()) {
+          stack.push_back(child);
+          continue;
+        }
+        CandidateQueryData::Triangle T;
+        CandidateQueryData::Plane P;
+        if (prepareTriangle(data.query, ob, E.obstacle, static_cast<std::size_t>(cb.primitiveId()), T, P))
+          consider(T, P, p, -1, r);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 bool evaluateCandidate(const LimbSampleDatabase& db, const Scene& scene, const Iso3& X_WL, double epsilon,
                        const CandidateQueryData& data, int block, int sample, Candidate& out) {
   const CandidateQueryData::Block& B = data.blocks[static_cast<std::size_t>(block)];
   const double eps = std::max(0.0, epsilon);
+  if (B.nodes) {
+    Nearest r;
+    r.best = eps * eps;
+    nearestInBlock(scene, data, B, db.position(sample), r);
+    if (!r.found) return false;
+    fillCandidate(X_WL, r.T, sample, r.best, r.point, out);
+    return true;
+  }
   double best = eps * eps;
   int bestT = -1;
   Vec3 bestPoint;
@@ -496,6 +754,16 @@ void findCandidates(const LimbSampleDatabase& db, const Scene& scene, const Iso3
     result.samplesTested += n;
     result.triangleTests += n * nt;
     result.exactTests += n * nt;
+    if (B.nodes) {  // exact test per sample, triangles found under a node join the elements
+      for (int i = B.first; i < B.last; ++i) {
+        Nearest r;
+        r.best = eps2;
+        nearestInBlock(scene, data, B, db.position(i), r);
+        if (!r.found) continue;
+        result.candidates.push_back({i, r.element >= 0 ? r.element : addTriangle(data, r.T, r.P)});
+      }
+      continue;
+    }
     const int* tris = data.blockTriangles.data() + B.triBegin;
     const int n8 = (n + 7) & ~7;  // the float arrays are padded past the last sample
     if (static_cast<int>(data.best.size()) < n8) {

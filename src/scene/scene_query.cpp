@@ -74,14 +74,42 @@ bool primitiveShape(const fcl::CollisionGeometryd& g, detail::CcdShape& shape, d
 // node's BV test reads only the OBB part (OBBRSS-inl.h overlap), and FCL's own OBB of these
 // shapes is exact. The exact OBB lies inside the fitted one, so the traversal visits, in the same
 // order, the leaves whose triangles can touch the shape.
+//
+// With a region (firstContactOutside), the nodes whose triangles can only give contact points
+// inside it are not descended: their OBB's bounding ball, widened by `pad`, lies in the region.
+// A sphere's contact points lie on the triangle (pad 0); the other shapes' (libccd's MPR) lie
+// within half the penetration depth of it, less than the shape's circumradius. The other
+// contacts come out in the same order, so the first one outside the region is the same.
+template <class Shape, class Solver>
+class RegionPrunedMeshShapeNode final : public fcl::detail::MeshShapeCollisionTraversalNodeOBBRSS<Shape, Solver> {
+ public:
+  const ContactRegion* region = nullptr;
+  double pad = 0;
+  bool BVTesting(int b1, int b2) const override {
+    if (region) {
+      const fcl::OBBd& obb = this->model1->getBV(b1).bv.obb;
+      const Vec3 c = this->tf1 * obb.To;
+      const double r = obb.extent.norm() * (1 + 1e-12) + 1e-9 * (1 + c.cwiseAbs().maxCoeff()) + pad;
+      if (region->containsBall(c, r)) return true;  // disjoint for the traversal: not descended
+    }
+    return fcl::detail::MeshShapeCollisionTraversalNodeOBBRSS<Shape, Solver>::BVTesting(b1, b2);
+  }
+};
+
+double circumradius(const fcl::Sphered&) { return 0; }
+double circumradius(const fcl::Boxd& b) { return 0.5 * b.side.norm(); }
+double circumradius(const fcl::Cylinderd& c) { return std::hypot(c.radius, 0.5 * c.lz); }
+
 template <class Shape>
 std::size_t meshShapeCollide(const fcl::BVHModel<fcl::OBBRSSd>& mesh, const fcl::Transform3d& tf1, const Shape& shape,
                              const fcl::Transform3d& tf2, const fcl::CollisionRequestd& request,
-                             fcl::CollisionResultd& result) {
+                             fcl::CollisionResultd& result, const ContactRegion* region) {
   using Solver = fcl::detail::GJKSolver_libccd<double>;
   Solver solver;
   solver.collision_tolerance = request.gjk_tolerance;
-  fcl::detail::MeshShapeCollisionTraversalNodeOBBRSS<Shape, Solver> node;
+  RegionPrunedMeshShapeNode<Shape, Solver> node;
+  node.region = region;
+  node.pad = circumradius(shape) * (1 + 1e-9) + 1e-9;
   node.model1 = &mesh;
   node.tf1 = tf1;
   node.model2 = &shape;
@@ -98,8 +126,10 @@ std::size_t meshShapeCollide(const fcl::BVHModel<fcl::OBBRSSd>& mesh, const fcl:
 }
 
 // fcl::collide(sceneObject, query) for a mesh obstacle; the exact-OBB path above for primitives.
+// With a region, contacts inside it may be left out (meshShapeCollide).
 std::size_t collideWithObstacle(const fcl::CollisionObjectd& sceneObject, const fcl::CollisionObjectd& query,
-                                const fcl::CollisionRequestd& request, fcl::CollisionResultd& result) {
+                                const fcl::CollisionRequestd& request, fcl::CollisionResultd& result,
+                                const ContactRegion* region = nullptr) {
   const fcl::CollisionGeometryd& o = *sceneObject.collisionGeometry();
   const fcl::CollisionGeometryd& g = *query.collisionGeometry();
   const bool plain = request.gjk_solver_type == fcl::GST_LIBCCD && !request.enable_cost && request.num_max_contacts > 0;
@@ -110,11 +140,11 @@ std::size_t collideWithObstacle(const fcl::CollisionObjectd& sceneObject, const 
       const fcl::Transform3d& tf2 = query.getTransform();
       switch (g.getNodeType()) {
         case fcl::GEOM_SPHERE:
-          return meshShapeCollide(bvh, tf1, static_cast<const fcl::Sphered&>(g), tf2, request, result);
+          return meshShapeCollide(bvh, tf1, static_cast<const fcl::Sphered&>(g), tf2, request, result, region);
         case fcl::GEOM_CYLINDER:
-          return meshShapeCollide(bvh, tf1, static_cast<const fcl::Cylinderd&>(g), tf2, request, result);
+          return meshShapeCollide(bvh, tf1, static_cast<const fcl::Cylinderd&>(g), tf2, request, result, region);
         case fcl::GEOM_BOX:
-          return meshShapeCollide(bvh, tf1, static_cast<const fcl::Boxd&>(g), tf2, request, result);
+          return meshShapeCollide(bvh, tf1, static_cast<const fcl::Boxd&>(g), tf2, request, result, region);
         default:
           break;
       }
@@ -235,7 +265,7 @@ bool outsideCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* c
   req.num_max_contacts = std::max<std::size_t>(1, c.request->maxContacts);
   req.enable_contact = true;
   res.clear();
-  if (collideWithObstacle(*sceneObject, *c.query, req, res) == 0) return false;
+  if (collideWithObstacle(*sceneObject, *c.query, req, res, &region) == 0) return false;
   const bool complete = res.numContacts() < req.num_max_contacts;
   for (std::size_t k = 0; k < res.numContacts(); ++k) {
     const fcl::Contactd& ct = res.getContact(k);

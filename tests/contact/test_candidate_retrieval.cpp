@@ -262,9 +262,10 @@ TEST(CandidateRetrieval, OctreeQueryEqualsBruteForceOnAFineTerrain) {
   EXPECT_GE(nonEmpty, 8);
 }
 
-// On a terrain much larger than a limb's reach the triangles near the database come from a
-// BVH query instead of a scan of the mesh (docs/contact-generation.md, step 1): the result
-// still equals the brute-force scan, with the terrain posed (rotated, shifted) in the world.
+// A terrain of more than 4096 triangles enters the query as its BVH's root node, refined during
+// the octree descent near the samples, and the exact test descends the nodes left in a block
+// (docs/contact-generation.md): the result still equals the brute-force scan, with the terrain
+// posed (rotated, shifted) in the world, and the lazy evaluation equals the full one.
 TEST(CandidateRetrieval, OctreeQueryEqualsBruteForceOnALargeTerrain) {
   TriangleMesh terrain;
   const int n = 120;  // 12 m x 12 m, 10 cm cells: 28 800 triangles
@@ -298,9 +299,30 @@ TEST(CandidateRetrieval, OctreeQueryEqualsBruteForceOnALargeTerrain) {
       const Iso3 X_WL = limbRoot(*d, limb, q);
       req.epsilon = k % 2 ? 0.03 : 0.01;
       findCandidates(db, scene, X_WL, req, r, data);
-      // The BVH query, not the scan, gave the near triangles: far fewer than the mesh's.
-      EXPECT_LT(data.nearTriangles.size(), scene.triangleCount() / 16);
-      expectSameSets(resolveCandidates(db, X_WL, r, data), bruteForceFiltered(db, scene, X_WL, req));
+      // The terrain entered as its BVH's nodes, refined near the samples: far fewer triangles
+      // were prepared than the mesh has.
+      EXPECT_GT(data.nodeElements, 0);
+      EXPECT_LT(r.trianglesConsidered, static_cast<int>(scene.triangleCount() / 16));
+      const std::vector<Candidate> all = resolveCandidates(db, X_WL, r, data);
+      expectSameSets(all, bruteForceFiltered(db, scene, X_WL, req));
+      // The lazy phases (blocks, then the exact test per sample, as the contact generator uses
+      // them) give the same candidates, to the bit.
+      CandidateResult lr;
+      CandidateQueryData ld;
+      collectCandidateBlocks(db, scene, X_WL, req, lr, ld);
+      std::vector<Candidate> lazy;
+      for (std::size_t b = 0; b < ld.blocks.size(); ++b)
+        for (int i = ld.blocks[b].first; i < ld.blocks[b].last; ++i) {
+          Candidate c;
+          if (evaluateCandidate(db, scene, X_WL, req.epsilon, ld, static_cast<int>(b), i, c)) lazy.push_back(c);
+        }
+      ASSERT_EQ(lazy.size(), all.size());
+      for (std::size_t k = 0; k < all.size(); ++k) {
+        EXPECT_EQ(lazy[k].sample, all[k].sample);
+        EXPECT_EQ(lazy[k].triangle, all[k].triangle);
+        EXPECT_EQ(lazy[k].point, all[k].point);
+        EXPECT_EQ(lazy[k].distance, all[k].distance);
+      }
       nonEmpty += r.candidates.size() > 50 ? 1 : 0;
     }
   }

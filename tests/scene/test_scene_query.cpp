@@ -522,3 +522,42 @@ TEST(SceneQuery, PrimitiveContactsOutsideAZoneAgreeWithFcl) {
   EXPECT_GT(outsideCount, 100);
   EXPECT_GT(insideCount, 100);
 }
+
+// The same on a fine terrain (7 200 triangles, 1 cm cells), where most of the terrain's nodes
+// under a primitive lie inside the zone and are not descended (meshShapeCollide's region
+// pruning): the verdict is still FCL's.
+TEST(SceneQuery, PrimitiveContactsOutsideAZoneAgreeWithFclOnAFineTerrain) {
+  Rng rng(23);
+  const TriangleMesh terrain = bumpyTerrain(60, 0.6, 0.01, rng);
+  Scene s;
+  s.add(Obstacle("terrain", terrain));
+  const fcl::CollisionObjectd& ob = s.obstacle(0).collisionObject();
+  SceneQueryData data;
+  ContactOutsideRequest req;
+  int outsideCount = 0, insideCount = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    const std::shared_ptr<fcl::CollisionGeometryd> g = randomPrimitive(trial, rng, 0.05);
+    Iso3 X = Iso3::Identity();
+    if (trial % 2)
+      X.linear() = Quat(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalized().toRotationMatrix();
+    X.translation() = Vec3(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), rng.uniform(0.0, 0.04));
+    fcl::CollisionObjectd o(g, X);
+    o.computeAABB();
+    const BallRegion zone(X.translation() + Vec3(rng.uniform(-0.02, 0.02), rng.uniform(-0.02, 0.02), -0.02),
+                          rng.uniform(0.03, 0.12));
+    fcl::CollisionRequestd fr(512, true);
+    fcl::CollisionResultd res;
+    bool theirs = false;
+    if (fcl::collide(&ob, &o, fr, res) > 0)
+      for (std::size_t k = 0; k < res.numContacts(); ++k) theirs = theirs || zone.outside(res.getContact(k).pos) > 0;
+    ASSERT_LT(res.numContacts(), 512u) << "trial " << trial << ": FCL's contacts are not all known";
+    SceneHit hit;
+    double outside = 0;
+    const bool ours = firstContactOutside(s, o, req, zone, hit, outside, data);
+    EXPECT_EQ(ours, theirs) << "trial " << trial;
+    if (ours) EXPECT_NEAR(zone.outside(hit.point), outside, 1e-12);
+    (ours ? outsideCount : insideCount)++;
+  }
+  EXPECT_GT(outsideCount, 60);
+  EXPECT_GT(insideCount, 60);
+}

@@ -84,7 +84,12 @@ struct CandidateQueryData {
     Vec3 ea, eb, ec;  // inward edge normals n x (b - a), n x (c - b), n x (a - c): inside test
     Vec3 nW;          // the scene's outward normal of the triangle (W)
     int obstacle, triangle;
+    /// -1 for a triangle. A large obstacle's BVH node (its index), standing for the usable
+    /// triangles under it until the descent or the exact test needs them: lo/hi bound them
+    /// (L), the other fields are unused (bounds: the AABB test only, planes: zero).
+    int node = -1;
   };
+  /// The elements of the query: triangles and BVH nodes (same index in bounds, planes and floatPlanes).
   std::vector<Triangle> triangles;
   /// The node test's data of triangles[i] in float (L): AABB centre and half sizes (rounded
   /// outwards), unit normal n, n.a and |n| per axis, and per edge its inward unit normal e in
@@ -117,12 +122,31 @@ struct CandidateQueryData {
   /// epsilon of it, blockTriangles[triBegin, triEnd).
   struct Block {
     int first, last, triBegin, triEnd;
+    bool nodes;  ///< some of its elements are BVH nodes (exact test by branch and bound)
   };
   std::vector<Block> blocks;
   std::vector<int> blockTriangles;  // [0, blockTriangleCount) in use; grown, never shrunk
   int blockTriangleCount = 0;
   /// Triangles of one obstacle near the database's box (BVH query) and its stack.
   std::vector<int> nearTriangles, bvhStack;
+  /// The query's frames and triangle filters, kept for the exact tests of node elements.
+  struct Query {
+    Iso3 X_LW;
+    Vec3 limbRootW, up;
+    Eigen::AlignedBox3d boxW, boxL;
+    double minDot = -1;
+    bool cone = false, facing = true;
+  } query;
+  /// Per obstacle, X_LO (rotation, translation) of the large ones (BVH nodes as elements).
+  struct Frame {
+    Mat3 R;
+    Vec3 p;
+  };
+  std::vector<Frame> frames;
+  int nodeElements = 0;  ///< BVH node elements created by the query
+  /// Stack of the exact test's branch and bound in a node's subtree (evaluateCandidate reads
+  /// the query's data as const; this is only its scratch).
+  mutable std::vector<int> searchStack;
 };
 
 /// First phase of findCandidates: fills data.blocks (increasing sample ranges), a superset of
