@@ -1,5 +1,6 @@
 #include "acyclic/scene/obstacle.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "acyclic/core/error.hpp"
@@ -7,8 +8,61 @@
 namespace acyclic {
 
 namespace {
+
+// FCL's OBBRSS fitter fits each node's OBB and RSS to the covariance of its triangles (an
+// eigen decomposition per node): 70 % of loading a 10^6-triangle mesh. Large meshes (scans,
+// height fields, CAD exports) get axis-aligned ones instead: the OBB is the node's AABB, with
+// its axes ordered by decreasing extent (column 0, FCL's split axis, the longest: the tree
+// splits as a k-d tree would) and made a rotation; the RSS is the rectangle of its two longest
+// sides swept by a sphere of its smallest half extent, which contains the box. Both contain
+// the node's triangles, so every query answers exactly as with the fitted ones; only the
+// traversal costs differ (a little more for meshes far from axis-aligned).
+class AxisAlignedFitter final : public fcl::detail::BVFitterBase<fcl::OBBRSSd> {
+ public:
+  void set(fcl::Vector3d* vertices, fcl::Triangle* triangles, fcl::BVHModelType) override {
+    vertices_ = vertices;
+    triangles_ = triangles;
+  }
+  void set(fcl::Vector3d* vertices, fcl::Vector3d*, fcl::Triangle* triangles, fcl::BVHModelType type) override {
+    set(vertices, triangles, type);
+  }
+  fcl::OBBRSSd fit(unsigned int* primitives, int count) override {
+    Eigen::AlignedBox3d box;
+    for (int i = 0; i < count; ++i) {
+      const fcl::Triangle& t = triangles_[primitives[i]];
+      for (int k = 0; k < 3; ++k) box.extend(vertices_[t[k]]);
+    }
+    const Vec3 c = box.center();
+    const Vec3 e = 0.5 * box.sizes();
+    int order[3] = {0, 1, 2};
+    std::sort(order, order + 3, [&](int a, int b) { return e[a] > e[b]; });
+    Mat3 A = Mat3::Zero();
+    for (int j = 0; j < 3; ++j) A(order[j], j) = 1;
+    if (A.determinant() < 0) A.col(2) = -A.col(2);
+    fcl::OBBRSSd bv;
+    bv.obb.axis = A;
+    bv.obb.To = c;
+    bv.obb.extent = Vec3(e[order[0]], e[order[1]], e[order[2]]);
+    bv.rss.axis = A;
+    bv.rss.l[0] = 2 * e[order[0]];
+    bv.rss.l[1] = 2 * e[order[1]];
+    bv.rss.r = e[order[2]];
+    bv.rss.To = c - e[order[0]] * A.col(0) - e[order[1]] * A.col(1);
+    return bv;
+  }
+  void clear() override {
+    vertices_ = nullptr;
+    triangles_ = nullptr;
+  }
+
+ private:
+  fcl::Vector3d* vertices_ = nullptr;
+  fcl::Triangle* triangles_ = nullptr;
+};
+
 std::shared_ptr<ObstacleBvh> buildBvh(const TriangleMesh& m) {
   auto bvh = std::make_shared<ObstacleBvh>();
+  if (m.triangles.size() > kAxisAlignedBvhTriangles) bvh->bv_fitter = std::make_shared<AxisAlignedFitter>();
   std::vector<fcl::Vector3d> vertices(m.vertices.begin(), m.vertices.end());
   std::vector<fcl::Triangle> triangles;
   triangles.reserve(m.triangles.size());

@@ -7,6 +7,7 @@
 #include "acyclic/core/files.hpp"
 #include "acyclic/core/limits.hpp"
 #include "acyclic/core/mesh.hpp"
+#include "acyclic/core/progress.hpp"
 #include "scene/scene_yaml.hpp"
 
 namespace acyclic {
@@ -77,13 +78,18 @@ Obstacle readObstacle(const YamlReader& node, const std::string& baseDir) {
     }
     MeshLoadOptions options;
     if (node.has("scale")) options.scale = positiveVec3(node["scale"]);
+    // Reading, then the BVH: a line on a terminal when a large mesh takes over a second.
+    ProgressStage progress("scene " + name + " (read, BVH)", 2);
     TriangleMesh mesh;
     try {
       mesh = loadMesh(path, options);
     } catch (const InputError& e) {
+      progress.finish(false);
       meshNode.fail(e.message() + " ('" + path + "')");
     }
+    progress.update(1);
     o.emplace(name, std::move(mesh), X_WO, ObstacleKind::Mesh);
+    progress.update(2);
     o->setSource(path, options.scale);
   }
   if (node.has("friction")) {

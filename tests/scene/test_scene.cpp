@@ -1,9 +1,13 @@
 #include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/sphere.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "acyclic/core/error.hpp"
+#include "acyclic/core/rng.hpp"
 #include "acyclic/core/se3.hpp"
 #include "acyclic/scene/scene.hpp"
 #include "acyclic/scene/scene_query.hpp"
@@ -56,6 +60,74 @@ TEST(Obstacle, CylinderTessellation) {
   EXPECT_TRUE(o.primitiveSize().isApprox(Vec3(0.2, 0.2, 2.0)));
   EXPECT_NEAR(o.bounds().max().z(), 1.0, 1e-12);
   EXPECT_NEAR(o.bounds().max().x(), 0.1, 1e-12);
+}
+
+// A mesh of more than kAxisAlignedBvhTriangles gets axis-aligned bounding volumes (fast to
+// build): every node's OBB and RSS still contain all of its triangles, so FCL's queries answer
+// as with fitted ones (here: the distance of boxes to the terrain equals the brute-force
+// minimum over the triangles).
+TEST(Obstacle, LargeMeshBoundingVolumesContainTheirTriangles) {
+  TriangleMesh terrain;
+  const int n = 60;  // 7 200 triangles, rotated grid: far from axis-aligned triangles
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j)
+      terrain.vertices.emplace_back(0.02 * i + 0.005 * j, 0.02 * j - 0.007 * i, 0.03 * std::sin(0.3 * i + 0.2 * j));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const int a = i * (n + 1) + j, b = a + (n + 1);
+      terrain.triangles.emplace_back(a, b, b + 1);
+      terrain.triangles.emplace_back(a, b + 1, a + 1);
+    }
+  ASSERT_GT(terrain.triangles.size(), kAxisAlignedBvhTriangles);
+  const Obstacle o("terrain", terrain);
+  const ObstacleBvh& bvh = *o.bvh();
+  ASSERT_EQ(bvh.getNumBVs(), 2 * static_cast<int>(terrain.triangles.size()) - 1);
+  for (int i = 0; i < bvh.getNumBVs(); ++i) {
+    const auto& node = bvh.getBV(i);
+    const fcl::OBBd& obb = node.bv.obb;
+    const fcl::RSSd& rss = node.bv.rss;
+    EXPECT_NEAR(std::abs(obb.axis.determinant()), 1.0, 1e-12);
+    std::vector<int> under, stack{i};  // the triangles of the leaves under node i
+    while (!stack.empty()) {
+      const auto& b = bvh.getBV(stack.back());
+      stack.pop_back();
+      if (b.isLeaf()) {
+        under.push_back(b.primitiveId());
+      } else {
+        stack.push_back(b.leftChild());
+        stack.push_back(b.rightChild());
+      }
+    }
+    for (const int k : under) {
+      const auto& t = bvh.tri_indices[k];
+      for (int c = 0; c < 3; ++c) {
+        const Vec3 v = bvh.vertices[t[c]];
+        const Vec3 u = obb.axis.transpose() * (v - obb.To);
+        EXPECT_TRUE((u.cwiseAbs() - obb.extent).maxCoeff() <= 1e-12) << "node " << i;
+        const Vec3 w = rss.axis.transpose() * (v - rss.To);  // rectangle [0, l0] x [0, l1] in z = 0
+        const double dx = std::max({0.0, -w.x(), w.x() - rss.l[0]}), dy = std::max({0.0, -w.y(), w.y() - rss.l[1]});
+        EXPECT_LE(std::sqrt(dx * dx + dy * dy + w.z() * w.z()), rss.r + 1e-12) << "node " << i;
+      }
+    }
+  }
+  Scene scene;
+  scene.add(o);
+  SceneQueryData data;
+  DistanceRequest req;
+  DistanceResult res;
+  Rng rng(3);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Vec3 p(rng.uniform(0, 1.2), rng.uniform(-0.3, 1.0), rng.uniform(0.08, 0.3));
+    fcl::CollisionObjectd probe(std::make_shared<fcl::Sphered>(0.02), fcl::Transform3d(Eigen::Translation3d(p)));
+    probe.computeAABB();
+    const double d = distance(scene, probe, req, res, data);
+    double brute = HUGE_VAL;
+    for (const auto& t : terrain.triangles)
+      brute = std::min(
+          brute, (closestPointOnTriangle(p, terrain.vertices[t[0]], terrain.vertices[t[1]], terrain.vertices[t[2]]) - p)
+                     .norm());
+    EXPECT_NEAR(d, brute - 0.02, 1e-6) << "trial " << trial;
+  }
 }
 
 TEST(Obstacle, RejectsBadInput) {

@@ -27,6 +27,11 @@ enum class ObstacleKind { Mesh, Box, Cylinder };
 /// A cylinder has 4 * kCylinderFacets = 128 triangles (sides, and both caps as fans).
 constexpr int kCylinderFacets = 32;
 
+/// Obstacles with more triangles than this get axis-aligned bounding volumes in their BVH (fast
+/// to build: a 10^6-triangle mesh in a fraction of a second) instead of FCL's fitted ones; the
+/// queries' answers are the same (docs/performance.md).
+constexpr std::size_t kAxisAlignedBvhTriangles = 4096;
+
 /// The BVH type every obstacle is stored as (FCL's OBBRSS: OBB for overlap tests, RSS for
 /// distance, the combination FCL recommends for both kinds of query).
 using ObstacleBvh = fcl::BVHModel<fcl::OBBRSSd>;
