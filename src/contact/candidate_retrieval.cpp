@@ -74,12 +74,6 @@ ACYCLIC_VECTOR_CLONES void childTests(bool edges, const float* __restrict cx, co
     childTestsT<false>(cx, cy, cz, hx, hy, hz, bounds, list, n, reach, keep);
 }
 
-// Obstacles with more triangles than this enter the query as their BVH's root node, refined
-// during the descent only where the octree's boxes are near (multi-resolution: the cost follows
-// the samples near the scene, not the triangle density). Smaller ones are read triangle by
-// triangle (trianglesNear), which costs less for them.
-constexpr std::size_t kNodeTriangles = 4096;
-
 // The box in L of a BVH node (its OBB in the obstacle frame O moved by X_LO), widened by a
 // rounding slack: it contains every triangle under the node.
 inline void nodeBox(const fcl::OBBd& obb, const CandidateQueryData::Frame& X_LO, Vec3& c, Vec3& h) {
@@ -203,6 +197,11 @@ int addNode(CandidateQueryData& data, int o, int node, const Vec3& c, const Vec3
 inline double boxGap(const Vec3& c, const Vec3& h, const Vec3& lo, const Vec3& hi) {
   const Vec3 pc = 0.5 * (lo + hi), ph = 0.5 * (hi - lo);
   return ((c - pc).cwiseAbs() - (h + ph)).maxCoeff();
+}
+
+// Scene order of a triangle: the order of the exact scan.
+inline std::int64_t keyOf(const CandidateQueryData::Triangle& T) {
+  return (static_cast<std::int64_t>(T.obstacle) << 32) | static_cast<std::uint32_t>(T.triangle);
 }
 
 // Depth-first descent of the database's linear octree (nodes with the bounds of their
@@ -344,6 +343,14 @@ struct Traversal {
           data.blockTriangles[base + (i - b)] = t;
           hasNodes = hasNodes || data.triangles[static_cast<std::size_t>(t)].node >= 0;
         }
+        // Triangles from refined nodes come in tree order: the exact scan reads a block's
+        // triangles in scene order (its result depends on the order only among equally near ones).
+        if (!hasNodes && data.nodeElements > 0)
+          std::sort(data.blockTriangles.begin() + static_cast<std::ptrdiff_t>(base),
+                    data.blockTriangles.begin() + static_cast<std::ptrdiff_t>(base + counts[j]), [&](int u, int v) {
+                      return keyOf(data.triangles[static_cast<std::size_t>(u)]) <
+                             keyOf(data.triangles[static_cast<std::size_t>(v)]);
+                    });
         data.blockTriangleCount += static_cast<int>(counts[j]);
         data.blocks.push_back(
             {node.first, node.last, static_cast<int>(base), static_cast<int>(base + counts[j]), hasNodes});
@@ -452,7 +459,10 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
   for (std::size_t o = 0; o < scene.size(); ++o) {
     const Obstacle& ob = scene.obstacle(o);
     if (!request.filter.accepts(ob) || !ob.bounds().intersects(q.boxW)) continue;
-    if (ob.triangleCount() > kNodeTriangles) {
+    // Large obstacles enter as their BVH's root node, refined during the descent only where the
+    // octree's boxes are near (multi-resolution: the cost follows the samples near the scene,
+    // not the triangle density); smaller ones triangle by triangle, which costs less for them.
+    if (ob.triangleCount() > request.nodeTriangles) {
       // The root node stands for the obstacle; the descent refines it near the samples. Every
       // vertex lies in the obstacle's bounds: the norm of their farthest corner in L bounds the
       // offsets of any triangle the refinement may add.
@@ -509,18 +519,15 @@ inline double dot3(const double* u, const Vec3& p) { return u[0] * p.x() + u[1] 
 
 // The point of triangle ti nearest to p (L), given its plane distance dp and its most violated
 // edge distance `out` (min(0, s_a, s_b, s_c)): the plane projection when p projects inside.
-inline Vec3 pointOnTriangle(const CandidateQueryData& data, int ti, const Vec3& p, double dp, double out) {
-  if (out >= 0) {
-    const CandidateQueryData::Plane& P = data.planes[static_cast<std::size_t>(ti)];
-    return p - dp * Vec3(P.n[0], P.n[1], P.n[2]);
-  }
-  const CandidateQueryData::Triangle& T = data.triangles[static_cast<std::size_t>(ti)];
+inline Vec3 pointOnTriangle(const CandidateQueryData::Plane& P, const CandidateQueryData::Triangle& T, const Vec3& p,
+                            double dp, double out) {
+  if (out >= 0) return p - dp * Vec3(P.n[0], P.n[1], P.n[2]);
   return closestPointOnTriangle(p, T.a, T.b, T.c);
 }
 
-// Scene order of a triangle: ties between equally near triangles go to the lowest key.
-inline std::int64_t keyOf(const CandidateQueryData::Triangle& T) {
-  return (static_cast<std::int64_t>(T.obstacle) << 32) | static_cast<std::uint32_t>(T.triangle);
+inline Vec3 pointOnTriangle(const CandidateQueryData& data, int ti, const Vec3& p, double dp, double out) {
+  return pointOnTriangle(data.planes[static_cast<std::size_t>(ti)], data.triangles[static_cast<std::size_t>(ti)], p, dp,
+                         out);
 }
 
 // Nearest of the triangles tris[0, count) to p within sqrt(best): updates best (squared
@@ -543,9 +550,8 @@ inline bool nearestTriangle(const CandidateQueryData& data, const int* tris, int
     if (dp * dp + out * out > best) continue;
     const Vec3 x = pointOnTriangle(data, ti, p, dp, out);
     const double d2 = (x - p).squaredNorm();
-    // On a tie the first in scene order (lowest obstacle, triangle) wins, whatever the list's order.
-    if (d2 < best || (d2 == best && (bestT < 0 || keyOf(data.triangles[static_cast<std::size_t>(ti)]) <
-                                                      keyOf(data.triangles[static_cast<std::size_t>(bestT)])))) {
+    // Triangles are in scene order: on a tie the first (lowest obstacle, triangle) wins.
+    if (d2 < best || (d2 == best && !found && bestT < 0)) {
       best = d2;
       bestT = ti;
       bestPoint = x;
@@ -570,8 +576,13 @@ void fillCandidate(const Iso3& X_WL, const CandidateQueryData& data, int sample,
   fillCandidate(X_WL, data.triangles[static_cast<std::size_t>(bestT)], sample, best, bestPoint, out);
 }
 
-// The nearest usable triangle of a block whose elements include BVH nodes (branch and bound in
-// their subtrees), by the exact arithmetic and tie rule of nearestTriangle.
+// The nearest usable triangle of a block whose elements include BVH nodes, as the exact scan
+// (nearestTriangle) would find it over all the triangles under them in scene order. A branch
+// and bound (children whose OBB is farther than the best so far are not descended) meets the
+// triangles near the minimum; the scan's result depends only on those whose lower bound is
+// within kBoundSlack of it (a farther one can never become or displace the best: its distance
+// exceeds the minimum by more than rounding), so they are sorted into scene order and scanned
+// with nearestTriangle's arithmetic and tie rule: the same triangle, point and distance.
 struct Nearest {
   double best = 0;   // squared distance: eps^2, then the best's
   int element = -1;  // the best's element index, or -1 when it came from a node's subtree
@@ -581,33 +592,37 @@ struct Nearest {
   Vec3 point;
 };
 
-inline void consider(const CandidateQueryData::Triangle& T, const CandidateQueryData::Plane& P, const Vec3& p,
-                     int element, Nearest& r) {
-  const double dp = dot3(P.n, p) - P.na;
-  if (dp * dp > r.best) return;
-  const double sa = dot3(P.ea, p) - P.ka, sb = dot3(P.eb, p) - P.kb, sc = dot3(P.ec, p) - P.kc;
-  const double out = std::min(std::min(sa, sb), std::min(sc, 0.0));
-  if (dp * dp + out * out > r.best) return;
-  const Vec3 x = out >= 0 ? Vec3(p - dp * Vec3(P.n[0], P.n[1], P.n[2])) : closestPointOnTriangle(p, T.a, T.b, T.c);
-  const double d2 = (x - p).squaredNorm();
-  if (d2 < r.best || (d2 == r.best && (!r.found || keyOf(T) < keyOf(r.T)))) {
-    r.best = d2;
-    r.element = element;
-    r.found = true;
-    r.T = T;
-    r.P = P;
-    r.point = x;
-  }
+constexpr double kBoundSlack = 1e-9;  // m
+inline double looseLimit(double best) {
+  const double d = std::sqrt(best) + kBoundSlack;
+  return d * d;
 }
 
 void nearestInBlock(const Scene& scene, const CandidateQueryData& data, const CandidateQueryData::Block& B,
                     const Vec3& p, Nearest& r) {
   std::vector<int>& stack = data.searchStack;
+  std::vector<CandidateQueryData::Met>& met = data.met;
+  met.clear();
+  double best = r.best, limit = looseLimit(best);
+  auto meet = [&](const CandidateQueryData::Triangle& T, const CandidateQueryData::Plane& P, int element) {
+    const double dp = dot3(P.n, p) - P.na;
+    const double sa = dot3(P.ea, p) - P.ka, sb = dot3(P.eb, p) - P.kb, sc = dot3(P.ec, p) - P.kc;
+    const double out = std::min(std::min(sa, sb), std::min(sc, 0.0));
+    const double lb = dp * dp + out * out;
+    if (lb > limit) return;
+    met.push_back({T, P, dp, out, lb, element});
+    const Vec3 x = pointOnTriangle(P, T, p, dp, out);
+    const double d2 = (x - p).squaredNorm();
+    if (d2 < best) {
+      best = d2;
+      limit = looseLimit(best);
+    }
+  };
   for (int k = B.triBegin; k < B.triEnd; ++k) {
     const int e = data.blockTriangles[static_cast<std::size_t>(k)];
     const CandidateQueryData::Triangle& E = data.triangles[static_cast<std::size_t>(e)];
     if (E.node < 0) {
-      consider(E, data.planes[static_cast<std::size_t>(e)], p, e, r);
+      meet(E, data.planes[static_cast<std::size_t>(e)], e);
       continue;
     }
     const Obstacle& ob = scene.obstacle(static_cast<std::size_t>(E.obstacle));
@@ -626,10 +641,9 @@ void nearestInBlock(const Scene& scene, const CandidateQueryData& data, const Ca
         const auto& cb = bvh.getBV(child);
         const fcl::OBBd& obb = cb.bv.obb;
         const Vec3 u = obb.axis.transpose() * (p_O - obb.To);
-        // Lower bound of the distance to the triangles under the child, less a rounding slack
-        // (equality kept: a tie may still win on its key).
+        // Lower bound of the distance to the triangles under the child, less a rounding slack.
         const Vec3 excess = (u.cwiseAbs() - obb.extent - Vec3::Constant(slack)).cwiseMax(0.0);
-        if (excess.squaredNorm() > r.best) continue;
+        if (excess.squaredNorm() > limit) continue;
         if (!cb.isLeaf()) {
           stack.push_back(child);
           continue;
@@ -637,8 +651,25 @@ void nearestInBlock(const Scene& scene, const CandidateQueryData& data, const Ca
         CandidateQueryData::Triangle T;
         CandidateQueryData::Plane P;
         if (prepareTriangle(data.query, ob, E.obstacle, static_cast<std::size_t>(cb.primitiveId()), T, P))
-          consider(T, P, p, -1, r);
+          meet(T, P, -1);
       }
+    }
+  }
+  // The scan over the triangles near the minimum, in scene order.
+  std::sort(met.begin(), met.end(),
+            [](const CandidateQueryData::Met& a, const CandidateQueryData::Met& b) { return keyOf(a.T) < keyOf(b.T); });
+  for (const CandidateQueryData::Met& m : met) {
+    if (m.lb > limit) continue;  // far from the minimum: cannot change the scan's result
+    if (m.dp * m.dp > r.best || m.lb > r.best) continue;
+    const Vec3 x = pointOnTriangle(m.P, m.T, p, m.dp, m.out);
+    const double d2 = (x - p).squaredNorm();
+    if (d2 < r.best || (d2 == r.best && !r.found)) {
+      r.best = d2;
+      r.element = m.element;
+      r.found = true;
+      r.T = m.T;
+      r.P = m.P;
+      r.point = x;
     }
   }
 }

@@ -328,3 +328,87 @@ TEST(CandidateRetrieval, OctreeQueryEqualsBruteForceOnALargeTerrain) {
   }
   EXPECT_GE(nonEmpty, 6);  // 7 with these seeds
 }
+
+namespace {
+
+// Every sample of every block evaluated lazily (as the contact generator does), in sample order.
+std::vector<Candidate> lazyCandidates(const LimbSampleDatabase& db, const Scene& scene, const Iso3& X_WL,
+                                      const CandidateRequest& req) {
+  CandidateResult r;
+  CandidateQueryData d;
+  collectCandidateBlocks(db, scene, X_WL, req, r, d);
+  std::vector<Candidate> out;
+  for (std::size_t b = 0; b < d.blocks.size(); ++b)
+    for (int i = d.blocks[b].first; i < d.blocks[b].last; ++i) {
+      Candidate c;
+      if (evaluateCandidate(db, scene, X_WL, req.epsilon, d, static_cast<int>(b), i, c)) out.push_back(c);
+    }
+  return out;
+}
+
+// The node-element query and the triangle-by-triangle one (nodeTriangles above the mesh size)
+// agree to the bit, nearest triangle included (ties at shared vertices go to the lowest index).
+void expectPathsAgree(const LimbSampleDatabase& db, const Scene& scene, const Iso3& X_WL, CandidateRequest req,
+                      int& nonEmpty) {
+  req.nodeTriangles = 64;
+  const std::vector<Candidate> nodes = lazyCandidates(db, scene, X_WL, req);
+  CandidateResult r;
+  CandidateQueryData d;
+  findCandidates(db, scene, X_WL, req, r, d);
+  const std::vector<Candidate> nodesFull = resolveCandidates(db, X_WL, r, d);
+  req.nodeTriangles = std::size_t(1) << 40;
+  const std::vector<Candidate> tris = lazyCandidates(db, scene, X_WL, req);
+  findCandidates(db, scene, X_WL, req, r, d);
+  const std::vector<Candidate> trisFull = resolveCandidates(db, X_WL, r, d);
+  ASSERT_EQ(nodes.size(), tris.size());
+  ASSERT_EQ(nodesFull.size(), tris.size());
+  ASSERT_EQ(trisFull.size(), tris.size());
+  for (std::size_t k = 0; k < tris.size(); ++k)
+    for (const std::vector<Candidate>* v : {&nodes, &nodesFull, &trisFull}) {
+      const Candidate& a = (*v)[k];
+      const Candidate& b = tris[k];
+      EXPECT_EQ(a.sample, b.sample);
+      EXPECT_EQ(a.obstacle, b.obstacle);
+      EXPECT_EQ(a.triangle, b.triangle) << "sample " << b.sample;
+      EXPECT_EQ(a.point, b.point);
+      EXPECT_EQ(a.distance, b.distance);
+      EXPECT_EQ(a.normal, b.normal);
+    }
+  nonEmpty += tris.size() > 20 ? 1 : 0;
+}
+
+}  // namespace
+
+// A pyramid field: every sample nearest to a peak or a valley is at the same distance from all
+// the triangles sharing that vertex, an exact tie.
+TEST(CandidateRetrieval, NodeElementsAndTrianglesGiveTheSameCandidatesToTheBit) {
+  TriangleMesh terrain;
+  const int n = 40;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) terrain.vertices.emplace_back(-1 + 0.05 * i, -1 + 0.05 * j, 0.04 * ((i + j) % 2));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const int a = i * (n + 1) + j, b = a + (n + 1);
+      terrain.triangles.emplace_back(a, b, b + 1);
+      terrain.triangles.emplace_back(a, b + 1, a + 1);
+    }
+  Scene scene;
+  scene.add(Obstacle("pyramids", terrain, makeIso(Vec3(0.02, -0.01, 0), Quat(Eigen::AngleAxisd(0.3, Vec3::UnitZ())))));
+  Rng poses(12);
+  int nonEmpty = 0;
+  for (const auto& [d, limb] : {std::pair{&test::hyq(), "lf"}, std::pair{&test::hrp2(), "rleg"}}) {
+    const LimbSampleDatabase& db = test::database(*d, limb);
+    for (int k = 0; k < 6; ++k) {
+      VecX q = d->defaultConfiguration();
+      const double h = d == &test::hyq() ? 0.55 : 0.65;
+      setRootPlacement(d->model, q,
+                       makeIso(Vec3(poses.uniform(-0.4, 0.4), poses.uniform(-0.4, 0.4), h + poses.uniform(0, 0.1)),
+                               Quat(Eigen::AngleAxisd(poses.uniform(-3, 3), Vec3::UnitZ()))));
+      CandidateRequest req;
+      req.epsilon = k % 2 ? 0.03 : 0.01;
+      req.maxNormalAngle = k % 3 ? M_PI : 0.8;
+      expectPathsAgree(db, scene, limbRoot(*d, limb, q), req, nonEmpty);
+    }
+  }
+  EXPECT_GE(nonEmpty, 6);
+}

@@ -68,10 +68,10 @@ TEST(Obstacle, CylinderTessellation) {
 // minimum over the triangles).
 TEST(Obstacle, LargeMeshBoundingVolumesContainTheirTriangles) {
   TriangleMesh terrain;
-  const int n = 60;  // 7 200 triangles, rotated grid: far from axis-aligned triangles
+  const int n = 182;  // 66 248 triangles, rotated grid: far from axis-aligned triangles
   for (int i = 0; i <= n; ++i)
     for (int j = 0; j <= n; ++j)
-      terrain.vertices.emplace_back(0.02 * i + 0.005 * j, 0.02 * j - 0.007 * i, 0.03 * std::sin(0.3 * i + 0.2 * j));
+      terrain.vertices.emplace_back(0.007 * i + 0.002 * j, 0.007 * j - 0.0025 * i, 0.03 * std::sin(0.1 * i + 0.07 * j));
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
       const int a = i * (n + 1) + j, b = a + (n + 1);

@@ -39,6 +39,9 @@ struct CandidateRequest {
   /// sample tests as it grows; 2, blocks of 4 x 4 x 4 voxels, needs the fewest instructions
   /// on the benchmark scenes). The result does not depend on it.
   int blockLevels = 2;
+  /// Obstacles of more triangles than this enter as BVH nodes refined near the samples
+  /// (multi-resolution); the others triangle by triangle. The result does not depend on it.
+  std::size_t nodeTriangles = 4096;
 };
 
 /// One candidate sample as retrieval returns it: the sample and its nearest usable triangle
@@ -147,6 +150,15 @@ struct CandidateQueryData {
   /// Stack of the exact test's branch and bound in a node's subtree (evaluateCandidate reads
   /// the query's data as const; this is only its scratch).
   mutable std::vector<int> searchStack;
+  /// The triangles that search meets near the minimum (with their plane distance, edge
+  /// violation and lower bound, and element index or -1), scanned in scene order at its end.
+  struct Met {
+    Triangle T;
+    Plane P;
+    double dp, out, lb;
+    int element;
+  };
+  mutable std::vector<Met> met;
 };
 
 /// First phase of findCandidates: fills data.blocks (increasing sample ranges), a superset of

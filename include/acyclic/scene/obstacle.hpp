@@ -28,9 +28,10 @@ enum class ObstacleKind { Mesh, Box, Cylinder };
 constexpr int kCylinderFacets = 32;
 
 /// Obstacles with more triangles than this get axis-aligned bounding volumes in their BVH (fast
-/// to build: a 10^6-triangle mesh in a fraction of a second) instead of FCL's fitted ones; the
-/// queries' answers are the same (docs/performance.md).
-constexpr std::size_t kAxisAlignedBvhTriangles = 4096;
+/// to build: a 10^6-triangle mesh in a fraction of a second) instead of FCL's fitted ones
+/// (below it FCL's fit costs under 0.25 s). The exact queries answer the same; libccd's
+/// tolerance-level decisions on node volumes may not (docs/performance.md).
+constexpr std::size_t kAxisAlignedBvhTriangles = 65536;
 
 /// The BVH type every obstacle is stored as (FCL's OBBRSS: OBB for overlap tests, RSS for
 /// distance, the combination FCL recommends for both kinds of query).
