@@ -89,6 +89,21 @@ void expectSameSets(const std::vector<Candidate>& a, const std::vector<Candidate
   }
 }
 
+// Every sample of every block evaluated lazily (as the contact generator does), in sample order.
+std::vector<Candidate> lazyCandidates(const LimbSampleDatabase& db, const Scene& scene, const Iso3& X_WL,
+                                      const CandidateRequest& req) {
+  CandidateResult r;
+  CandidateQueryData d;
+  collectCandidateBlocks(db, scene, X_WL, req, r, d);
+  std::vector<Candidate> out;
+  for (std::size_t b = 0; b < d.blocks.size(); ++b)
+    for (int i = d.blocks[b].first; i < d.blocks[b].last; ++i) {
+      Candidate c;
+      if (evaluateCandidate(db, scene, X_WL, req.epsilon, d, static_cast<int>(b), i, c)) out.push_back(c);
+    }
+  return out;
+}
+
 }  // namespace
 
 TEST(CandidateRetrieval, FindsSamplesNearAReachablePlaneAndNoneOutOfReach) {
@@ -307,15 +322,7 @@ TEST(CandidateRetrieval, OctreeQueryEqualsBruteForceOnALargeTerrain) {
       expectSameSets(all, bruteForceFiltered(db, scene, X_WL, req));
       // The lazy phases (blocks, then the exact test per sample, as the contact generator uses
       // them) give the same candidates, to the bit.
-      CandidateResult lr;
-      CandidateQueryData ld;
-      collectCandidateBlocks(db, scene, X_WL, req, lr, ld);
-      std::vector<Candidate> lazy;
-      for (std::size_t b = 0; b < ld.blocks.size(); ++b)
-        for (int i = ld.blocks[b].first; i < ld.blocks[b].last; ++i) {
-          Candidate c;
-          if (evaluateCandidate(db, scene, X_WL, req.epsilon, ld, static_cast<int>(b), i, c)) lazy.push_back(c);
-        }
+      const std::vector<Candidate> lazy = lazyCandidates(db, scene, X_WL, req);
       ASSERT_EQ(lazy.size(), all.size());
       for (std::size_t k = 0; k < all.size(); ++k) {
         EXPECT_EQ(lazy[k].sample, all[k].sample);
@@ -330,21 +337,6 @@ TEST(CandidateRetrieval, OctreeQueryEqualsBruteForceOnALargeTerrain) {
 }
 
 namespace {
-
-// Every sample of every block evaluated lazily (as the contact generator does), in sample order.
-std::vector<Candidate> lazyCandidates(const LimbSampleDatabase& db, const Scene& scene, const Iso3& X_WL,
-                                      const CandidateRequest& req) {
-  CandidateResult r;
-  CandidateQueryData d;
-  collectCandidateBlocks(db, scene, X_WL, req, r, d);
-  std::vector<Candidate> out;
-  for (std::size_t b = 0; b < d.blocks.size(); ++b)
-    for (int i = d.blocks[b].first; i < d.blocks[b].last; ++i) {
-      Candidate c;
-      if (evaluateCandidate(db, scene, X_WL, req.epsilon, d, static_cast<int>(b), i, c)) out.push_back(c);
-    }
-  return out;
-}
 
 // The node-element query and the triangle-by-triangle one (nodeTriangles above the mesh size)
 // agree to the bit, nearest triangle included (ties at shared vertices go to the lowest index).

@@ -488,63 +488,35 @@ TEST(SceneQuery, MeshContactsOutsideAZoneMatchBruteForce) {
   EXPECT_GT(insideCount, 40);
 }
 
-// Boxes, cylinders and spheres under a zone: a contact point outside the zone is found exactly
-// when FCL's own collide() with contact points has one, which is what `acyclic verify` reads.
-TEST(SceneQuery, PrimitiveContactsOutsideAZoneAgreeWithFcl) {
-  Scene s;
-  s.add(Obstacle::box("step", Vec3(0.3, 1.0, 0.3), makeIso(Vec3(1.45, 0, 0.15))));
-  const fcl::CollisionObjectd& ob = s.obstacle(0).collisionObject();
-  Rng rng(17);
-  SceneQueryData data;
-  ContactOutsideRequest req;
-  int outsideCount = 0, insideCount = 0;
-  for (int trial = 0; trial < 3000; ++trial) {
-    const std::shared_ptr<fcl::CollisionGeometryd> g = randomPrimitive(trial, rng, 0.1);
-    Iso3 X = Iso3::Identity();
-    if (trial % 2)
-      X.linear() = Quat(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalized().toRotationMatrix();
-    X.translation() = Vec3(rng.uniform(1.2, 1.7), rng.uniform(-0.6, 0.6), rng.uniform(0.25, 0.35));
-    fcl::CollisionObjectd o(g, X);
-    o.computeAABB();
-    const BallRegion zone(X.translation() + Vec3(rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05), -0.03),
-                          rng.uniform(0.02, 0.2));
-    fcl::CollisionRequestd fr(512, true);
-    fcl::CollisionResultd res;
-    bool theirs = false;
-    if (fcl::collide(&ob, &o, fr, res) > 0)
-      for (std::size_t k = 0; k < res.numContacts(); ++k) theirs = theirs || zone.outside(res.getContact(k).pos) > 0;
-    SceneHit hit;
-    double outside = 0;
-    const bool ours = firstContactOutside(s, o, req, zone, hit, outside, data);
-    EXPECT_EQ(ours, theirs) << "trial " << trial;
-    (ours ? outsideCount : insideCount)++;
-  }
-  EXPECT_GT(outsideCount, 100);
-  EXPECT_GT(insideCount, 100);
-}
+namespace {
 
-// The same on a fine terrain (7 200 triangles, 1 cm cells), where most of the terrain's nodes
-// under a primitive lie inside the zone and are not descended (meshShapeCollide's region
-// pruning): the verdict is still FCL's.
-TEST(SceneQuery, PrimitiveContactsOutsideAZoneAgreeWithFclOnAFineTerrain) {
-  Rng rng(23);
-  const TriangleMesh terrain = bumpyTerrain(60, 0.6, 0.01, rng);
-  Scene s;
-  s.add(Obstacle("terrain", terrain));
+// Where zone trials place their primitive (translation in [lo, hi]) and their ball zone (centre
+// shifted by up to `shift` in x and y and `drop` down from it, radius in [rMin, rMax]).
+struct ZoneTrials {
+  Vec3 lo, hi;
+  double boxHeight, shift, drop, rMin, rMax;
+};
+
+// Random boxes, cylinders and spheres (half of them rotated) under a random zone against the
+// scene's obstacle 0: firstContactOutside finds a point outside the zone exactly when FCL's own
+// collide() with contact points has one (what `acyclic verify` reads). Counts each verdict.
+void expectZoneVerdictsAgreeWithFcl(const Scene& s, Rng& rng, int trials, const ZoneTrials& z, int& outsideCount,
+                                    int& insideCount) {
   const fcl::CollisionObjectd& ob = s.obstacle(0).collisionObject();
   SceneQueryData data;
   ContactOutsideRequest req;
-  int outsideCount = 0, insideCount = 0;
-  for (int trial = 0; trial < 600; ++trial) {
-    const std::shared_ptr<fcl::CollisionGeometryd> g = randomPrimitive(trial, rng, 0.05);
+  for (int trial = 0; trial < trials; ++trial) {
+    const std::shared_ptr<fcl::CollisionGeometryd> g = randomPrimitive(trial, rng, z.boxHeight);
     Iso3 X = Iso3::Identity();
     if (trial % 2)
       X.linear() = Quat(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalized().toRotationMatrix();
-    X.translation() = Vec3(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), rng.uniform(0.0, 0.04));
+    X.translation() =
+        Vec3(rng.uniform(z.lo.x(), z.hi.x()), rng.uniform(z.lo.y(), z.hi.y()), rng.uniform(z.lo.z(), z.hi.z()));
     fcl::CollisionObjectd o(g, X);
     o.computeAABB();
-    const BallRegion zone(X.translation() + Vec3(rng.uniform(-0.02, 0.02), rng.uniform(-0.02, 0.02), -0.02),
-                          rng.uniform(0.03, 0.12));
+    const BallRegion zone(
+        X.translation() + Vec3(rng.uniform(-z.shift, z.shift), rng.uniform(-z.shift, z.shift), -z.drop),
+        rng.uniform(z.rMin, z.rMax));
     fcl::CollisionRequestd fr(512, true);
     fcl::CollisionResultd res;
     bool theirs = false;
@@ -558,6 +530,35 @@ TEST(SceneQuery, PrimitiveContactsOutsideAZoneAgreeWithFclOnAFineTerrain) {
     if (ours) EXPECT_NEAR(zone.outside(hit.point), outside, 1e-12);
     (ours ? outsideCount : insideCount)++;
   }
+}
+
+}  // namespace
+
+// Primitives on a box obstacle (12 triangles).
+TEST(SceneQuery, PrimitiveContactsOutsideAZoneAgreeWithFcl) {
+  Scene s;
+  s.add(Obstacle::box("step", Vec3(0.3, 1.0, 0.3), makeIso(Vec3(1.45, 0, 0.15))));
+  Rng rng(17);
+  int outsideCount = 0, insideCount = 0;
+  expectZoneVerdictsAgreeWithFcl(s, rng, 3000,
+                                 {Vec3(1.2, -0.6, 0.25), Vec3(1.7, 0.6, 0.35), 0.1, 0.05, 0.03, 0.02, 0.2},
+                                 outsideCount, insideCount);
+  EXPECT_GT(outsideCount, 100);
+  EXPECT_GT(insideCount, 100);
+}
+
+// The same on a fine terrain (7 200 triangles, 2 cm cells), where most of the terrain's nodes
+// under a primitive lie inside the zone and are not descended (meshShapeCollide's region
+// pruning): the verdict is still FCL's.
+TEST(SceneQuery, PrimitiveContactsOutsideAZoneAgreeWithFclOnAFineTerrain) {
+  Rng rng(23);
+  const TriangleMesh terrain = bumpyTerrain(60, 0.6, 0.01, rng);
+  Scene s;
+  s.add(Obstacle("terrain", terrain));
+  int outsideCount = 0, insideCount = 0;
+  expectZoneVerdictsAgreeWithFcl(s, rng, 600,
+                                 {Vec3(-0.2, -0.2, 0.0), Vec3(0.2, 0.2, 0.04), 0.05, 0.02, 0.02, 0.03, 0.12},
+                                 outsideCount, insideCount);
   EXPECT_GT(outsideCount, 60);
   EXPECT_GT(insideCount, 60);
 }
