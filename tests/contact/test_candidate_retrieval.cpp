@@ -18,6 +18,29 @@ Iso3 limbRoot(const RobotDescription& d, const std::string& limb, const VecX& q)
   return chain.X_WL();
 }
 
+// The two triangles of each cell of an (n + 1) x (n + 1) vertex grid (row-major vertices),
+// counter-clockwise from above: normals up.
+void addGridTriangles(TriangleMesh& terrain, int n) {
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const int a = i * (n + 1) + j, b = a + (n + 1);
+      terrain.triangles.emplace_back(a, b, b + 1);
+      terrain.triangles.emplace_back(a, b + 1, a + 1);
+    }
+}
+
+// The limb root of robot d's limb with the robot's root at a random placement: x, y in
+// [-spread, spread], at its standing height plus [0, 0.1] m, a random yaw.
+Iso3 randomLimbRoot(const RobotDescription& d, const std::string& limb, Rng& poses, double spread) {
+  VecX q = d.defaultConfiguration();
+  const double h = &d == &test::hyq() ? 0.55 : 0.65;
+  setRootPlacement(
+      d.model, q,
+      makeIso(Vec3(poses.uniform(-spread, spread), poses.uniform(-spread, spread), h + poses.uniform(0, 0.1)),
+              Quat(Eigen::AngleAxisd(poses.uniform(-3, 3), Vec3::UnitZ()))));
+  return limbRoot(d, limb, q);
+}
+
 // Every sample, exact nearest point of the scene's usable surfaces (scene module).
 std::vector<Candidate> bruteForce(const LimbSampleDatabase& db, const Scene& scene, const Iso3& X_WL, double eps) {
   std::vector<Candidate> out;
@@ -244,12 +267,7 @@ TEST(CandidateRetrieval, OctreeQueryEqualsBruteForceOnAFineTerrain) {
   for (int i = 0; i <= n; ++i)
     for (int j = 0; j <= n; ++j)
       terrain.vertices.emplace_back(-0.6 + step * i, -0.6 + step * j, rng.uniform(-0.02, 0.02));
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const int a = i * (n + 1) + j, b = a + (n + 1);
-      terrain.triangles.emplace_back(a, b, b + 1);  // counter-clockwise from above: normals up
-      terrain.triangles.emplace_back(a, b + 1, a + 1);
-    }
+  addGridTriangles(terrain, n);
   Scene scene;
   scene.add(Obstacle("terrain", terrain));
   scene.add(Obstacle::cylinder("post", 0.05, 0.4, makeIso(Vec3(0.25, -0.1, 0.2), Quat::Identity())));
@@ -261,12 +279,7 @@ TEST(CandidateRetrieval, OctreeQueryEqualsBruteForceOnAFineTerrain) {
   for (const auto& [d, limb] : {std::pair{&test::hyq(), "lf"}, std::pair{&test::hrp2(), "rleg"}}) {
     const LimbSampleDatabase& db = test::database(*d, limb);
     for (int k = 0; k < 6; ++k) {
-      VecX q = d->defaultConfiguration();
-      const double h = d == &test::hyq() ? 0.55 : 0.65;
-      setRootPlacement(d->model, q,
-                       makeIso(Vec3(poses.uniform(-0.3, 0.3), poses.uniform(-0.3, 0.3), h + poses.uniform(0, 0.1)),
-                               Quat(Eigen::AngleAxisd(poses.uniform(-3, 3), Vec3::UnitZ()))));
-      const Iso3 X_WL = limbRoot(*d, limb, q);
+      const Iso3 X_WL = randomLimbRoot(*d, limb, poses, 0.3);
       req.epsilon = k % 2 ? 0.03 : 0.01;
       req.blockLevels = 1 + k % 3;
       findCandidates(db, scene, X_WL, req, r, data);
@@ -288,12 +301,7 @@ TEST(CandidateRetrieval, OctreeQueryEqualsBruteForceOnALargeTerrain) {
   Rng rng(47);
   for (int i = 0; i <= n; ++i)
     for (int j = 0; j <= n; ++j) terrain.vertices.emplace_back(-6 + step * i, -6 + step * j, rng.uniform(-0.03, 0.03));
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const int a = i * (n + 1) + j, b = a + (n + 1);
-      terrain.triangles.emplace_back(a, b, b + 1);
-      terrain.triangles.emplace_back(a, b + 1, a + 1);
-    }
+  addGridTriangles(terrain, n);
   Scene scene;
   scene.add(Obstacle("terrain", terrain,
                      makeIso(Vec3(0.1, -0.2, 0.01), Quat(Eigen::AngleAxisd(0.4, Vec3::UnitZ())) *
@@ -306,12 +314,7 @@ TEST(CandidateRetrieval, OctreeQueryEqualsBruteForceOnALargeTerrain) {
   for (const auto& [d, limb] : {std::pair{&test::hyq(), "lf"}, std::pair{&test::hrp2(), "rleg"}}) {
     const LimbSampleDatabase& db = test::database(*d, limb);
     for (int k = 0; k < 6; ++k) {
-      VecX q = d->defaultConfiguration();
-      const double h = d == &test::hyq() ? 0.55 : 0.65;
-      setRootPlacement(d->model, q,
-                       makeIso(Vec3(poses.uniform(-3, 3), poses.uniform(-3, 3), h + poses.uniform(0, 0.1)),
-                               Quat(Eigen::AngleAxisd(poses.uniform(-3, 3), Vec3::UnitZ()))));
-      const Iso3 X_WL = limbRoot(*d, limb, q);
+      const Iso3 X_WL = randomLimbRoot(*d, limb, poses, 3);
       req.epsilon = k % 2 ? 0.03 : 0.01;
       findCandidates(db, scene, X_WL, req, r, data);
       // The terrain entered as its BVH's nodes, refined near the samples: far fewer triangles
@@ -378,12 +381,7 @@ TEST(CandidateRetrieval, NodeElementsAndTrianglesGiveTheSameCandidatesToTheBit) 
   const int n = 40;
   for (int i = 0; i <= n; ++i)
     for (int j = 0; j <= n; ++j) terrain.vertices.emplace_back(-1 + 0.05 * i, -1 + 0.05 * j, 0.04 * ((i + j) % 2));
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const int a = i * (n + 1) + j, b = a + (n + 1);
-      terrain.triangles.emplace_back(a, b, b + 1);
-      terrain.triangles.emplace_back(a, b + 1, a + 1);
-    }
+  addGridTriangles(terrain, n);
   Scene scene;
   scene.add(Obstacle("pyramids", terrain, makeIso(Vec3(0.02, -0.01, 0), Quat(Eigen::AngleAxisd(0.3, Vec3::UnitZ())))));
   Rng poses(12);
@@ -391,15 +389,11 @@ TEST(CandidateRetrieval, NodeElementsAndTrianglesGiveTheSameCandidatesToTheBit) 
   for (const auto& [d, limb] : {std::pair{&test::hyq(), "lf"}, std::pair{&test::hrp2(), "rleg"}}) {
     const LimbSampleDatabase& db = test::database(*d, limb);
     for (int k = 0; k < 6; ++k) {
-      VecX q = d->defaultConfiguration();
-      const double h = d == &test::hyq() ? 0.55 : 0.65;
-      setRootPlacement(d->model, q,
-                       makeIso(Vec3(poses.uniform(-0.4, 0.4), poses.uniform(-0.4, 0.4), h + poses.uniform(0, 0.1)),
-                               Quat(Eigen::AngleAxisd(poses.uniform(-3, 3), Vec3::UnitZ()))));
+      const Iso3 X_WL = randomLimbRoot(*d, limb, poses, 0.4);
       CandidateRequest req;
       req.epsilon = k % 2 ? 0.03 : 0.01;
       req.maxNormalAngle = k % 3 ? M_PI : 0.8;
-      expectPathsAgree(db, scene, limbRoot(*d, limb, q), req, nonEmpty);
+      expectPathsAgree(db, scene, X_WL, req, nonEmpty);
     }
   }
   EXPECT_GE(nonEmpty, 6);
