@@ -193,9 +193,9 @@ int addNode(CandidateQueryData& data, int o, int node, const Vec3& c, const Vec3
   return static_cast<int>(data.triangles.size() - 1);
 }
 
-// The gap between the box (c, h) and [lo, hi] along the axis farthest apart (<= 0: they overlap).
-inline double boxGap(const Vec3& c, const Vec3& h, const Vec3& lo, const Vec3& hi) {
-  const Vec3 pc = 0.5 * (lo + hi), ph = 0.5 * (hi - lo);
+// The gap between the boxes (c, h) and (pc, ph) (centres, half sizes) along the axis farthest
+// apart (<= 0: they overlap).
+inline double boxGap(const Vec3& c, const Vec3& h, const Vec3& pc, const Vec3& ph) {
   return ((c - pc).cwiseAbs() - (h + ph)).maxCoeff();
 }
 
@@ -237,6 +237,7 @@ struct Traversal {
       lo = lo.cwiseMin(Vec3(nodes[o].lo[0], nodes[o].lo[1], nodes[o].lo[2]));
       hi = hi.cwiseMax(Vec3(nodes[o].hi[0], nodes[o].hi[1], nodes[o].hi[2]));
     }
+    const Vec3 pc = 0.5 * (lo + hi), ph = 0.5 * (hi - lo);  // the union box
     auto big = [&](int e) {
       const CandidateQueryData::NodeBound& B = data.bounds[static_cast<std::size_t>(e)];
       return data.triangles[static_cast<std::size_t>(e)].node >= 0 && std::max({B.h[0], B.h[1], B.h[2]}) > size;
@@ -268,13 +269,13 @@ struct Traversal {
             CandidateQueryData::Triangle T;
             CandidateQueryData::Plane P;
             if (!prepareTriangle(data.query, ob, o, static_cast<std::size_t>(cb.primitiveId()), T, P)) continue;
-            if (boxGap(0.5 * (T.lo + T.hi), 0.5 * (T.hi - T.lo), lo, hi) > reach) continue;
+            if (boxGap(0.5 * (T.lo + T.hi), 0.5 * (T.hi - T.lo), pc, ph) > reach) continue;
             push(addTriangle(data, T, P));
             continue;
           }
           Vec3 c, h;
           nodeBox(cb.bv.obb, X_LO, c, h);
-          if (boxGap(c, h, lo, hi) > reach) continue;
+          if (boxGap(c, h, pc, ph) > reach) continue;
           if (h.maxCoeff() <= size)
             push(addNode(data, o, child, c, h));
           else
@@ -438,7 +439,6 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
   data.blocks.clear();
   data.blockTriangleCount = 0;
   data.nodeElements = 0;
-  data.nearTriangles.clear();
   if (db.size() == 0 || scene.empty()) return;
   const double eps = std::max(0.0, request.epsilon);
   // The database's bounds inflated by eps, in L and as a world AABB.
@@ -475,7 +475,7 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
             std::max(offsets, (X_LW * ob.bounds().corner(static_cast<Eigen::AlignedBox3d::CornerType>(i))).norm());
       Vec3 c, h;
       nodeBox(ob.bvh()->getBV(0).bv.obb, F, c, h);
-      if (boxGap(c, h, q.boxL.min(), q.boxL.max()) <= 0) addNode(data, static_cast<int>(o), 0, c, h);
+      if (boxGap(c, h, q.boxL.center(), 0.5 * q.boxL.sizes()) <= 0) addNode(data, static_cast<int>(o), 0, c, h);
       continue;
     }
     trianglesNear(ob, q.boxW, data.nearTriangles, data.bvhStack);
@@ -487,7 +487,6 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
       offsets = std::max({offsets, std::abs(P.na), std::abs(P.ka), std::abs(P.kb), std::abs(P.kc)});
     }
   }
-  result.trianglesConsidered = static_cast<int>(data.triangles.size()) - data.nodeElements;
   if (data.triangles.empty()) return;
   // The block filter's float distances n.p - k (|n| = 1) err by less than about 8 float
   // epsilons (6e-8) times |p|_1 + |k| (rounding of p, n and k, three products and sums, the
