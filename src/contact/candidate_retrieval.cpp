@@ -1,5 +1,7 @@
 #include "acyclic/contact/candidate_retrieval.hpp"
 
+#include "scene/obstacle_bvh.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -76,9 +78,10 @@ ACYCLIC_VECTOR_CLONES void childTests(bool edges, const float* __restrict cx, co
 
 // The box in L of a BVH node (its OBB in the obstacle frame O moved by X_LO), widened by a
 // rounding slack: it contains every triangle under the node.
-inline void nodeBox(const fcl::OBBd& obb, const CandidateQueryData::Frame& X_LO, Vec3& c, Vec3& h) {
-  c = X_LO.R * obb.To + X_LO.p;
-  h = (X_LO.R * obb.axis).cwiseAbs() * obb.extent;
+inline void nodeBox(const Mat3& axis, const Vec3& centre, const Vec3& extent, const CandidateQueryData::Frame& X_LO,
+                    Vec3& c, Vec3& h) {
+  c = X_LO.R * centre + X_LO.p;
+  h = (X_LO.R * axis).cwiseAbs() * extent;
   h.array() += 1e-9 * (1 + c.cwiseAbs().maxCoeff() + h.maxCoeff());
 }
 
@@ -256,32 +259,33 @@ struct Traversal {
       }
       const int o = data.triangles[static_cast<std::size_t>(e)].obstacle;
       const Obstacle& ob = scene.obstacle(static_cast<std::size_t>(o));
-      const ObstacleBvh& bvh = *ob.bvh();
       const CandidateQueryData::Frame& X_LO = data.frames[static_cast<std::size_t>(o)];
       stack.clear();
       stack.push_back(data.triangles[static_cast<std::size_t>(e)].node);
-      while (!stack.empty()) {
-        const auto& node = bvh.getBV(stack.back());
-        stack.pop_back();
-        for (const int child : {node.leftChild(), node.rightChild()}) {
-          const auto& cb = bvh.getBV(child);
-          if (cb.isLeaf()) {
-            CandidateQueryData::Triangle T;
-            CandidateQueryData::Plane P;
-            if (!prepareTriangle(data.query, ob, o, static_cast<std::size_t>(cb.primitiveId()), T, P)) continue;
-            if (boxGap(0.5 * (T.lo + T.hi), 0.5 * (T.hi - T.lo), pc, ph) > reach) continue;
-            push(addTriangle(data, T, P));
-            continue;
+      detail::withBvh(ob, [&](const auto& bvh) {
+        while (!stack.empty()) {
+          const int node = stack.back();
+          stack.pop_back();
+          for (const int child : {bvh.left(node), bvh.right(node)}) {
+            if (bvh.leaf(child)) {
+              CandidateQueryData::Triangle T;
+              CandidateQueryData::Plane P;
+              if (!prepareTriangle(data.query, ob, o, static_cast<std::size_t>(bvh.primitive(child)), T, P)) continue;
+              if (boxGap(0.5 * (T.lo + T.hi), 0.5 * (T.hi - T.lo), pc, ph) > reach) continue;
+              push(addTriangle(data, T, P));
+              continue;
+            }
+            Vec3 c, h;
+            nodeBox(bvh.axis(child), bvh.centre(child), bvh.extent(child), X_LO, c, h);
+            if (boxGap(c, h, pc, ph) > reach) continue;
+            if (h.maxCoeff() <= size)
+              push(addNode(data, o, child, c, h));
+            else
+              stack.push_back(child);
           }
-          Vec3 c, h;
-          nodeBox(cb.bv.obb, X_LO, c, h);
-          if (boxGap(c, h, pc, ph) > reach) continue;
-          if (h.maxCoeff() <= size)
-            push(addNode(data, o, child, c, h));
-          else
-            stack.push_back(child);
         }
-      }
+        return 0;
+      });
     }
     return w;
   }
@@ -403,27 +407,27 @@ void trianglesNear(const Obstacle& ob, const Eigen::AlignedBox3d& boxW, std::vec
     for (std::size_t t = 0; t < n; ++t) out.push_back(static_cast<int>(t));
     return;
   }
-  const ObstacleBvh& bvh = *ob.bvh();
   const Mat3 R = ob.pose().linear();
   const Vec3 p = ob.pose().translation();
   const Vec3 lo = boxW.min(), hi = boxW.max();
   stack.clear();
   stack.push_back(0);
-  while (!stack.empty()) {
-    const int i = stack.back();
-    stack.pop_back();
-    const auto& node = bvh.getBV(i);
-    if (node.isLeaf()) {
-      out.push_back(node.primitiveId());
-      continue;
+  detail::withBvh(ob, [&](const auto& bvh) {
+    while (!stack.empty()) {
+      const int i = stack.back();
+      stack.pop_back();
+      if (bvh.leaf(i)) {
+        out.push_back(bvh.primitive(i));
+        continue;
+      }
+      const Vec3 c = R * bvh.centre(i) + p;
+      const double r = bvh.extent(i).norm() * (1 + 1e-12) + 1e-9 * (1 + c.cwiseAbs().maxCoeff());
+      if (((c.array() - r) > hi.array()).any() || ((c.array() + r) < lo.array()).any()) continue;
+      stack.push_back(bvh.right(i));
+      stack.push_back(bvh.left(i));
     }
-    const fcl::OBBd& obb = node.bv.obb;
-    const Vec3 c = R * obb.To + p;
-    const double r = obb.extent.norm() * (1 + 1e-12) + 1e-9 * (1 + c.cwiseAbs().maxCoeff());
-    if (((c.array() - r) > hi.array()).any() || ((c.array() + r) < lo.array()).any()) continue;
-    stack.push_back(node.rightChild());
-    stack.push_back(node.leftChild());
-  }
+    return 0;
+  });
   std::sort(out.begin(), out.end());
 }
 
@@ -474,7 +478,10 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
         offsets =
             std::max(offsets, (X_LW * ob.bounds().corner(static_cast<Eigen::AlignedBox3d::CornerType>(i))).norm());
       Vec3 c, h;
-      nodeBox(ob.bvh()->getBV(0).bv.obb, F, c, h);
+      detail::withBvh(ob, [&](const auto& bvh) {
+        nodeBox(bvh.axis(0), bvh.centre(0), bvh.extent(0), F, c, h);
+        return 0;
+      });
       if (boxGap(c, h, q.boxL.center(), 0.5 * q.boxL.sizes()) <= 0) addNode(data, static_cast<int>(o), 0, c, h);
       continue;
     }
@@ -625,7 +632,6 @@ void nearestInBlock(const Scene& scene, const CandidateQueryData& data, const Ca
       continue;
     }
     const Obstacle& ob = scene.obstacle(static_cast<std::size_t>(E.obstacle));
-    const ObstacleBvh& bvh = *ob.bvh();
     const CandidateQueryData::Frame& X_LO = data.frames[static_cast<std::size_t>(E.obstacle)];
     // The point in the obstacle frame: the distance to a node's OBB (in its own axes) bounds
     // the distance to its triangles from below.
@@ -633,26 +639,27 @@ void nearestInBlock(const Scene& scene, const CandidateQueryData& data, const Ca
     const double slack = 1e-9 * (1 + p_O.cwiseAbs().maxCoeff());
     stack.clear();
     stack.push_back(E.node);
-    while (!stack.empty()) {
-      const auto& node = bvh.getBV(stack.back());
-      stack.pop_back();
-      for (const int child : {node.leftChild(), node.rightChild()}) {
-        const auto& cb = bvh.getBV(child);
-        const fcl::OBBd& obb = cb.bv.obb;
-        const Vec3 u = obb.axis.transpose() * (p_O - obb.To);
-        // Lower bound of the distance to the triangles under the child, less a rounding slack.
-        const Vec3 excess = (u.cwiseAbs() - obb.extent - Vec3::Constant(slack)).cwiseMax(0.0);
-        if (excess.squaredNorm() > limit) continue;
-        if (!cb.isLeaf()) {
-          stack.push_back(child);
-          continue;
+    detail::withBvh(ob, [&](const auto& bvh) {
+      while (!stack.empty()) {
+        const int node = stack.back();
+        stack.pop_back();
+        for (const int child : {bvh.left(node), bvh.right(node)}) {
+          const Vec3 u = bvh.axis(child).transpose() * (p_O - bvh.centre(child));
+          // Lower bound of the distance to the triangles under the child, less a rounding slack.
+          const Vec3 excess = (u.cwiseAbs() - bvh.extent(child) - Vec3::Constant(slack)).cwiseMax(0.0);
+          if (excess.squaredNorm() > limit) continue;
+          if (!bvh.leaf(child)) {
+            stack.push_back(child);
+            continue;
+          }
+          CandidateQueryData::Triangle T;
+          CandidateQueryData::Plane P;
+          if (prepareTriangle(data.query, ob, E.obstacle, static_cast<std::size_t>(bvh.primitive(child)), T, P))
+            meet(T, P, -1);
         }
-        CandidateQueryData::Triangle T;
-        CandidateQueryData::Plane P;
-        if (prepareTriangle(data.query, ob, E.obstacle, static_cast<std::size_t>(cb.primitiveId()), T, P))
-          meet(T, P, -1);
       }
-    }
+      return 0;
+    });
   }
   // The scan over the triangles near the minimum, in scene order.
   std::sort(met.begin(), met.end(),

@@ -11,6 +11,7 @@
 #include "acyclic/robot/robot_collision.hpp"
 #include "acyclic/scene/robot_scene.hpp"
 #include "acyclic/scene/scene_query.hpp"
+#include "scene/obstacle_query.hpp"
 
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/math/bv/OBBRSS.h>
@@ -170,18 +171,17 @@ std::string sceneCollision(const RobotDescription& robot, const Scene& scene, co
   constexpr std::size_t kMaxContacts = 512, kMaxPairs = 1u << 20;
   constexpr double kZoneTolerance = 1e-9;  // m: rounding between this and the planner's points
   std::vector<Vec3> points;
+  SceneQueryData queryData;
   for (std::size_t o = 0; o < scene.size(); ++o) {
     const Obstacle& obstacle = scene.obstacle(o);
     if (!object.getAABB().overlap(obstacle.collisionObject().getAABB())) continue;
     const bool zoned = !zones.empty() && obstacle.contact();
-    const fcl::CollisionGeometryd* obstacleGeometry = obstacle.collisionObject().collisionGeometry().get();
-    const bool meshes = object.collisionGeometry()->getNodeType() == fcl::BV_OBBRSS &&
-                        obstacleGeometry->getNodeType() == fcl::BV_OBBRSS;
+    const bool meshes = object.collisionGeometry()->getNodeType() == fcl::BV_OBBRSS;
     const Iso3 X_WO = obstacle.collisionObject().getTransform(), X_WM = object.getTransform();
     const std::size_t cap = !zoned ? 1 : (meshes ? kMaxPairs : kMaxContacts);
     fcl::CollisionRequestd request(cap, zoned && !meshes);
     fcl::CollisionResultd result;
-    if (fcl::collide(&obstacle.collisionObject(), &object, request, result) == 0) continue;
+    if (detail::collideObstacle(obstacle, object, request, result, nullptr, queryData) == 0) continue;
     if (!zoned) return who + " collides with obstacle '" + obstacle.name() + "'";
     if (result.numContacts() >= cap)
       return who + " touches obstacle '" + obstacle.name() + "' at more than " + std::to_string(cap) +
@@ -190,11 +190,13 @@ std::string sceneCollision(const RobotDescription& robot, const Scene& scene, co
       const fcl::Contactd& ct = result.getContact(i);
       points.clear();
       if (meshes) {
-        const auto& ob = static_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(*obstacleGeometry);
+        const TriangleMesh& ob = obstacle.localMesh();
         const auto& mb = static_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(*object.collisionGeometry());
-        const fcl::Triangle& ti = ob.tri_indices[ct.b1];
+        const Vec3i& ti = ob.triangles[static_cast<std::size_t>(ct.b1)];
         const fcl::Triangle& mi = mb.tri_indices[ct.b2];
-        const Vec3 P[3] = {X_WO * ob.vertices[ti[0]], X_WO * ob.vertices[ti[1]], X_WO * ob.vertices[ti[2]]};
+        const Vec3 P[3] = {X_WO * ob.vertices[static_cast<std::size_t>(ti[0])],
+                           X_WO * ob.vertices[static_cast<std::size_t>(ti[1])],
+                           X_WO * ob.vertices[static_cast<std::size_t>(ti[2])]};
         const Vec3 Q[3] = {X_WM * mb.vertices[mi[0]], X_WM * mb.vertices[mi[1]], X_WM * mb.vertices[mi[2]]};
         edgeCuts(P, Q, points);
         edgeCuts(Q, P, points);

@@ -5,6 +5,7 @@
 
 #include "acyclic/core/error.hpp"
 #include "scene/bvh_query.hpp"
+#include "scene/obstacle_bvh.hpp"
 
 namespace acyclic {
 
@@ -134,7 +135,9 @@ bool ReachabilityChecker::limbTest(int limb, const Iso3& X_WR, const RootConfigu
   if (!fs.scene.empty()) {
     const Obstacle& surfaces = fs.scene.obstacle(0);
     if (surfaces.bounds().intersects(aabb)) {
-      const int t = detail::firstIntersectingTriangle(*surfaces.bvh(), surfaces.pose(), cs, X_WL, sb, stack_);
+      const int t = detail::withBvh(surfaces, [&](const auto& bvh) {
+        return detail::firstIntersectingTriangle(bvh, surfaces.pose(), cs, X_WL, sb, stack_);
+      });
       if (t >= 0) {
         const auto& src = fs.source[static_cast<std::size_t>(t)];
         obstacle = src.first;
@@ -151,7 +154,9 @@ bool ReachabilityChecker::limbTest(int limb, const Iso3& X_WR, const RootConfigu
     if (!ob.bounds().intersects(aabb)) continue;
     const std::vector<Vec3>& normals = ob.worldNormals();
     const auto accept = [&](int t) { return any || normals[static_cast<std::size_t>(t)].dot(up) >= cosMax; };
-    const int t = detail::firstIntersectingTriangle(*ob.bvh(), ob.pose(), cs, X_WL, sb, stack_, accept, true);
+    const int t = detail::withBvh(ob, [&](const auto& bvh) {
+      return detail::firstIntersectingTriangle(bvh, ob.pose(), cs, X_WL, sb, stack_, accept, true);
+    });
     if (t >= 0) {
       obstacle = o;
       triangle = t;
@@ -175,7 +180,9 @@ int ReachabilityChecker::trunkHit(int box, const Iso3& X_WB) {
   for (std::size_t o = 0; o < scene_.size(); ++o) {
     const Obstacle& ob = scene_.obstacle(o);
     if (!ob.bounds().intersects(aabb)) continue;
-    if (detail::firstIntersectingTriangle(*ob.bvh(), ob.pose(), cs, X_WB, sb, stack_) >= 0) {
+    const int t = detail::withBvh(
+        ob, [&](const auto& bvh) { return detail::firstIntersectingTriangle(bvh, ob.pose(), cs, X_WB, sb, stack_); });
+    if (t >= 0) {
       return static_cast<int>(o);
     }
   }

@@ -114,18 +114,17 @@ struct AnyTriangle {
 /// bounding box test only): the MPR test costs about as much as a triangle's.
 constexpr int kShapeNodeTestMin = 16;
 
-/// First triangle of `bvh` (placed at X_WO) intersecting `shape` (placed at X_WS) and accepted
-/// by `accept(triangle)`, -1 if none. `stack` is reused scratch (no allocation once grown).
-/// `shapeNodeTests`: nodes of at least kShapeNodeTestMin triangles whose OBB meets the
-/// shape's box are also tested against the shape itself (MPR, OBB widened by 1e-5 m, ten
-/// times libccd's tolerance), so that a large mesh under a large shape costs what the
-/// triangles near the shape's surface cost, not what the triangles in its box cost. The
-/// pruned subtrees hold no intersecting triangle: the first one found is the same either way.
-template <class Accept = AnyTriangle>
-inline int firstIntersectingTriangle(const fcl::BVHModel<fcl::OBBRSSd>& bvh, const Iso3& X_WO, CcdShape& shape,
-                                     const Iso3& X_WS, const ShapeBox& box, std::vector<int>& stack,
-                                     const Accept& accept = Accept(), bool shapeNodeTests = false) {
-  if (bvh.num_tris <= 0) return -1;
+/// First triangle of `bvh` (an FclBvhView or AabbBvhView of obstacle_bvh.hpp, placed at X_WO) intersecting `shape`
+/// (placed at X_WS) and accepted by `accept(triangle)`, -1 if none. `stack` is reused scratch (no allocation once
+/// grown). `shapeNodeTests`: nodes of at least kShapeNodeTestMin triangles whose OBB meets the shape's box are also
+/// tested against the shape itself (MPR, OBB widened by 1e-5 m, ten times libccd's tolerance), so that a large mesh
+/// under a large shape costs what the triangles near the shape's surface cost, not what the triangles in its box cost.
+/// The pruned subtrees hold no intersecting triangle: the first one found is the same either way.
+template <class Accept = AnyTriangle, class Tree>
+inline int firstIntersectingTriangle(const Tree& bvh, const Iso3& X_WO, CcdShape& shape, const Iso3& X_WS,
+                                     const ShapeBox& box, std::vector<int>& stack, const Accept& accept = Accept(),
+                                     bool shapeNodeTests = false) {
+  if (bvh.triangles() <= 0) return -1;
   const Iso3 X_OS = X_WO.inverse() * X_WS;
   shape.R = X_OS.linear();
   shape.t = X_OS.translation();
@@ -149,30 +148,30 @@ inline int firstIntersectingTriangle(const fcl::BVHModel<fcl::OBBRSSd>& bvh, con
   while (!stack.empty()) {
     const int i = stack.back();
     stack.pop_back();
-    const auto& node = bvh.getBV(i);
-    const fcl::OBBd& obb = node.bv.obb;
-    const Mat3 B = obb.axis.transpose() * R;
-    const Vec3 T = obb.axis.transpose() * (c - obb.To);
+    const Mat3& axis = bvh.axis(i);
+    const auto& centre = bvh.centre(i);
+    const auto& extent = bvh.extent(i);
+    const Mat3 B = axis.transpose() * R;
+    const Vec3 T = axis.transpose() * (c - centre);
     // As fcl::OBB::overlap: (B, T) places the shape box in the node box's frame; the node's
     // half extents come first (FCL's comment on obbDisjoint has the two the other way round).
-    if (fcl::obbDisjoint<double>(B, T, obb.extent, box.halfExtent)) continue;
-    if (node.isLeaf()) {
-      const int t = node.primitiveId();
+    if (fcl::obbDisjoint<double>(B, T, extent, box.halfExtent)) continue;
+    if (bvh.leaf(i)) {
+      const int t = bvh.primitive(i);
       if (!accept(t)) continue;
-      const fcl::Triangle& ids = bvh.tri_indices[t];
-      tri.a = bvh.vertices[ids[0]];
-      tri.b = bvh.vertices[ids[1]];
-      tri.c = bvh.vertices[ids[2]];
+      tri.a = bvh.vertex(t, 0);
+      tri.b = bvh.vertex(t, 1);
+      tri.c = bvh.vertex(t, 2);
       if (ccdMPRIntersect(&shape, &tri, &ccd)) return t;
     } else {
-      if (shapeNodeTests && node.num_primitives >= kShapeNodeTestMin) {
-        nodeBox.axis = obb.axis;
-        nodeBox.centre = obb.To;
-        nodeBox.extent = obb.extent.array() + 1e-5;
+      if (shapeNodeTests && bvh.count(i) >= kShapeNodeTestMin) {
+        nodeBox.axis = axis;
+        nodeBox.centre = centre;
+        nodeBox.extent = extent.array() + 1e-5;
         if (!ccdMPRIntersect(&shape, &nodeBox, &nodeCcd)) continue;
       }
-      stack.push_back(node.rightChild());
-      stack.push_back(node.leftChild());
+      stack.push_back(bvh.right(i));
+      stack.push_back(bvh.left(i));
     }
   }
   return -1;
@@ -266,11 +265,11 @@ inline int triangleIntersection(const Vec3 (&P)[3], const Vec3 (&Q)[3], Vec3 (&o
 /// descended, which is exact since the points lie on the mesh's triangles.
 /// `visit(obstacleTriangle, meshTriangle, point_W)` returns true to stop; the function returns
 /// true when a visit stopped it. `stack` is reused scratch (no allocation once grown).
-template <class Skip, class Visit>
-inline bool meshContacts(const fcl::BVHModel<fcl::OBBRSSd>& obstacle, const Iso3& X_WO,
-                         const fcl::BVHModel<fcl::OBBRSSd>& mesh, const Iso3& X_WM,
-                         std::vector<std::pair<int, int>>& stack, const Skip& skip, const Visit& visit) {
-  if (obstacle.num_tris <= 0 || mesh.num_tris <= 0) return false;
+template <class Tree, class Skip, class Visit>
+inline bool meshContacts(const Tree& obstacle, const Iso3& X_WO, const fcl::BVHModel<fcl::OBBRSSd>& mesh,
+                         const Iso3& X_WM, std::vector<std::pair<int, int>>& stack, const Skip& skip,
+                         const Visit& visit) {
+  if (obstacle.triangles() <= 0 || mesh.num_tris <= 0) return false;
   const Iso3 X_OM = X_WO.inverse() * X_WM;
   const Mat3& R = X_OM.linear();
   auto skipped = [&](int m) {
@@ -284,21 +283,21 @@ inline bool meshContacts(const fcl::BVHModel<fcl::OBBRSSd>& obstacle, const Iso3
   while (!stack.empty()) {
     const auto [o, m] = stack.back();
     stack.pop_back();
-    const auto& on = obstacle.getBV(o);
     const auto& mn = mesh.getBV(m);
-    const fcl::OBBd& ob = on.bv.obb;
+    const Mat3& oAxis = obstacle.axis(o);
+    const auto& oCentre = obstacle.centre(o);
+    const auto& oExtent = obstacle.extent(o);
     const fcl::OBBd& mb = mn.bv.obb;
     // (B, T) places the mesh node's box in the obstacle node's box frame (as in
     // firstIntersectingTriangle: the obstacle node's half extents first).
-    const Mat3 B = ob.axis.transpose() * R * mb.axis;
-    const Vec3 T = ob.axis.transpose() * (X_OM * mb.To - ob.To);
-    if (fcl::obbDisjoint<double>(B, T, ob.extent, mb.extent)) continue;
-    const bool oLeaf = on.isLeaf(), mLeaf = mn.isLeaf();
+    const Mat3 B = oAxis.transpose() * R * mb.axis;
+    const Vec3 T = oAxis.transpose() * (X_OM * mb.To - oCentre);
+    if (fcl::obbDisjoint<double>(B, T, oExtent, mb.extent)) continue;
+    const bool oLeaf = obstacle.leaf(o), mLeaf = mn.isLeaf();
     if (oLeaf && mLeaf) {
-      const int ot = on.primitiveId(), mt = mn.primitiveId();
-      const fcl::Triangle& oi = obstacle.tri_indices[ot];
+      const int ot = obstacle.primitive(o), mt = mn.primitiveId();
       const fcl::Triangle& mi = mesh.tri_indices[mt];
-      const Vec3 Pt[3] = {obstacle.vertices[oi[0]], obstacle.vertices[oi[1]], obstacle.vertices[oi[2]]};
+      const Vec3 Pt[3] = {obstacle.vertex(ot, 0), obstacle.vertex(ot, 1), obstacle.vertex(ot, 2)};
       const Vec3 Qt[3] = {X_OM * mesh.vertices[mi[0]], X_OM * mesh.vertices[mi[1]], X_OM * mesh.vertices[mi[2]]};
       const int count = triangleIntersection(Pt, Qt, points);
       for (int k = 0; k < count; ++k)
@@ -306,9 +305,9 @@ inline bool meshContacts(const fcl::BVHModel<fcl::OBBRSSd>& obstacle, const Iso3
       continue;
     }
     // Descend the larger node (FCL's rule), the mesh's children only where not skipped.
-    if (mLeaf || (!oLeaf && ob.extent.squaredNorm() > mb.extent.squaredNorm())) {
-      stack.emplace_back(on.rightChild(), m);
-      stack.emplace_back(on.leftChild(), m);
+    if (mLeaf || (!oLeaf && oExtent.squaredNorm() > mb.extent.squaredNorm())) {
+      stack.emplace_back(obstacle.right(o), m);
+      stack.emplace_back(obstacle.left(o), m);
     } else {
       if (!skipped(mn.rightChild())) stack.emplace_back(o, mn.rightChild());
       if (!skipped(mn.leftChild())) stack.emplace_back(o, mn.leftChild());

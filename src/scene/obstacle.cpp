@@ -2,67 +2,49 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numeric>
 
 #include "acyclic/core/error.hpp"
+#include "scene/obstacle_bvh.hpp"
 
 namespace acyclic {
 
 namespace {
 
-// FCL's OBBRSS fitter fits each node's OBB and RSS to the covariance of its triangles (an
-// eigen decomposition per node): 70 % of loading a 10^6-triangle mesh. Large meshes (scans,
-// height fields, CAD exports) get axis-aligned ones instead: the OBB is the node's AABB, with
-// its axes ordered by decreasing extent (column 0, FCL's split axis, the longest: the tree
-// splits as a k-d tree would) and made a rotation; the RSS is the rectangle of its two longest
-// sides swept by a sphere of its smallest half extent, which contains the box. Both contain
-// the node's triangles, so every query answers exactly as with the fitted ones; only the
-// traversal costs differ (a little more for meshes far from axis-aligned).
-class AxisAlignedFitter final : public fcl::detail::BVFitterBase<fcl::OBBRSSd> {
+// Rounded outwards to float, with a margin far above double rounding (1e-7 relative), so
+// that the double arithmetic of a traversal on the box never cuts a triangle off.
+float floatBelow(double d) {
+  const double t = d - 1e-7 * (1 + std::abs(d));
+  float f = static_cast<float>(t);
+  if (static_cast<double>(f) > t) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+  return f;
+}
+float floatAbove(double d) {
+  const double t = d + 1e-7 * (1 + std::abs(d));
+  float f = static_cast<float>(t);
+  if (static_cast<double>(f) < t) f = std::nextafter(f, std::numeric_limits<float>::infinity());
+  return f;
+}
+
+// The broad-phase stand-in of a compact obstacle: its local bounds, nothing FCL can query.
+class BoundsGeometry final : public fcl::CollisionGeometryd {
  public:
-  void set(fcl::Vector3d* vertices, fcl::Triangle* triangles, fcl::BVHModelType) override {
-    vertices_ = vertices;
-    triangles_ = triangles;
+  explicit BoundsGeometry(const Eigen::AlignedBox3d& b) : box_(b) { computeLocalAABB(); }
+  void computeLocalAABB() override {
+    aabb_local = fcl::AABBd(box_.min(), box_.max());
+    aabb_center = aabb_local.center();
+    aabb_radius = (aabb_local.min_ - aabb_center).norm();
   }
-  void set(fcl::Vector3d* vertices, fcl::Vector3d*, fcl::Triangle* triangles, fcl::BVHModelType type) override {
-    set(vertices, triangles, type);
-  }
-  fcl::OBBRSSd fit(unsigned int* primitives, int count) override {
-    Eigen::AlignedBox3d box;
-    for (int i = 0; i < count; ++i) {
-      const fcl::Triangle& t = triangles_[primitives[i]];
-      for (int k = 0; k < 3; ++k) box.extend(vertices_[t[k]]);
-    }
-    const Vec3 c = box.center();
-    const Vec3 e = 0.5 * box.sizes();
-    int order[3] = {0, 1, 2};
-    std::sort(order, order + 3, [&](int a, int b) { return e[a] > e[b]; });
-    Mat3 A = Mat3::Zero();
-    for (int j = 0; j < 3; ++j) A(order[j], j) = 1;
-    if (A.determinant() < 0) A.col(2) = -A.col(2);
-    fcl::OBBRSSd bv;
-    bv.obb.axis = A;
-    bv.obb.To = c;
-    bv.obb.extent = Vec3(e[order[0]], e[order[1]], e[order[2]]);
-    bv.rss.axis = A;
-    bv.rss.l[0] = 2 * e[order[0]];
-    bv.rss.l[1] = 2 * e[order[1]];
-    bv.rss.r = e[order[2]];
-    bv.rss.To = c - e[order[0]] * A.col(0) - e[order[1]] * A.col(1);
-    return bv;
-  }
-  void clear() override {
-    vertices_ = nullptr;
-    triangles_ = nullptr;
-  }
+  fcl::NODE_TYPE getNodeType() const override { return fcl::BV_UNKNOWN; }
+  fcl::OBJECT_TYPE getObjectType() const override { return fcl::OT_UNKNOWN; }
 
  private:
-  fcl::Vector3d* vertices_ = nullptr;
-  fcl::Triangle* triangles_ = nullptr;
+  Eigen::AlignedBox3d box_;
 };
 
 std::shared_ptr<ObstacleBvh> buildBvh(const TriangleMesh& m) {
   auto bvh = std::make_shared<ObstacleBvh>();
-  if (m.triangles.size() > kAxisAlignedBvhTriangles) bvh->bv_fitter = std::make_shared<AxisAlignedFitter>();
   std::vector<fcl::Vector3d> vertices(m.vertices.begin(), m.vertices.end());
   std::vector<fcl::Triangle> triangles;
   triangles.reserve(m.triangles.size());
@@ -78,7 +60,75 @@ std::shared_ptr<ObstacleBvh> buildBvh(const TriangleMesh& m) {
 bool isFinite(const Iso3& X) { return X.matrix().allFinite(); }
 }  // namespace
 
-Obstacle::Obstacle(std::string name, TriangleMesh localMesh, const Iso3& X_WO, ObstacleKind kind)
+namespace detail {
+
+AabbTree AabbTree::build(const TriangleMesh& m) {
+  AabbTree tree;
+  const int n = static_cast<int>(m.triangles.size());
+  if (n == 0) return tree;
+  std::vector<int> order(static_cast<std::size_t>(n));
+  std::vector<float> centroid(3 * static_cast<std::size_t>(n));
+  for (int t = 0; t < n; ++t) {
+    order[static_cast<std::size_t>(t)] = t;
+    const Vec3i& tri = m.triangles[static_cast<std::size_t>(t)];
+    const Vec3 c = (m.vertices[static_cast<std::size_t>(tri[0])] + m.vertices[static_cast<std::size_t>(tri[1])] +
+                    m.vertices[static_cast<std::size_t>(tri[2])]) /
+                   3.0;
+    for (int k = 0; k < 3; ++k) centroid[3 * static_cast<std::size_t>(t) + k] = static_cast<float>(c[k]);
+  }
+  tree.nodes.reserve(2 * static_cast<std::size_t>(n) - 1);
+  tree.nodes.push_back(AabbNode{});
+  struct Task {
+    int node, begin, end;
+  };
+  std::vector<Task> tasks{{0, 0, n}};
+  while (!tasks.empty()) {
+    const Task task = tasks.back();
+    tasks.pop_back();
+    Eigen::AlignedBox3d box;
+    double mean[3] = {0, 0, 0};
+    for (int i = task.begin; i < task.end; ++i) {
+      const int t = order[static_cast<std::size_t>(i)];
+      const Vec3i& tri = m.triangles[static_cast<std::size_t>(t)];
+      for (int k = 0; k < 3; ++k) box.extend(m.vertices[static_cast<std::size_t>(tri[k])]);
+      for (int k = 0; k < 3; ++k) mean[k] += centroid[3 * static_cast<std::size_t>(t) + k];
+    }
+    AabbNode& node = tree.nodes[static_cast<std::size_t>(task.node)];
+    for (int k = 0; k < 3; ++k) {
+      node.lo[k] = floatBelow(box.min()[k]);
+      node.hi[k] = floatAbove(box.max()[k]);
+    }
+    const int count = task.end - task.begin;
+    node.count = count;
+    if (count == 1) {
+      node.child = order[static_cast<std::size_t>(task.begin)];
+      continue;
+    }
+    int axis = 0;
+    box.sizes().maxCoeff(&axis);
+    const double split = mean[axis] / count;
+    auto key = [&](int t) { return centroid[3 * static_cast<std::size_t>(t) + static_cast<std::size_t>(axis)]; };
+    int* first = order.data() + task.begin;
+    int* last = order.data() + task.end;
+    int* mid = std::partition(first, last, [&](int t) { return key(t) < split; });
+    if (mid == first || mid == last) {
+      mid = first + count / 2;
+      std::nth_element(first, mid, last, [&](int a, int b) { return key(a) < key(b) || (key(a) == key(b) && a < b); });
+    }
+    const int left = static_cast<int>(tree.nodes.size());
+    node.child = left;  // `node` is not used past this point: push_back may move it
+    tree.nodes.push_back(AabbNode{});
+    tree.nodes.push_back(AabbNode{});
+    const int m1 = static_cast<int>(mid - order.data());
+    tasks.push_back({left + 1, m1, task.end});
+    tasks.push_back({left, task.begin, m1});
+  }
+  return tree;
+}
+
+}  // namespace detail
+
+Obstacle::Obstacle(std::string name, TriangleMesh localMesh, const Iso3& X_WO, ObstacleKind kind, BvhLayout layout)
     : name_(std::move(name)), kind_(kind), local_(std::move(localMesh)) {
   if (name_.empty()) throw InputError("", "name", "obstacle name must not be empty");
   if (local_.triangles.empty()) throw InputError("", name_, "obstacle has no triangles");
@@ -90,8 +140,16 @@ Obstacle::Obstacle(std::string name, TriangleMesh localMesh, const Iso3& X_WO, O
       throw InputError("", name_, "obstacle mesh has a triangle index out of range");
   if (!isFinite(X_WO)) throw InputError("", name_, "obstacle pose is not finite");
   if (kind_ == ObstacleKind::Mesh) primitiveSize_ = local_.bounds().sizes();
-  bvh_ = buildBvh(local_);
-  object_ = std::make_unique<fcl::CollisionObjectd>(bvh_, X_WO);
+  const bool compact = layout == BvhLayout::Compact ||
+                       (layout == BvhLayout::Automatic && local_.triangles.size() > kCompactBvhTriangles);
+  if (compact) {
+    tree_ = std::make_shared<const detail::AabbTree>(detail::AabbTree::build(local_));
+    geometry_ = std::make_shared<BoundsGeometry>(local_.bounds());
+  } else {
+    bvh_ = buildBvh(local_);
+    geometry_ = bvh_;
+  }
+  object_ = std::make_unique<fcl::CollisionObjectd>(geometry_, X_WO);
   world_ = local_;
   setPose(X_WO);
 }
@@ -110,7 +168,9 @@ Obstacle::Obstacle(const Obstacle& o)
       friction_(o.friction_),
       contact_(o.contact_),
       bvh_(o.bvh_),
-      object_(std::make_unique<fcl::CollisionObjectd>(o.bvh_, o.X_WO_)),
+      tree_(o.tree_),
+      geometry_(o.geometry_),
+      object_(std::make_unique<fcl::CollisionObjectd>(o.geometry_, o.X_WO_)),
       index_(-1) {}
 
 Obstacle& Obstacle::operator=(const Obstacle& o) {

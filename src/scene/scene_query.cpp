@@ -4,16 +4,26 @@
 #include <fcl/narrowphase/distance.h>
 
 #include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cone.h>
 #include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/ellipsoid.h>
 #include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/detail/gjk_solver_indep.h>
 #include <fcl/narrowphase/detail/gjk_solver_libccd.h>
+#include <fcl/narrowphase/detail/primitive_shape_algorithm/triangle_distance.h>
+#include <fcl/narrowphase/detail/traversal/collision/intersect.h>
 #include <fcl/narrowphase/detail/traversal/collision/mesh_shape_collision_traversal_node.h>
 #include <fcl/narrowphase/detail/traversal/collision_node.h>
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
+#include "acyclic/core/error.hpp"
 #include "scene/bvh_query.hpp"
+#include "scene/obstacle_bvh.hpp"
+#include "scene/obstacle_query.hpp"
 
 namespace acyclic {
 
@@ -99,6 +109,9 @@ class RegionPrunedMeshShapeNode final : public fcl::detail::MeshShapeCollisionTr
 double circumradius(const fcl::Sphered&) { return 0; }
 double circumradius(const fcl::Boxd& b) { return 0.5 * b.side.norm(); }
 double circumradius(const fcl::Cylinderd& c) { return std::hypot(c.radius, 0.5 * c.lz); }
+double circumradius(const fcl::Capsuled& c) { return c.radius + 0.5 * c.lz; }
+double circumradius(const fcl::Coned& c) { return std::hypot(c.radius, 0.5 * c.lz); }
+double circumradius(const fcl::Ellipsoidd& e) { return e.radii.maxCoeff(); }
 
 template <class Shape>
 std::size_t meshShapeCollide(const fcl::BVHModel<fcl::OBBRSSd>& mesh, const fcl::Transform3d& tf1, const Shape& shape,
@@ -127,9 +140,9 @@ std::size_t meshShapeCollide(const fcl::BVHModel<fcl::OBBRSSd>& mesh, const fcl:
 
 // fcl::collide(sceneObject, query) for a mesh obstacle; the exact-OBB path above for primitives.
 // With a region, contacts inside it may be left out (meshShapeCollide).
-std::size_t collideWithObstacle(const fcl::CollisionObjectd& sceneObject, const fcl::CollisionObjectd& query,
-                                const fcl::CollisionRequestd& request, fcl::CollisionResultd& result,
-                                const ContactRegion* region = nullptr) {
+std::size_t collideWithFclObstacle(const fcl::CollisionObjectd& sceneObject, const fcl::CollisionObjectd& query,
+                                   const fcl::CollisionRequestd& request, fcl::CollisionResultd& result,
+                                   const ContactRegion* region) {
   const fcl::CollisionGeometryd& o = *sceneObject.collisionGeometry();
   const fcl::CollisionGeometryd& g = *query.collisionGeometry();
   const bool plain = request.gjk_solver_type == fcl::GST_LIBCCD && !request.enable_cost && request.num_max_contacts > 0;
@@ -153,6 +166,310 @@ std::size_t collideWithObstacle(const fcl::CollisionObjectd& sceneObject, const 
   return fcl::collide(&sceneObject, &query, request, result);
 }
 
+// ------------------------------------------------- compact obstacles (obstacle_bvh.hpp)
+//
+// FCL's traversals, over the AabbTree of a large obstacle: node boxes against the query's OBB
+// (FCL's own box of the shape, or the mesh's nodes), then at the leaves the leaf tests FCL runs
+// (mesh_shape_collision_traversal_node-inl.h, mesh_collision_traversal_node-inl.h): libccd's
+// shape-triangle test, fcl::detail::Intersect's triangle pair test. Depth first, left child
+// first, stopping when the request has its contacts, as fcl::collide.
+
+template <class Shape>
+std::size_t compactShapeCollide(const Obstacle& ob, const Shape& shape, const fcl::Transform3d& tf2,
+                                const fcl::CollisionRequestd& request, fcl::CollisionResultd& result,
+                                const ContactRegion* region, std::vector<int>& stack) {
+  using Solver = fcl::detail::GJKSolver_libccd<double>;
+  Solver solver;
+  solver.collision_tolerance = request.gjk_tolerance;
+  const detail::AabbBvhView bvh(*ob.aabbTree(), ob.localMesh());
+  const fcl::Transform3d& tf1 = ob.pose();
+  const fcl::CollisionGeometryd* o1 = ob.collisionObject().collisionGeometry().get();
+  fcl::OBBd obb;
+  fcl::computeBV(shape, tf2, obb);
+  const Iso3 X_OW = tf1.inverse();
+  const Mat3 qAxis = X_OW.linear() * obb.axis;
+  const Vec3 qCentre = X_OW * obb.To;
+  const double pad = circumradius(shape) * (1 + 1e-9) + 1e-9;
+  stack.clear();
+  stack.push_back(0);
+  while (!stack.empty()) {
+    const int i = stack.back();
+    stack.pop_back();
+    const Vec3 centre = bvh.centre(i), extent = bvh.extent(i);
+    if (region) {  // as RegionPrunedMeshShapeNode
+      const Vec3 c = tf1 * centre;
+      const double r = extent.norm() * (1 + 1e-12) + 1e-9 * (1 + c.cwiseAbs().maxCoeff()) + pad;
+      if (region->containsBall(c, r)) continue;
+    }
+    if (fcl::obbDisjoint<double>(qAxis, qCentre - centre, extent, obb.extent)) continue;
+    if (!bvh.leaf(i)) {
+      stack.push_back(bvh.right(i));
+      stack.push_back(bvh.left(i));
+      continue;
+    }
+    const int t = bvh.primitive(i);
+    const Vec3 &p1 = bvh.vertex(t, 0), &p2 = bvh.vertex(t, 1), &p3 = bvh.vertex(t, 2);
+    if (!request.enable_contact) {
+      if (solver.shapeTriangleIntersect(shape, tf2, p1, p2, p3, tf1, nullptr, nullptr, nullptr))
+        result.addContact(fcl::Contactd(o1, &shape, t, fcl::Contactd::NONE));
+    } else {
+      double depth;
+      Vec3 normal, point;
+      if (solver.shapeTriangleIntersect(shape, tf2, p1, p2, p3, tf1, &point, &depth, &normal))
+        result.addContact(fcl::Contactd(o1, &shape, t, fcl::Contactd::NONE, point, -normal, depth));
+    }
+    if (result.numContacts() >= request.num_max_contacts) break;
+  }
+  return result.numContacts();
+}
+
+std::size_t compactMeshCollide(const Obstacle& ob, const fcl::BVHModel<fcl::OBBRSSd>& mesh, const Iso3& X_WM,
+                               const fcl::CollisionRequestd& request, fcl::CollisionResultd& result,
+                               std::vector<std::pair<int, int>>& stack) {
+  const detail::AabbBvhView bvh(*ob.aabbTree(), ob.localMesh());
+  if (mesh.num_tris <= 0) return result.numContacts();
+  const Iso3& X_WO = ob.pose();
+  const fcl::CollisionGeometryd* o1 = ob.collisionObject().collisionGeometry().get();
+  const Iso3 X_OM = X_WO.inverse() * X_WM;
+  const Mat3& R = X_OM.linear();
+  const Vec3& T = X_OM.translation();
+  stack.clear();
+  stack.emplace_back(0, 0);
+  while (!stack.empty()) {
+    const auto [o, m] = stack.back();
+    stack.pop_back();
+    const auto& mn = mesh.getBV(m);
+    const fcl::OBBd& mb = mn.bv.obb;
+    const Vec3 oCentre = bvh.centre(o), oExtent = bvh.extent(o);
+    if (fcl::obbDisjoint<double>(Mat3(R * mb.axis), X_OM * mb.To - oCentre, oExtent, mb.extent)) continue;
+    const bool oLeaf = bvh.leaf(o), mLeaf = mn.isLeaf();
+    if (oLeaf && mLeaf) {
+      const int ot = bvh.primitive(o), mt = mn.primitiveId();
+      const fcl::Triangle& mi = mesh.tri_indices[mt];
+      const Vec3 &p1 = bvh.vertex(ot, 0), &p2 = bvh.vertex(ot, 1), &p3 = bvh.vertex(ot, 2);
+      const Vec3 &q1 = mesh.vertices[mi[0]], &q2 = mesh.vertices[mi[1]], &q3 = mesh.vertices[mi[2]];
+      if (!request.enable_contact) {
+        if (fcl::detail::Intersect<double>::intersect_Triangle(p1, p2, p3, q1, q2, q3, R, T))
+          result.addContact(fcl::Contactd(o1, &mesh, ot, mt));
+      } else {
+        double depth;
+        Vec3 normal, points[2];
+        unsigned int n = 0;
+        if (fcl::detail::Intersect<double>::intersect_Triangle(p1, p2, p3, q1, q2, q3, R, T, points, &n, &depth,
+                                                               &normal)) {
+          const std::size_t room = request.num_max_contacts - result.numContacts();
+          if (n > room) n = static_cast<unsigned int>(room);
+          for (unsigned int k = 0; k < n; ++k)
+            result.addContact(fcl::Contactd(o1, &mesh, ot, mt, X_WO * points[k], X_WO.linear() * normal, depth));
+        }
+      }
+      if (result.numContacts() >= request.num_max_contacts) break;
+      continue;
+    }
+    // FCL's rule: descend the obstacle's node unless the mesh's is a leaf's partner or larger.
+    if (mLeaf || (!oLeaf && oExtent.squaredNorm() > mb.extent.squaredNorm())) {
+      stack.emplace_back(bvh.right(o), m);
+      stack.emplace_back(bvh.left(o), m);
+    } else {
+      stack.emplace_back(o, mn.rightChild());
+      stack.emplace_back(o, mn.leftChild());
+    }
+  }
+  return result.numContacts();
+}
+
+std::size_t compactCollide(const Obstacle& ob, const fcl::CollisionObjectd& query,
+                           const fcl::CollisionRequestd& request, fcl::CollisionResultd& result,
+                           const ContactRegion* region, SceneQueryData& data) {
+  if (result.numContacts() >= request.num_max_contacts) return result.numContacts();
+  const fcl::CollisionGeometryd& g = *query.collisionGeometry();
+  const fcl::Transform3d& tf2 = query.getTransform();
+  switch (g.getNodeType()) {
+    case fcl::GEOM_SPHERE:
+      return compactShapeCollide(ob, static_cast<const fcl::Sphered&>(g), tf2, request, result, region, data.nodes);
+    case fcl::GEOM_BOX:
+      return compactShapeCollide(ob, static_cast<const fcl::Boxd&>(g), tf2, request, result, region, data.nodes);
+    case fcl::GEOM_CYLINDER:
+      return compactShapeCollide(ob, static_cast<const fcl::Cylinderd&>(g), tf2, request, result, region, data.nodes);
+    case fcl::GEOM_CAPSULE:
+      return compactShapeCollide(ob, static_cast<const fcl::Capsuled&>(g), tf2, request, result, region, data.nodes);
+    case fcl::GEOM_CONE:
+      return compactShapeCollide(ob, static_cast<const fcl::Coned&>(g), tf2, request, result, region, data.nodes);
+    case fcl::GEOM_ELLIPSOID:
+      return compactShapeCollide(ob, static_cast<const fcl::Ellipsoidd&>(g), tf2, request, result, region, data.nodes);
+    case fcl::BV_OBBRSS: {
+      const auto& mesh = static_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(g);
+      if (mesh.getModelType() == fcl::BVH_MODEL_TRIANGLES)
+        return compactMeshCollide(ob, mesh, tf2, request, result, data.nodePairs);
+      break;
+    }
+    default:
+      break;
+  }
+  throw InputError("", ob.name(),
+                   "collision queries against an obstacle of more than " + std::to_string(kCompactBvhTriangles) +
+                       " triangles take boxes, spheres, cylinders, capsules, cones, ellipsoids and triangle meshes "
+                       "(FCL node type " +
+                       std::to_string(static_cast<int>(g.getNodeType())) + " given)");
+}
+
+// Distance between a query and a compact obstacle, below `bound`, filling res as
+// fcl::distance(obstacle, query) would (point 0 on the obstacle, b1 its triangle). Branch and
+// bound, nearer child first; per triangle reached, FCL's own leaf computations: GJK
+// (GJKSolver_indep::shapeTriangleDistance) for a shape, TriangleDistance for a mesh's
+// triangles. Intersections count as distance 0 and stop the search.
+struct DistanceBest {
+  double best;
+  bool found = false;
+  fcl::DistanceResultd* res;
+  void offer(double d, int triangle, int primitive, const Vec3& onObstacle, const Vec3& onQuery) {
+    const double dd = d <= 0 ? 0.0 : d;
+    if (!(dd < best || (d <= 0 && !found))) return;
+    best = dd;
+    found = true;
+    res->min_distance = d <= 0 ? 0.0 : d;
+    res->nearest_points[0] = onObstacle;
+    res->nearest_points[1] = onQuery;
+    res->b1 = triangle;
+    res->b2 = primitive;
+  }
+  bool hit() const { return found && best <= 0; }
+};
+
+template <class Shape>
+void compactShapeDistance(const Obstacle& ob, const Shape& shape, const fcl::Transform3d& tfQ,
+                          const fcl::DistanceRequestd& request, DistanceBest& out,
+                          std::vector<std::pair<double, int>>& stack) {
+  const detail::AabbBvhView bvh(*ob.aabbTree(), ob.localMesh());
+  const Iso3& X_WO = ob.pose();
+  fcl::detail::GJKSolver_indep<double> solver;
+  solver.gjk_tolerance = request.distance_tolerance;
+  fcl::OBBd obb;  // the shape's box in O: lower bounds by bounding balls
+  fcl::computeBV(shape, tfQ, obb);
+  const Vec3 qc = X_WO.inverse() * obb.To;
+  const double qr = obb.extent.norm();
+  auto lower = [&](int i) { return std::max(0.0, (bvh.centre(i) - qc).norm() - bvh.extent(i).norm() - qr); };
+  stack.clear();
+  stack.emplace_back(lower(0), 0);
+  while (!stack.empty() && !out.hit()) {
+    const auto [lb, i] = stack.back();
+    stack.pop_back();
+    if (lb >= out.best) continue;
+    if (!bvh.leaf(i)) {
+      const int c1 = bvh.left(i), c2 = bvh.right(i);
+      const double b1 = lower(c1), b2 = lower(c2);
+      if (b1 <= b2) {
+        if (b2 < out.best) stack.emplace_back(b2, c2);
+        if (b1 < out.best) stack.emplace_back(b1, c1);
+      } else {
+        if (b1 < out.best) stack.emplace_back(b1, c1);
+        if (b2 < out.best) stack.emplace_back(b2, c2);
+      }
+      continue;
+    }
+    const int t = bvh.primitive(i);
+    double d = -1;
+    Vec3 onShape = Vec3::Zero(), onTriangle = Vec3::Zero();
+    solver.shapeTriangleDistance(shape, tfQ, bvh.vertex(t, 0), bvh.vertex(t, 1), bvh.vertex(t, 2), X_WO, &d, &onShape,
+                                 &onTriangle);
+    // FCL's sphere-triangle distance gives each point in its own object's frame.
+    if constexpr (std::is_same_v<Shape, fcl::Sphered>) {
+      onShape = tfQ * onShape;
+      onTriangle = X_WO * onTriangle;
+    }
+    out.offer(d, t, fcl::DistanceResultd::NONE, onTriangle, onShape);
+  }
+}
+
+void compactMeshDistance(const Obstacle& ob, const fcl::BVHModel<fcl::OBBRSSd>& mesh, const Iso3& X_WM,
+                         DistanceBest& out, std::vector<std::pair<int, int>>& stack) {
+  const detail::AabbBvhView bvh(*ob.aabbTree(), ob.localMesh());
+  if (mesh.num_tris <= 0) return;
+  const Iso3& X_WO = ob.pose();
+  const Iso3 X_OM = X_WO.inverse() * X_WM;
+  // Depth first over node pairs whose bounding balls are nearer than the best so far.
+  auto lower = [&](int o, int m) {
+    const fcl::OBBd& mb = mesh.getBV(m).bv.obb;
+    return std::max(0.0, (bvh.centre(o) - X_OM * mb.To).norm() - bvh.extent(o).norm() - mb.extent.norm());
+  };
+  stack.clear();
+  stack.emplace_back(0, 0);
+  while (!stack.empty() && !out.hit()) {
+    const auto [o, m] = stack.back();
+    stack.pop_back();
+    if (lower(o, m) >= out.best) continue;
+    const auto& mn = mesh.getBV(m);
+    const bool oLeaf = bvh.leaf(o), mLeaf = mn.isLeaf();
+    if (oLeaf && mLeaf) {
+      const int ot = bvh.primitive(o), mt = mn.primitiveId();
+      const fcl::Triangle& mi = mesh.tri_indices[mt];
+      const Vec3 P[3] = {bvh.vertex(ot, 0), bvh.vertex(ot, 1), bvh.vertex(ot, 2)};
+      const Vec3 Q[3] = {X_OM * mesh.vertices[mi[0]], X_OM * mesh.vertices[mi[1]], X_OM * mesh.vertices[mi[2]]};
+      Vec3 p, q;
+      const double d = fcl::detail::TriangleDistance<double>::triDistance(P, Q, p, q);
+      out.offer(d, ot, mt, X_WO * p, X_WO * q);
+      continue;
+    }
+    if (mLeaf || (!oLeaf && bvh.extent(o).squaredNorm() > mn.bv.obb.extent.squaredNorm())) {
+      stack.emplace_back(bvh.right(o), m);
+      stack.emplace_back(bvh.left(o), m);
+    } else {
+      stack.emplace_back(o, mn.rightChild());
+      stack.emplace_back(o, mn.leftChild());
+    }
+  }
+}
+
+void compactDistance(const Obstacle& ob, const fcl::CollisionObjectd& query, const fcl::DistanceRequestd& request,
+                     fcl::DistanceResultd& res, double bound, SceneQueryData& data) {
+  DistanceBest out{bound, false, &res};
+  const fcl::CollisionGeometryd& g = *query.collisionGeometry();
+  const fcl::Transform3d& tf = query.getTransform();
+  auto& stack = data.stack;
+  switch (g.getNodeType()) {
+    case fcl::GEOM_SPHERE:
+      return compactShapeDistance(ob, static_cast<const fcl::Sphered&>(g), tf, request, out, stack);
+    case fcl::GEOM_BOX:
+      return compactShapeDistance(ob, static_cast<const fcl::Boxd&>(g), tf, request, out, stack);
+    case fcl::GEOM_CYLINDER:
+      return compactShapeDistance(ob, static_cast<const fcl::Cylinderd&>(g), tf, request, out, stack);
+    case fcl::GEOM_CAPSULE:
+      return compactShapeDistance(ob, static_cast<const fcl::Capsuled&>(g), tf, request, out, stack);
+    case fcl::GEOM_CONE:
+      return compactShapeDistance(ob, static_cast<const fcl::Coned&>(g), tf, request, out, stack);
+    case fcl::GEOM_ELLIPSOID:
+      return compactShapeDistance(ob, static_cast<const fcl::Ellipsoidd&>(g), tf, request, out, stack);
+    case fcl::BV_OBBRSS: {
+      const auto& mesh = static_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(g);
+      if (mesh.getModelType() == fcl::BVH_MODEL_TRIANGLES)
+        return compactMeshDistance(ob, mesh, tf, out, data.nodePairs);
+      break;
+    }
+    default:
+      break;
+  }
+  throw InputError("", ob.name(),
+                   "distance queries against an obstacle of more than " + std::to_string(kCompactBvhTriangles) +
+                       " triangles take boxes, spheres, cylinders, capsules, cones, ellipsoids and triangle meshes "
+                       "(FCL node type " +
+                       std::to_string(static_cast<int>(g.getNodeType())) + " given)");
+}
+
+}  // namespace
+
+namespace detail {
+
+std::size_t collideObstacle(const Obstacle& ob, const fcl::CollisionObjectd& query,
+                            const fcl::CollisionRequestd& request, fcl::CollisionResultd& result,
+                            const ContactRegion* region, SceneQueryData& data) {
+  if (ob.aabbTree()) return compactCollide(ob, query, request, result, region, data);
+  return collideWithFclObstacle(ob.collisionObject(), query, request, result, region);
+}
+
+}  // namespace detail
+
+namespace {
+
 // The dynamic AABB tree calls back with (scene object, query object); which one is the
 // query is checked by address rather than assumed.
 bool collideCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* cdata) {
@@ -169,15 +486,15 @@ bool collideCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* c
   // MPR on the triangles, as FCL's libccd solver) instead of fcl::collide, which fits an OBBRSS
   // to the shape (covariance, eigen decomposition) on every call: a third of the planning time
   // on the HyQ rubble scenario (perf, session 5).
-  if (!c.request->contactPoints && wanted - r.hits.size() == 1 &&
-      sceneObject->collisionGeometry()->getNodeType() == fcl::BV_OBBRSS) {
+  if (!c.request->contactPoints && wanted - r.hits.size() == 1) {
     detail::CcdShape shape;
     detail::ShapeBox box;
     const bool primitive = primitiveShape(*c.query->collisionGeometry(), shape, box);
     if (primitive) {
-      const auto& bvh = static_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(*sceneObject->collisionGeometry());
-      const int t = detail::firstIntersectingTriangle(bvh, sceneObject->getTransform(), shape, c.query->getTransform(),
-                                                      box, c.data->nodes);
+      const int t = detail::withBvh(*obstacle, [&](const auto& bvh) {
+        return detail::firstIntersectingTriangle(bvh, obstacle->pose(), shape, c.query->getTransform(), box,
+                                                 c.data->nodes);
+      });
       if (t < 0) return false;
       SceneHit h;
       h.object = c.objectIndex;
@@ -192,7 +509,7 @@ bool collideCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* c
   req.enable_contact = c.request->contactPoints;
   res.clear();
   // Obstacle first so that b1 is always the obstacle triangle.
-  if (collideWithObstacle(*sceneObject, *c.query, req, res) == 0) return false;
+  if (detail::collideObstacle(*obstacle, *c.query, req, res, nullptr, *c.data) == 0) return false;
   for (std::size_t k = 0; k < res.numContacts() && r.hits.size() < wanted; ++k) {
     const fcl::Contactd& ct = res.getContact(k);
     SceneHit h;
@@ -243,17 +560,18 @@ bool outsideCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* c
     c.found = true;
   };
   const fcl::CollisionGeometryd& g = *c.query->collisionGeometry();
-  if (g.getNodeType() == fcl::BV_OBBRSS && sceneObject->collisionGeometry()->getNodeType() == fcl::BV_OBBRSS) {
-    const auto& obstacleBvh = static_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(*sceneObject->collisionGeometry());
+  if (g.getNodeType() == fcl::BV_OBBRSS) {
     const auto& meshBvh = static_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(g);
-    detail::meshContacts(
-        obstacleBvh, sceneObject->getTransform(), meshBvh, c.query->getTransform(), c.data->nodePairs,
-        [&](const Vec3& centre, double radius) { return region.containsBall(centre, radius); },
-        [&](int ot, int mt, const Vec3& p) {
-          const double o = region.outside(p);
-          if (o > 0) report(ot, mt, p, o);
-          return o > 0;
-        });
+    detail::withBvh(*obstacle, [&](const auto& obstacleBvh) {
+      return detail::meshContacts(
+          obstacleBvh, obstacle->pose(), meshBvh, c.query->getTransform(), c.data->nodePairs,
+          [&](const Vec3& centre, double radius) { return region.containsBall(centre, radius); },
+          [&](int ot, int mt, const Vec3& p) {
+            const double o = region.outside(p);
+            if (o > 0) report(ot, mt, p, o);
+            return o > 0;
+          });
+    });
     return c.found;
   }
   // Any other pair: FCL's contact points, as `acyclic verify` reads them (through fcl::collide's
@@ -265,7 +583,7 @@ bool outsideCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* c
   req.num_max_contacts = std::max<std::size_t>(1, c.request->maxContacts);
   req.enable_contact = true;
   res.clear();
-  if (collideWithObstacle(*sceneObject, *c.query, req, res, &region) == 0) return false;
+  if (detail::collideObstacle(*obstacle, *c.query, req, res, &region, *c.data) == 0) return false;
   const bool complete = res.numContacts() < req.num_max_contacts;
   for (std::size_t k = 0; k < res.numContacts(); ++k) {
     const fcl::Contactd& ct = res.getContact(k);
@@ -308,7 +626,16 @@ bool distanceCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* 
   req.rel_err = c.request->relativeError;
   req.abs_err = c.request->absoluteError;
   res.clear();
-  fcl::distance(sceneObject, c.query, req, res);
+  if (obstacle->aabbTree())
+    compactDistance(*obstacle, *c.query, req, res, bound, *c.data);
+  else {
+    fcl::distance(sceneObject, c.query, req, res);
+    // FCL's mesh-sphere distance gives each nearest point in its own object's frame.
+    if (c.query->collisionGeometry()->getNodeType() == fcl::GEOM_SPHERE && res.min_distance > 0) {
+      res.nearest_points[0] = obstacle->pose() * res.nearest_points[0];
+      res.nearest_points[1] = c.query->getTransform() * res.nearest_points[1];
+    }
+  }
   // FCL reports intersecting pairs with a distance <= 0 (BVH pairs: 0, GJK: -1).
   const bool hit = res.min_distance <= 0;
   const double d = hit ? 0.0 : res.min_distance;
@@ -336,9 +663,9 @@ double distanceOne(const Scene& scene, const fcl::CollisionObjectd& object, int 
 // ---------------------------------------------------------------------------- nearest point
 
 // Distance from p to an oriented box (a lower bound for every triangle inside it).
-double pointObbDistance(const Vec3& p, const fcl::OBBd& obb) {
-  const Vec3 d = obb.axis.transpose() * (p - obb.To);
-  return (d.cwiseAbs() - obb.extent).cwiseMax(0.0).norm();
+double pointBoxDistance(const Vec3& p, const Mat3& axis, const Vec3& centre, const Vec3& extent) {
+  const Vec3 d = axis.transpose() * (p - centre);
+  return (d.cwiseAbs() - extent).cwiseMax(0.0).norm();
 }
 
 double pointAabbDistance(const Vec3& p, const Eigen::AlignedBox3d& b) {
@@ -451,46 +778,44 @@ bool nearestSurfacePoint(const Scene& scene, const Vec3& p_W, const NearestPoint
     if (lb > best) break;
     const Obstacle& o = scene.obstacle(static_cast<std::size_t>(oi));
     const Vec3 p_O = o.pose().inverse() * p_W;
-    const ObstacleBvh& bvh = *o.bvh();
-    const auto& verts = o.localMesh().vertices;
-    const auto& tris = o.localMesh().triangles;
-    stack.clear();
-    stack.emplace_back(pointObbDistance(p_O, bvh.getBV(0).bv.obb), 0);
-    while (!stack.empty()) {
-      const auto [bound, id] = stack.back();
-      stack.pop_back();
-      if (bound > best) continue;
-      const auto& node = bvh.getBV(id);
-      if (node.isLeaf()) {
-        const int t = node.primitiveId();
-        if (coneFilter && o.worldNormals()[static_cast<std::size_t>(t)].dot(axis) < minDot) continue;
-        const Vec3i& tri = tris[static_cast<std::size_t>(t)];
-        const Vec3 q = closestPointOnTriangle(p_O, verts[tri[0]], verts[tri[1]], verts[tri[2]]);
-        const double d = (q - p_O).norm();
-        // Ties go to the lower (obstacle, triangle) so results do not depend on BVH order.
-        const bool better =
-            d < best ||
-            (d == best && (bestObstacle < 0 || std::make_pair(oi, t) < std::make_pair(bestObstacle, bestTriangle)));
-        if (better) {
-          best = d;
-          bestObstacle = oi;
-          bestTriangle = t;
-          bestPoint_O = q;
+    detail::withBvh(o, [&](const auto& bvh) {
+      stack.clear();
+      stack.emplace_back(pointBoxDistance(p_O, bvh.axis(0), bvh.centre(0), bvh.extent(0)), 0);
+      while (!stack.empty()) {
+        const auto [bound, id] = stack.back();
+        stack.pop_back();
+        if (bound > best) continue;
+        if (bvh.leaf(id)) {
+          const int t = bvh.primitive(id);
+          if (coneFilter && o.worldNormals()[static_cast<std::size_t>(t)].dot(axis) < minDot) continue;
+          const Vec3 q = closestPointOnTriangle(p_O, bvh.vertex(t, 0), bvh.vertex(t, 1), bvh.vertex(t, 2));
+          const double d = (q - p_O).norm();
+          // Ties go to the lower (obstacle, triangle) so results do not depend on BVH order.
+          const bool better =
+              d < best ||
+              (d == best && (bestObstacle < 0 || std::make_pair(oi, t) < std::make_pair(bestObstacle, bestTriangle)));
+          if (better) {
+            best = d;
+            bestObstacle = oi;
+            bestTriangle = t;
+            bestPoint_O = q;
+          }
+          continue;
         }
-        continue;
+        const int c1 = bvh.left(id), c2 = bvh.right(id);
+        const double b1 = pointBoxDistance(p_O, bvh.axis(c1), bvh.centre(c1), bvh.extent(c1));
+        const double b2 = pointBoxDistance(p_O, bvh.axis(c2), bvh.centre(c2), bvh.extent(c2));
+        // Push the farther child first so the nearer one is explored first.
+        if (b1 <= b2) {
+          if (b2 <= best) stack.emplace_back(b2, c2);
+          if (b1 <= best) stack.emplace_back(b1, c1);
+        } else {
+          if (b1 <= best) stack.emplace_back(b1, c1);
+          if (b2 <= best) stack.emplace_back(b2, c2);
+        }
       }
-      const int c1 = node.leftChild(), c2 = node.rightChild();
-      const double b1 = pointObbDistance(p_O, bvh.getBV(c1).bv.obb);
-      const double b2 = pointObbDistance(p_O, bvh.getBV(c2).bv.obb);
-      // Push the farther child first so the nearer one is explored first.
-      if (b1 <= b2) {
-        if (b2 <= best) stack.emplace_back(b2, c2);
-        if (b1 <= best) stack.emplace_back(b1, c1);
-      } else {
-        if (b1 <= best) stack.emplace_back(b1, c1);
-        if (b2 <= best) stack.emplace_back(b2, c2);
-      }
-    }
+      return 0;
+    });
   }
   if (bestObstacle < 0) return false;
   const Obstacle& o = scene.obstacle(static_cast<std::size_t>(bestObstacle));

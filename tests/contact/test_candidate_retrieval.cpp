@@ -343,14 +343,17 @@ namespace {
 
 // The node-element query and the triangle-by-triangle one (nodeTriangles above the mesh size)
 // agree to the bit, nearest triangle included (ties at shared vertices go to the lowest index).
-void expectPathsAgree(const LimbSampleDatabase& db, const Scene& scene, const Iso3& X_WL, CandidateRequest req,
-                      int& nonEmpty) {
+void expectPathsAgree(const LimbSampleDatabase& db, const Scene& scene, const Scene& compact, const Iso3& X_WL,
+                      CandidateRequest req, int& nonEmpty) {
   req.nodeTriangles = 64;
   const std::vector<Candidate> nodes = lazyCandidates(db, scene, X_WL, req);
+  const std::vector<Candidate> compactNodes = lazyCandidates(db, compact, X_WL, req);
   CandidateResult r;
   CandidateQueryData d;
   findCandidates(db, scene, X_WL, req, r, d);
   const std::vector<Candidate> nodesFull = resolveCandidates(db, X_WL, r, d);
+  findCandidates(db, compact, X_WL, req, r, d);
+  const std::vector<Candidate> compactFull = resolveCandidates(db, X_WL, r, d);
   req.nodeTriangles = std::size_t(1) << 40;
   const std::vector<Candidate> tris = lazyCandidates(db, scene, X_WL, req);
   findCandidates(db, scene, X_WL, req, r, d);
@@ -358,8 +361,10 @@ void expectPathsAgree(const LimbSampleDatabase& db, const Scene& scene, const Is
   ASSERT_EQ(nodes.size(), tris.size());
   ASSERT_EQ(nodesFull.size(), tris.size());
   ASSERT_EQ(trisFull.size(), tris.size());
+  ASSERT_EQ(compactNodes.size(), tris.size());
+  ASSERT_EQ(compactFull.size(), tris.size());
   for (std::size_t k = 0; k < tris.size(); ++k)
-    for (const std::vector<Candidate>* v : {&nodes, &nodesFull, &trisFull}) {
+    for (const std::vector<Candidate>* v : {&nodes, &nodesFull, &trisFull, &compactNodes, &compactFull}) {
       const Candidate& a = (*v)[k];
       const Candidate& b = tris[k];
       EXPECT_EQ(a.sample, b.sample);
@@ -375,15 +380,18 @@ void expectPathsAgree(const LimbSampleDatabase& db, const Scene& scene, const Is
 }  // namespace
 
 // A pyramid field: every sample nearest to a peak or a valley is at the same distance from all
-// the triangles sharing that vertex, an exact tie.
+// the triangles sharing that vertex, an exact tie. The same candidates, to the bit, from the
+// obstacle's triangles, from FCL's BVH nodes and from the compact hierarchy's nodes.
 TEST(CandidateRetrieval, NodeElementsAndTrianglesGiveTheSameCandidatesToTheBit) {
   TriangleMesh terrain;
   const int n = 40;
   for (int i = 0; i <= n; ++i)
     for (int j = 0; j <= n; ++j) terrain.vertices.emplace_back(-1 + 0.05 * i, -1 + 0.05 * j, 0.04 * ((i + j) % 2));
   addGridTriangles(terrain, n);
-  Scene scene;
-  scene.add(Obstacle("pyramids", terrain, makeIso(Vec3(0.02, -0.01, 0), Quat(Eigen::AngleAxisd(0.3, Vec3::UnitZ())))));
+  const Iso3 X_WO = makeIso(Vec3(0.02, -0.01, 0), Quat(Eigen::AngleAxisd(0.3, Vec3::UnitZ())));
+  Scene scene, compact;  // FCL's hierarchy, and the compact one of large meshes
+  scene.add(Obstacle("pyramids", terrain, X_WO, ObstacleKind::Mesh, BvhLayout::Fcl));
+  compact.add(Obstacle("pyramids", terrain, X_WO, ObstacleKind::Mesh, BvhLayout::Compact));
   Rng poses(12);
   int nonEmpty = 0;
   for (const auto& [d, limb] : {std::pair{&test::hyq(), "lf"}, std::pair{&test::hrp2(), "rleg"}}) {
@@ -393,7 +401,7 @@ TEST(CandidateRetrieval, NodeElementsAndTrianglesGiveTheSameCandidatesToTheBit) 
       CandidateRequest req;
       req.epsilon = k % 2 ? 0.03 : 0.01;
       req.maxNormalAngle = k % 3 ? M_PI : 0.8;
-      expectPathsAgree(db, scene, X_WL, req, nonEmpty);
+      expectPathsAgree(db, scene, compact, X_WL, req, nonEmpty);
     }
   }
   EXPECT_GE(nonEmpty, 6);

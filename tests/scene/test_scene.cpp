@@ -2,6 +2,8 @@
 #include <fcl/geometry/shape/sphere.h>
 #include <gtest/gtest.h>
 
+#include "scene/obstacle_bvh.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -62,10 +64,9 @@ TEST(Obstacle, CylinderTessellation) {
   EXPECT_NEAR(o.bounds().max().x(), 0.1, 1e-12);
 }
 
-// A mesh of more than kAxisAlignedBvhTriangles gets axis-aligned bounding volumes (fast to
-// build): every node's OBB and RSS still contain all of its triangles, so FCL's queries answer
-// as with fitted ones (here: the distance of boxes to the terrain equals the brute-force
-// minimum over the triangles).
+// A mesh of more than kCompactBvhTriangles gets the compact hierarchy: one leaf per triangle,
+// every node's box containing the triangles under it, children counts adding up; and the
+// scene's distance query on it equals the brute-force minimum over the triangles.
 TEST(Obstacle, LargeMeshBoundingVolumesContainTheirTriangles) {
   TriangleMesh terrain;
   const int n = 182;  // 66 248 triangles, rotated grid: far from axis-aligned triangles
@@ -78,38 +79,50 @@ TEST(Obstacle, LargeMeshBoundingVolumesContainTheirTriangles) {
       terrain.triangles.emplace_back(a, b, b + 1);
       terrain.triangles.emplace_back(a, b + 1, a + 1);
     }
-  ASSERT_GT(terrain.triangles.size(), kAxisAlignedBvhTriangles);
+  const int T = static_cast<int>(terrain.triangles.size());
+  ASSERT_GT(terrain.triangles.size(), kCompactBvhTriangles);
   const Obstacle o("terrain", terrain);
-  const ObstacleBvh& bvh = *o.bvh();
-  ASSERT_EQ(bvh.getNumBVs(), 2 * static_cast<int>(terrain.triangles.size()) - 1);
-  for (int i = 0; i < bvh.getNumBVs(); ++i) {
-    const auto& node = bvh.getBV(i);
-    const fcl::OBBd& obb = node.bv.obb;
-    const fcl::RSSd& rss = node.bv.rss;
-    EXPECT_NEAR(std::abs(obb.axis.determinant()), 1.0, 1e-12);
-    std::vector<int> under, stack{i};  // the triangles of the leaves under node i
-    while (!stack.empty()) {
-      const auto& b = bvh.getBV(stack.back());
-      stack.pop_back();
-      if (b.isLeaf()) {
-        under.push_back(b.primitiveId());
-      } else {
-        stack.push_back(b.leftChild());
-        stack.push_back(b.rightChild());
+  ASSERT_EQ(o.bvh(), nullptr);
+  ASSERT_NE(o.aabbTree(), nullptr);
+  const auto& nodes = o.aabbTree()->nodes;
+  ASSERT_EQ(nodes.size(), 2 * terrain.triangles.size() - 1);
+  std::vector<int> leafOf(terrain.triangles.size(), -1);
+  std::vector<std::pair<int, int>> stack{{0, -1}};  // (node, parent)
+  while (!stack.empty()) {
+    const auto [i, parent] = stack.back();
+    stack.pop_back();
+    const detail::AabbNode& node = nodes[static_cast<std::size_t>(i)];
+    if (parent >= 0) {  // inside its parent's box
+      const detail::AabbNode& up = nodes[static_cast<std::size_t>(parent)];
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_GE(node.lo[k], up.lo[k]);
+        EXPECT_LE(node.hi[k], up.hi[k]);
       }
     }
-    for (const int k : under) {
-      const auto& t = bvh.tri_indices[k];
+    if (node.count == 1) {
+      ASSERT_GE(node.child, 0);
+      ASSERT_LT(node.child, T);
+      EXPECT_EQ(leafOf[static_cast<std::size_t>(node.child)], -1) << "triangle in two leaves";
+      leafOf[static_cast<std::size_t>(node.child)] = i;
       for (int c = 0; c < 3; ++c) {
-        const Vec3 v = bvh.vertices[t[c]];
-        const Vec3 u = obb.axis.transpose() * (v - obb.To);
-        EXPECT_TRUE((u.cwiseAbs() - obb.extent).maxCoeff() <= 1e-12) << "node " << i;
-        const Vec3 w = rss.axis.transpose() * (v - rss.To);  // rectangle [0, l0] x [0, l1] in z = 0
-        const double dx = std::max({0.0, -w.x(), w.x() - rss.l[0]}), dy = std::max({0.0, -w.y(), w.y() - rss.l[1]});
-        EXPECT_LE(std::sqrt(dx * dx + dy * dy + w.z() * w.z()), rss.r + 1e-12) << "node " << i;
+        const Vec3& v =
+            terrain.vertices[static_cast<std::size_t>(terrain.triangles[static_cast<std::size_t>(node.child)][c])];
+        for (int k = 0; k < 3; ++k) {
+          EXPECT_LT(node.lo[k], v[k]) << "node " << i;
+          EXPECT_GT(node.hi[k], v[k]) << "node " << i;
+        }
       }
+      continue;
     }
+    ASSERT_GT(node.child, i);
+    ASSERT_LT(node.child + 1, static_cast<int>(nodes.size()));
+    EXPECT_EQ(nodes[static_cast<std::size_t>(node.child)].count + nodes[static_cast<std::size_t>(node.child) + 1].count,
+              node.count);
+    stack.emplace_back(node.child, i);
+    stack.emplace_back(node.child + 1, i);
   }
+  EXPECT_EQ(nodes[0].count, T);
+  EXPECT_EQ(std::count(leafOf.begin(), leafOf.end(), -1), 0) << "triangles without a leaf";
   Scene scene;
   scene.add(o);
   SceneQueryData data;

@@ -1,12 +1,16 @@
 #include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/detail/traversal/collision/intersect.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <string>
+#include <tuple>
 
 #include "acyclic/core/rng.hpp"
 #include "acyclic/core/se3.hpp"
@@ -561,4 +565,99 @@ TEST(SceneQuery, PrimitiveContactsOutsideAZoneAgreeWithFclOnAFineTerrain) {
                                  outsideCount, insideCount);
   EXPECT_GT(outsideCount, 60);
   EXPECT_GT(insideCount, 60);
+}
+
+// Every scene query on an obstacle stored with the compact hierarchy (obstacle_bvh.hpp) answers
+// as on the same obstacle stored with FCL's: whether and where boxes, cylinders, spheres,
+// capsules and meshes collide (all triangles, contact points), their distance, the nearest
+// surface point, and the contact-zone verdict. The obstacle is placed off the origin and rotated.
+TEST(SceneQuery, CompactHierarchyAnswersAsFcl) {
+  Rng rng(31);
+  const TriangleMesh terrain = bumpyTerrain(40, 1.0, 0.05, rng);
+  const Iso3 X_WO = makeIso(Vec3(0.3, -0.2, 0.1), Quat(Eigen::AngleAxisd(0.4, Vec3(0.1, 0.2, 1).normalized())));
+  Scene fclScene, compactScene;
+  fclScene.add(Obstacle("terrain", terrain, X_WO, ObstacleKind::Mesh, BvhLayout::Fcl));
+  compactScene.add(Obstacle("terrain", terrain, X_WO, ObstacleKind::Mesh, BvhLayout::Compact));
+  ASSERT_NE(fclScene.obstacle(0).bvh(), nullptr);
+  ASSERT_NE(compactScene.obstacle(0).aabbTree(), nullptr);
+  SceneQueryData fd, cd;
+  using Hit = std::tuple<int, int, double, double, double>;  // triangle, object triangle, point
+  auto hitsOf = [](const CollisionResult& r) {
+    std::vector<Hit> v;
+    for (const SceneHit& h : r.hits)
+      v.emplace_back(h.triangle, h.objectPrimitive, h.point.x(), h.point.y(), h.point.z());
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  int collisions = 0, free = 0, outside = 0;
+  for (int trial = 0; trial < 1200; ++trial) {
+    std::shared_ptr<fcl::CollisionGeometryd> g;
+    const int kind = trial % 5;
+    Iso3 X = Iso3::Identity();
+    X.linear() = Quat(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalized().toRotationMatrix();
+    X.translation() = X_WO * Vec3(rng.uniform(-0.9, 0.9), rng.uniform(-0.9, 0.9), rng.uniform(-0.12, 0.2));
+    fcl::CollisionObjectd o = meshBoxObject(Vec3(0.12, 0.05, 0.08), X);
+    if (kind == 3) {
+      o = fcl::CollisionObjectd(std::make_shared<fcl::Capsuled>(rng.uniform(0.01, 0.08), rng.uniform(0.02, 0.3)), X);
+    } else if (kind < 3) {
+      o = fcl::CollisionObjectd(randomPrimitive(kind, rng, 0.3), X);
+    }
+    o.computeAABB();
+    const std::string at = "trial " + std::to_string(trial) + " kind " + std::to_string(kind);
+    CollisionRequest first;
+    CollisionResult fr, cr;
+    const bool hit = collide(fclScene, o, first, fr, fd);
+    EXPECT_EQ(collide(compactScene, o, first, cr, cd), hit) << at;
+    (hit ? collisions : free)++;
+    CollisionRequest all;
+    all.maxContacts = 100000;
+    for (const bool points : {false, true}) {
+      all.contactPoints = points;
+      collide(fclScene, o, all, fr, fd);
+      collide(compactScene, o, all, cr, cd);
+      const std::vector<Hit> a = hitsOf(fr), b = hitsOf(cr);
+      ASSERT_EQ(a.size(), b.size()) << at << (points ? " with points" : "");
+      for (std::size_t k = 0; k < a.size(); ++k) {
+        EXPECT_EQ(std::get<0>(a[k]), std::get<0>(b[k])) << at;
+        EXPECT_EQ(std::get<1>(a[k]), std::get<1>(b[k])) << at;
+        EXPECT_NEAR(std::get<2>(a[k]), std::get<2>(b[k]), 1e-9) << at;
+        EXPECT_NEAR(std::get<3>(a[k]), std::get<3>(b[k]), 1e-9) << at;
+        EXPECT_NEAR(std::get<4>(a[k]), std::get<4>(b[k]), 1e-9) << at;
+      }
+    }
+    DistanceRequest dr;
+    DistanceResult fdr, cdr;
+    const double df = distance(fclScene, o, dr, fdr, fd), dc = distance(compactScene, o, dr, cdr, cd);
+    // An intersection is distance 0 (FCL's distance misses a sphere cutting a triangle: its
+    // sphere-triangle distance leaves the leaf's value unset).
+    EXPECT_EQ(cdr.collision, hit) << at;
+    if (hit) {
+      EXPECT_EQ(dc, 0.0) << at;
+    } else {
+      EXPECT_NEAR(df, dc, 1e-6) << at;
+      EXPECT_FALSE(fdr.collision) << at;
+      EXPECT_NEAR((cdr.pointScene - cdr.pointObject).norm(), dc, 1e-6) << at;
+      EXPECT_NEAR((fdr.pointScene - fdr.pointObject).norm(), df, 1e-6) << at;
+      EXPECT_NEAR((fdr.pointScene - cdr.pointScene).norm(), 0.0, 1e-5) << at;
+    }
+    const Vec3 p = X.translation() + randomPoint(rng, 0.1);
+    NearestPointRequest nr;
+    NearestPointResult fn, cn;
+    ASSERT_TRUE(nearestSurfacePoint(fclScene, p, nr, fn, fd));
+    ASSERT_TRUE(nearestSurfacePoint(compactScene, p, nr, cn, cd));
+    EXPECT_EQ(fn.distance, cn.distance) << at;
+    // Ties go to the lower triangle; FCL's fitted boxes can exceed a tied triangle's distance by
+    // a rounding error and hide it, the compact boxes are rounded outwards.
+    EXPECT_LE(cn.triangle, fn.triangle) << at;
+    const BallRegion zone(X.translation() + Vec3(0, 0, -0.03), rng.uniform(0.02, 0.15));
+    ContactOutsideRequest zr;
+    SceneHit fh, ch;
+    double fo = 0, co = 0;
+    const bool fOut = firstContactOutside(fclScene, o, zr, zone, fh, fo, fd);
+    EXPECT_EQ(firstContactOutside(compactScene, o, zr, zone, ch, co, cd), fOut) << at;
+    outside += fOut ? 1 : 0;
+  }
+  EXPECT_GT(collisions, 200);
+  EXPECT_GT(free, 200);
+  EXPECT_GT(outside, 50);
 }

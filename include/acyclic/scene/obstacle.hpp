@@ -1,8 +1,9 @@
 #pragma once
 /// @file
 /// One obstacle of a scene: a triangle mesh (loaded with assimp or tessellated from a
-/// primitive) with its pose, per-triangle outward normals, and the FCL BVH (OBBRSS) used for
-/// collision and distance queries. Obstacles are the contact surfaces of the paper's
+/// primitive) with its pose, per-triangle outward normals, and the bounding volume hierarchy
+/// used for collision and distance queries (FCL's OBBRSS tree, or a compact axis-aligned one for
+/// meshes of more than kCompactBvhTriangles triangles). Obstacles are the contact surfaces of the paper's
 /// Section V (candidate contacts "within epsilon of an obstacle") and the obstacles the
 /// reachability condition (eq. 5) and the collision checks of Algorithm 1 avoid.
 #include <fcl/geometry/bvh/BVH_model.h>
@@ -27,11 +28,21 @@ enum class ObstacleKind { Mesh, Box, Cylinder };
 /// A cylinder has 4 * kCylinderFacets = 128 triangles (sides, and both caps as fans).
 constexpr int kCylinderFacets = 32;
 
-/// Obstacles with more triangles than this get axis-aligned bounding volumes in their BVH (fast
-/// to build: a 10^6-triangle mesh in a fraction of a second) instead of FCL's fitted ones
-/// (below it FCL's fit costs under 0.25 s). The exact queries answer the same; libccd's
-/// tolerance-level decisions on node volumes may not (docs/performance.md).
-constexpr std::size_t kAxisAlignedBvhTriangles = 65536;
+/// Obstacles with more triangles than this are stored with a compact hierarchy of axis-aligned
+/// float boxes (32 B per node, 64 B per triangle) instead of FCL's BVHModel<OBBRSSd> (512 B per
+/// triangle): a 10^6-triangle terrain or scan then fits in about 140 MB with its meshes. The
+/// scene's queries give the same answers on both (the same exact leaf tests; the order in which
+/// the triangles are met may differ, hence which one of several intersecting triangles a
+/// first-hit query names). See docs/scene-format.md.
+constexpr std::size_t kCompactBvhTriangles = 65536;
+
+/// Which hierarchy an obstacle is stored with. Automatic: by kCompactBvhTriangles; the others
+/// force one (tests compare the two on the same mesh).
+enum class BvhLayout { Automatic, Fcl, Compact };
+
+namespace detail {
+struct AabbTree;
+}
 
 /// The BVH type every obstacle is stored as (FCL's OBBRSS: OBB for overlap tests, RSS for
 /// distance, the combination FCL recommends for both kinds of query).
@@ -52,7 +63,7 @@ class Obstacle {
   /// @throws InputError when the name is empty, the mesh has no triangle, or a vertex or the
   /// pose is not finite.
   Obstacle(std::string name, TriangleMesh localMesh, const Iso3& X_WO = Iso3::Identity(),
-           ObstacleKind kind = ObstacleKind::Mesh);
+           ObstacleKind kind = ObstacleKind::Mesh, BvhLayout layout = BvhLayout::Automatic);
 
   /// A box of full size `size` (all > 0) centred on O: exactly 12 triangles.
   static Obstacle box(std::string name, const Vec3& size, const Iso3& X_WO = Iso3::Identity());
@@ -99,9 +110,15 @@ class Obstacle {
   bool contact() const { return contact_; }
   void setContact(bool c) { contact_ = c; }
 
-  /// The BVH built once from localMesh(), in frame O (copies of an obstacle share it).
+  /// FCL's BVH built once from localMesh(), in frame O (copies of an obstacle share it); null
+  /// for an obstacle stored with the compact hierarchy (aabbTree()).
   const std::shared_ptr<ObstacleBvh>& bvh() const { return bvh_; }
-  /// The FCL object (BVH + X_WO, AABB up to date) the scene's broad phase holds.
+  /// The compact hierarchy (frame O) of a large obstacle, null otherwise. Exactly one of bvh()
+  /// and aabbTree() is set.
+  const detail::AabbTree* aabbTree() const { return tree_.get(); }
+  /// The FCL object (X_WO, AABB up to date) the scene's broad phase holds. Its geometry is the
+  /// BVH, or for a compact obstacle a placeholder holding only the bounds: FCL's own collide and
+  /// distance do not apply to it; the scene queries (scene_query.hpp) do.
   const fcl::CollisionObjectd& collisionObject() const { return *object_; }
 
   /// Index of this obstacle in its scene (-1 before it is added). Indices are dense and
@@ -124,6 +141,8 @@ class Obstacle {
   std::optional<double> friction_;
   bool contact_ = true;
   std::shared_ptr<ObstacleBvh> bvh_;
+  std::shared_ptr<const detail::AabbTree> tree_;
+  std::shared_ptr<fcl::CollisionGeometryd> geometry_;  // bvh_, or the bounds of tree_
   // unique_ptr: the broad phase and FCL results keep pointers to the object; Scene stores
   // obstacles behind pointers too, but this keeps a moved Obstacle's object address stable.
   std::unique_ptr<fcl::CollisionObjectd> object_;
