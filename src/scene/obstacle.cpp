@@ -150,7 +150,6 @@ Obstacle::Obstacle(std::string name, TriangleMesh localMesh, const Iso3& X_WO, O
     geometry_ = bvh_;
   }
   object_ = std::make_unique<fcl::CollisionObjectd>(geometry_, X_WO);
-  world_ = local_;
   setPose(X_WO);
 }
 
@@ -163,6 +162,7 @@ Obstacle::Obstacle(const Obstacle& o)
       X_WO_(o.X_WO_),
       local_(o.local_),
       world_(o.world_),
+      worldIsLocal_(o.worldIsLocal_),
       normalsW_(o.normalsW_),
       boundsW_(o.boundsW_),
       friction_(o.friction_),
@@ -206,12 +206,23 @@ void Obstacle::setPose(const Iso3& X_WO) {
   if (!isFinite(X_WO)) throw InputError("", name_, "obstacle pose is not finite");
   X_WO_ = X_WO;
   boundsW_.setEmpty();
-  for (std::size_t i = 0; i < local_.vertices.size(); ++i) {
-    world_.vertices[i] = X_WO * local_.vertices[i];
-    boundsW_.extend(world_.vertices[i]);
+  worldIsLocal_ = X_WO.matrix() == Eigen::Matrix4d::Identity();
+  if (worldIsLocal_) {
+    world_ = TriangleMesh();
+    boundsW_ = local_.bounds();
+  } else {
+    if (world_.triangles.size() != local_.triangles.size()) {
+      world_.triangles = local_.triangles;
+      world_.vertices.resize(local_.vertices.size());
+    }
+    for (std::size_t i = 0; i < local_.vertices.size(); ++i) {
+      world_.vertices[i] = X_WO * local_.vertices[i];
+      boundsW_.extend(world_.vertices[i]);
+    }
   }
-  normalsW_.resize(world_.triangles.size());
-  for (std::size_t i = 0; i < world_.triangles.size(); ++i) normalsW_[i] = world_.faceNormal(i);
+  const TriangleMesh& world = worldMesh();
+  normalsW_.resize(world.triangles.size());
+  for (std::size_t i = 0; i < world.triangles.size(); ++i) normalsW_[i] = world.faceNormal(i);
   object_->setTransform(X_WO);
   object_->computeAABB();
 }

@@ -94,8 +94,9 @@ class Obstacle {
   const Iso3& pose() const { return X_WO_; }
   /// Triangles in the obstacle frame O (the BVH's triangles, same indices).
   const TriangleMesh& localMesh() const { return local_; }
-  /// The same triangles in the world frame W (same indices).
-  const TriangleMesh& worldMesh() const { return world_; }
+  /// The same triangles in the world frame W (same indices). At the identity pose this is
+  /// localMesh() itself (one copy of a large scene's triangles).
+  const TriangleMesh& worldMesh() const { return worldIsLocal_ ? local_ : world_; }
   /// Outward unit normal of each triangle in W (zero for a degenerate triangle); size = triangleCount().
   const std::vector<Vec3>& worldNormals() const { return normalsW_; }
   std::size_t triangleCount() const { return local_.triangles.size(); }
@@ -135,7 +136,8 @@ class Obstacle {
   std::string sourcePath_;
   Vec3 sourceScale_ = Vec3::Ones();
   Iso3 X_WO_ = Iso3::Identity();
-  TriangleMesh local_, world_;
+  TriangleMesh local_, world_;  // world_ empty while worldIsLocal_
+  bool worldIsLocal_ = false;
   std::vector<Vec3> normalsW_;
   Eigen::AlignedBox3d boundsW_;
   std::optional<double> friction_;
