@@ -11,7 +11,8 @@ the success count and the peak RSS. docs/performance.md quotes its output.
     scripts/terrain-scaling.py --acyclic build/bin/acyclic --sizes 1000,10000,100000 --runs 10
 
 --check-ratio R exits with 1 when the largest size's per-step or guide median exceeds R times
-the smallest's, or a size solves fewer runs than the smallest (the long benchmark's targets).
+the smallest's, or a size solves fewer runs than the smallest; --check-rss MB and --check-load S
+when a size's peak RSS or scene load exceeds them (the long benchmark's targets).
 Python 3 standard library only.
 """
 import argparse
@@ -37,6 +38,8 @@ def main():
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--work-dir", default=None, help="where the meshes go (default: a folder beside the executable)")
     ap.add_argument("--check-ratio", type=float, default=0.0)
+    ap.add_argument("--check-rss", type=float, default=0.0, help="MB: exit 1 when a size's peak RSS exceeds it")
+    ap.add_argument("--check-load", type=float, default=0.0, help="s: exit 1 when a size's scene load exceeds it")
     a = ap.parse_args()
     work = a.work_dir or os.path.join(os.path.dirname(os.path.abspath(a.acyclic)), "..", "terrain")
     os.makedirs(work, exist_ok=True)
@@ -80,6 +83,17 @@ def main():
         print("| %d | %.2f s | %.2f ms | %.1f ms | %.1f ms | %d / %d | %.0f MB |" %
               (tris, load, row["per_step"], row["guide"], row["generate"], row["solved"], row["runs"], rss_mb),
               flush=True)
+    over = ["%d triangles: peak RSS %.0f MB > %g MB" % (r["triangles"], r["rss"], a.check_rss)
+            for r in rows if a.check_rss > 0 and r["rss"] > a.check_rss]
+    over += ["%d triangles: load %.2f s > %g s" % (r["triangles"], r["load"], a.check_load)
+             for r in rows if a.check_load > 0 and r["load"] > a.check_load]
+    if over:
+        print("resource target missed: " + "; ".join(over))
+        sys.exit(1)
+    if a.check_rss > 0 or a.check_load > 0:
+        print("peak RSS and load within target (%s)" %
+              ", ".join(x for x in ["%g MB" % a.check_rss if a.check_rss > 0 else "",
+                                    "%g s" % a.check_load if a.check_load > 0 else ""] if x))
     if a.check_ratio > 0 and len(rows) >= 2:
         lo, hi = rows[0], rows[-1]
         bad = []

@@ -112,7 +112,7 @@ if(ACYCLIC_BUILD_BENCHMARKS)
     option(ACYCLIC_LONG_BENCHMARKS "add the long benchmarks (10^6-triangle terrain) to ctest -L bench" OFF)
     if(ACYCLIC_LONG_BENCHMARKS)
       add_test(NAME bench_terrain_scaling_long COMMAND ${terrain_scaling} --sizes 1000,1000000 --runs 10
-                                                       --check-ratio 2)
+                                                       --check-ratio 2 --check-rss 300 --check-load 3)
       set_tests_properties(bench_terrain_scaling_long PROPERTIES LABELS "bench;long" TIMEOUT 7200)
     endif()
   endif()
