@@ -50,7 +50,7 @@ using ObstacleBvh = fcl::BVHModel<fcl::OBBRSSd>;
 
 /// An obstacle: its triangles in its own frame O (immutable after construction, the BVH is
 /// built once from them) and in the world frame W (recomputed when the pose X_WO changes),
-/// per-triangle outward unit normals in W, and an fcl::CollisionObjectd holding the BVH and
+/// per-triangle outward unit normals in W, and an fcl::CollisionObjectd holding the hierarchy (or its bounds) and
 /// X_WO. Every obstacle, primitives included, is a triangle mesh in the queries: collision is
 /// therefore surface based (an object entirely inside a closed obstacle does not collide,
 /// see docs/scene-format.md), and every hit names a triangle.

@@ -181,7 +181,7 @@ double distance(const Scene& scene, const std::vector<fcl::CollisionObjectd>& ob
                 const DistanceRequest& request, DistanceResult& result, SceneQueryData& data);
 
 /// Exact nearest point of the scene's triangles to `p_W` (point-triangle distance, obstacles
-/// visited nearest-AABB first, each obstacle's OBBRSS BVH traversed branch-and-bound).
+/// visited nearest-AABB first, each obstacle's BVH traversed branch-and-bound).
 /// @return result.found.
 bool nearestSurfacePoint(const Scene& scene, const Vec3& p_W, const NearestPointRequest& request,
                          NearestPointResult& result, SceneQueryData& data);
