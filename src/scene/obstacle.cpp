@@ -14,14 +14,21 @@ namespace {
 
 // Rounded outwards to float, with a margin far above double rounding (1e-7 relative), so
 // that the double arithmetic of a traversal on the box never cuts a triangle off.
+// (Beyond float's range: the largest float, or an infinity, still on the safe side.)
 float floatBelow(double d) {
+  constexpr double kMax = std::numeric_limits<float>::max();
   const double t = d - 1e-7 * (1 + std::abs(d));
+  if (t > kMax) return std::numeric_limits<float>::max();
+  if (t < -kMax) return -std::numeric_limits<float>::infinity();
   float f = static_cast<float>(t);
   if (static_cast<double>(f) > t) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
   return f;
 }
 float floatAbove(double d) {
+  constexpr double kMax = std::numeric_limits<float>::max();
   const double t = d + 1e-7 * (1 + std::abs(d));
+  if (t < -kMax) return -std::numeric_limits<float>::max();
+  if (t > kMax) return std::numeric_limits<float>::infinity();
   float f = static_cast<float>(t);
   if (static_cast<double>(f) < t) f = std::nextafter(f, std::numeric_limits<float>::infinity());
   return f;
