@@ -450,7 +450,7 @@ PYBIND11_MODULE(acyclic, m) {
       .def_readonly("problem", &Plan::problem)
       .def_readonly("robot", &Plan::robot)
       .def_readonly("seed", &Plan::seed)
-      .def_readonly("status", &Plan::status)
+      .def_property_readonly("status", [](const Plan& p) { return std::string(toString(p.status)); })
       .def_readonly("states", &Plan::states, "list of State")
       .def_readonly("timings", &Plan::timings, "seconds per stage (dict)")
       .def_readonly("counters", &Plan::counters, "outcome counts and sizes (dict)")

@@ -59,10 +59,10 @@ void registerVerify(CLI::App& app, Runner& run) {
       const VerifyReport report = verifyPlan(problem, plan, options);
       // A valid plan of a failed run stops short of the goal: scripts counting exit codes must
       // not read it as a success.
-      const bool complete = plan.status == "solved";
+      const bool complete = plan.status == PlanStatus::Solved;
       const std::string verdict = !report.ok() ? "INVALID"
                                   : complete   ? "valid"
-                                               : "valid, incomplete (status: " + plan.status + ")";
+                                             : "valid, incomplete (status: " + std::string(toString(plan.status)) + ")";
       if (!quiet) {
         for (const Violation& v : report.violations) {
           if (v.state >= 0)

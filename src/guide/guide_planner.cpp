@@ -31,18 +31,18 @@ namespace og = ompl::geometric;
 
 namespace acyclic {
 
-const char* guideStatusName(GuideStatus status) {
+const char* toString(GuideStatus status) {
   switch (status) {
     case GuideStatus::Solved:
       return "solved";
     case GuideStatus::InvalidStart:
-      return "invalid start";
+      return "invalid_start";
     case GuideStatus::InvalidGoal:
-      return "invalid goal";
-    case GuideStatus::Timeout:
-      return "timeout";
+      return "invalid_goal";
+    case GuideStatus::TimeLimit:
+      return "time_limit";
     case GuideStatus::InvalidKeyConfiguration:
-      return "invalid key configuration";
+      return "invalid_key_configuration";
   }
   return "?";
 }
@@ -453,8 +453,9 @@ GuideResult GuidePlanner::plan(const RootConfiguration& start, const RootConfigu
   }
   if (st != ob::PlannerStatus::EXACT_SOLUTION) {
     m.planner->clear();
-    return finish(GuideStatus::Timeout, "no guide path found within " + std::to_string(parameters_.timeLimit) + " s (" +
-                                            std::to_string(res.treeStates) + " states explored" + closest + ")");
+    return finish(GuideStatus::TimeLimit, "no guide path found within " + std::to_string(parameters_.timeLimit) +
+                                              " s (" + std::to_string(res.treeStates) + " states explored" + closest +
+                                              ")");
   }
   auto path = std::static_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
   og::PathGeometric geometric(*path);

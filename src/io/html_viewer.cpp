@@ -111,7 +111,7 @@ std::string planToHtml(const Problem& problem, const Plan& plan, const HtmlViewe
 
   nlohmann::json data;
   data["title"] = options.title.empty() ? "acyclic: " + planName + " (" + std::to_string(plan.states.size()) +
-                                              " states, " + plan.robot + ", " + plan.status + ")"
+                                              " states, " + plan.robot + ", " + toString(plan.status) + ")"
                                         : options.title;
   data["showCones"] = options.frictionCones;
   data["showGuide"] = options.guide;

@@ -150,7 +150,7 @@ std::string planToJson(const Plan& plan, const RobotModel& model) {
   j["problem_file"] = plan.problemFile;
   j["robot"] = plan.robot;
   j["seed"] = plan.seed;
-  j["status"] = plan.status;
+  j["status"] = toString(plan.status);
   Json states = Json::array();
   for (std::size_t i = 0; i < plan.states.size(); ++i) {
     const PlanState& s = plan.states[i];
@@ -235,7 +235,9 @@ Plan readPlanFromString(const std::string& text, const std::string& name, const 
   const Json& seed = r["seed"].json();
   if (!seed.is_number_unsigned()) r["seed"].fail("expected an integer seed >= 0");
   p.seed = seed.get<std::uint64_t>();
-  p.status = r["status"].string();
+  const std::string status = r["status"].string();
+  if (!parse(status, p.status))
+    r["status"].fail("unknown plan status '" + quoteCapped(status, 40) + "', expected one of: " + planStatusNames());
   const Reader states = r["states"];
   if (!states.isArray()) states.fail("expected an array of states");
   if (states.arraySize() > static_cast<std::size_t>(limits::kMaxPlanStates))

@@ -377,6 +377,11 @@ Problem parse(const YamlReader& top, const std::string& file) {
     addLimbLinksToTrunk(*extended, p.limbs, p.parameters.trunkLimbLinks);
     p.robot = std::move(extended);
   }
+  try {
+    validate(p);  // what the loader did not check field by field (one rule for files and code)
+  } catch (const InputError& e) {
+    top.fail(e.field() + ": " + e.message());
+  }
   return p;
 }
 

@@ -39,6 +39,26 @@ const char* toString(PlanStatus s) {
   return "?";
 }
 
+bool parse(std::string_view text, PlanStatus& status) {
+  for (const PlanStatus s :
+       {PlanStatus::Solved, PlanStatus::GuideFailed, PlanStatus::ContactPlanningFailed, PlanStatus::TimeLimit,
+        PlanStatus::InvalidStart, PlanStatus::InvalidGoal, PlanStatus::Stopped})
+    if (text == toString(s)) {
+      status = s;
+      return true;
+    }
+  return false;
+}
+
+std::string planStatusNames() {
+  std::string names;
+  for (const PlanStatus s :
+       {PlanStatus::Solved, PlanStatus::GuideFailed, PlanStatus::ContactPlanningFailed, PlanStatus::TimeLimit,
+        PlanStatus::InvalidStart, PlanStatus::InvalidGoal, PlanStatus::Stopped})
+    names += std::string(names.empty() ? "" : ", ") + toString(s);
+  return names;
+}
+
 const char* toString(PlanProgress::Phase phase) {
   switch (phase) {
     case PlanProgress::Phase::SetUp:
@@ -120,7 +140,7 @@ PlanState toPlanState(const RobotDescription& d, const Scene& scene, const State
 }
 
 bool PlannerSetup::fits(const Problem& problem) const {
-  if (problem.robot.get() != robot || problem.parameters.samples != samples ||
+  if (problem.robot != robot || problem.parameters.samples != samples ||
       problem.parameters.octreeResolution != octreeResolution)
     return false;
   for (int k : problem.limbs)
@@ -150,7 +170,7 @@ PlanResult stoppedEarly(const Problem& problem, PlanStatus status, const std::st
   plan.problemFile = problem.file;
   if (problem.robot) plan.robot = problem.robot->model.name();
   plan.seed = problem.parameters.seed;
-  plan.status = toString(status);
+  plan.status = status;
   plan.timings["load"] = loadSeconds;
   plan.timings["setup"] = setupSeconds;
   plan.timings["guide"] = 0;
@@ -162,11 +182,11 @@ PlanResult stoppedEarly(const Problem& problem, PlanStatus status, const std::st
 }
 
 std::shared_ptr<const PlannerSetup> Planner::prepare(const Problem& problem, const TerminationCondition& stop) const {
-  if (!problem.robot) throw InputError(problem.file, "robot", "the problem has no robot");
+  validate(problem);
   Stopwatch clock;
   const RobotDescription& robot = *problem.robot;
   auto setup = std::make_shared<PlannerSetup>();
-  setup->robot = &robot;
+  setup->robot = problem.robot;
   setup->limbs = problem.limbs;
   setup->samples = problem.parameters.samples;
   setup->octreeResolution = problem.parameters.octreeResolution;
@@ -257,7 +277,7 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
     double before;
     double seconds() const { return before + clock.seconds(); }
   } total{clock, loadSeconds + setupSeconds};
-  if (!problem.robot || !problem.scene) throw InputError(problem.file, "robot", "the problem has no robot or scene");
+  validate(problem);
   if (!setup.fits(problem))
     throw InputError(problem.file, "setup",
                      "the planner set-up was prepared for another robot, limbs or sample parameters");
@@ -300,7 +320,7 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
   auto finish = [&](PlanStatus status, std::string message) {
     result.status = status;
     result.message = std::move(message);
-    plan.status = toString(status);
+    plan.status = status;
     recordDiagnostics(plan, result);
     result.diagnostics.outcomes = p2.outcomes;
     plan.timings["load"] = loadSeconds;
@@ -396,7 +416,7 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
       if (!g.solved()) {
         if (total.seconds() >= pp.timeLimit) return finish(PlanStatus::TimeLimit, "guide: " + g.message);
         result.diagnostics.reason = g.message;
-        if (g.status == GuideStatus::Timeout) return finish(PlanStatus::GuideFailed, "guide failed: " + g.message);
+        if (g.status == GuideStatus::TimeLimit) return finish(PlanStatus::GuideFailed, "guide failed: " + g.message);
         continue;  // an invalid key configuration: another guide
       }
       if (!a.ranP2) return finish(PlanStatus::Stopped, stopped);  // stopped between the guide and P2

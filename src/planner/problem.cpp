@@ -2,11 +2,84 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <utility>
+
+#include "acyclic/core/error.hpp"
 
 #include "acyclic/guide/terrain_orientation.hpp"
 #include "acyclic/robot/kinematics.hpp"
 
 namespace acyclic {
+
+namespace {
+std::string vec(const Vec3& v) {
+  char b[96];
+  std::snprintf(b, sizeof b, "(%g, %g, %g)", v.x(), v.y(), v.z());
+  return b;
+}
+}  // namespace
+
+void validate(const Problem& p) {
+  auto fail = [&](const std::string& field, const std::string& message) { throw InputError(p.file, field, message); };
+  if (!p.robot) fail("robot", "the problem has no robot");
+  if (!p.scene) fail("scene", "the problem has no scene");
+  const RobotDescription& robot = *p.robot;
+  const int L = static_cast<int>(robot.limbs.size());
+  if (p.limbs.empty())
+    fail("limbs", "the problem plans no limb (list indices of the robot's " + std::to_string(L) +
+                      " limbs; a problem file's default is all of them)");
+  for (std::size_t i = 0; i < p.limbs.size(); ++i) {
+    const int k = p.limbs[i];
+    if (k < 0 || k >= L) fail("limbs", "no limb " + std::to_string(k) + " (the robot has " + std::to_string(L) + ")");
+    if (std::find(p.limbs.begin(), p.limbs.begin() + static_cast<std::ptrdiff_t>(i), k) !=
+        p.limbs.begin() + static_cast<std::ptrdiff_t>(i))
+      fail("limbs", "limb '" + robot.limbs[static_cast<std::size_t>(k)].name + "' listed twice");
+  }
+  if (!p.heuristics.empty() && p.heuristics.size() != robot.limbs.size())
+    fail("heuristics",
+         "expected one entry per robot limb (" + std::to_string(L) + "), got " + std::to_string(p.heuristics.size()));
+  const Eigen::AlignedBox3d& b = p.positionBounds;
+  if (b.isEmpty() || !b.min().allFinite() || !b.max().allFinite())
+    fail("bounds.position", "expected finite bounds with min <= max, got " + vec(b.min()) + " .. " + vec(b.max()));
+  if (!p.rpyLower.allFinite() || !p.rpyUpper.allFinite() || (p.rpyLower.array() > p.rpyUpper.array()).any())
+    fail("bounds.rpy", "expected finite bounds with min <= max, got " + vec(p.rpyLower) + " .. " + vec(p.rpyUpper));
+  for (const auto& [field, r] :
+       {std::pair<const char*, const RootConfiguration*>{"start", &p.start}, {"goal", &p.goal}}) {
+    if (!r->position.allFinite() || !r->orientation.coeffs().allFinite() || !r->extraJoints.allFinite())
+      fail(field, "the root configuration is not finite");
+    if (std::abs(r->orientation.norm() - 1) > 1e-6) fail(field, "the root orientation is not a unit quaternion");
+    if (!b.contains(r->position))
+      fail(field,
+           "root position " + vec(r->position) + " is outside the bounds " + vec(b.min()) + " .. " + vec(b.max()));
+  }
+  const ProblemParameters& q = p.parameters;
+  constexpr double kInf = std::numeric_limits<double>::max();
+  auto range = [&](const char* name, double v, double lo, double hi) {
+    if (!(v >= lo && v <= hi))
+      fail(std::string("parameters.") + name,
+           (hi < kInf ? "expected a number in [" + formatNumber(lo) + ", " + formatNumber(hi) + "]"
+                      : "expected a number >= " + formatNumber(lo)) +
+               ", got " + formatNumber(v));
+  };
+  range("scale", q.scale, 1.0, 10.0);
+  range("step", q.step, 1e-6, kInf);
+  range("friction", q.friction, 0.0, kInf);
+  range("robustness", q.robustness, 0.0, kInf);
+  range("samples", q.samples, 1, kInf);
+  range("octree_resolution", q.octreeResolution, 1e-6, kInf);
+  range("epsilon", q.epsilon, 0.0, kInf);
+  range("max_tries", q.maxTries, 0, kInf);  // 0: no candidate is tried (tests)
+  range("time_limit", q.timeLimit, 0.0, kInf);
+  range("guide_time_limit", q.guideTimeLimit, 0.0, kInf);
+  range("max_replans", q.maxReplans, 0, kInf);
+  range("threads", q.threads, 1, kInf);
+  range("validation_resolution", q.validationResolution, 1e-9, kInf);
+  range("trunk_limb_links", q.trunkLimbLinks, 0, kInf);
+  range("key_repairs", q.keyRepairs, 0, kInf);
+}
 
 ReachabilityRequest Problem::reachabilityRequest() const {
   ReachabilityRequest r;

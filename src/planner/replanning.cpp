@@ -208,7 +208,7 @@ PlanResult Replanner::replan(const Plan& current, int k) const {
   auto finish = [&](PlanStatus status, std::string message) {
     result.status = status;
     result.message = std::move(message);
-    plan.status = toString(status);
+    plan.status = status;
     recordDiagnostics(plan, result);
     result.diagnostics.outcomes = p2.outcomes;
     plan.timings["setup"] = 0;  // done once by the Replanner (setupSeconds())
@@ -266,7 +266,7 @@ PlanResult Replanner::replan(const Plan& current, int k) const {
     if (!g.solved()) {
       if (total.seconds() >= pp.timeLimit) return finish(PlanStatus::TimeLimit, "guide: " + g.message);
       result.diagnostics.reason = g.message;
-      if (g.status == GuideStatus::Timeout) return finish(PlanStatus::GuideFailed, "guide failed: " + g.message);
+      if (g.status == GuideStatus::TimeLimit) return finish(PlanStatus::GuideFailed, "guide failed: " + g.message);
       continue;
     }
     SequencePlannerParameters local = sp;

@@ -302,7 +302,8 @@ VerifyReport verifyPlan(const Problem& problem, const Plan& plan, const VerifyOp
     }
     if (i == 0 && rootDistance(fromQ, problem.start) > o.rootTolerance)
       fail(si, "root", "the first state is not at the problem's start");
-    if (i + 1 == plan.states.size() && plan.status == "solved" && rootDistance(fromQ, problem.goal) > o.rootTolerance)
+    if (i + 1 == plan.states.size() && plan.status == PlanStatus::Solved &&
+        rootDistance(fromQ, problem.goal) > o.rootTolerance)
       fail(si, "root", "the last state is not at the problem's goal");
 
     // Contacts: on a usable surface, aligned, matching FK; build the equilibrium contact set.

@@ -778,6 +778,7 @@ bool nearestSurfacePoint(const Scene& scene, const Vec3& p_W, const NearestPoint
     if (lb > best) break;
     const Obstacle& o = scene.obstacle(static_cast<std::size_t>(oi));
     const Vec3 p_O = o.pose().inverse() * p_W;
+    const int obstacleIndex = oi;  // (a structured binding cannot be captured in C++17)
     detail::withBvh(o, [&](const auto& bvh) {
       stack.clear();
       stack.emplace_back(pointBoxDistance(p_O, bvh.axis(0), bvh.centre(0), bvh.extent(0)), 0);
@@ -792,11 +793,11 @@ bool nearestSurfacePoint(const Scene& scene, const Vec3& p_W, const NearestPoint
           const double d = (q - p_O).norm();
           // Ties go to the lower (obstacle, triangle) so results do not depend on BVH order.
           const bool better =
-              d < best ||
-              (d == best && (bestObstacle < 0 || std::make_pair(oi, t) < std::make_pair(bestObstacle, bestTriangle)));
+              d < best || (d == best && (bestObstacle < 0 || std::make_pair(obstacleIndex, t) <
+                                                                 std::make_pair(bestObstacle, bestTriangle)));
           if (better) {
             best = d;
-            bestObstacle = oi;
+            bestObstacle = obstacleIndex;
             bestTriangle = t;
             bestPoint_O = q;
           }

@@ -55,7 +55,7 @@ TEST(VerifyCli, ValidButIncompletePlanExitsOneUnlessAllowPartial) {
   test::HyqPlanFixture f;
   const Problem problem = loadProblem(kProblem);
   const std::string partial = (dir / "partial.json").string();
-  f.plan.status = "contact_planning_failed";  // a failed run's plan: every state valid, the goal not reached
+  f.plan.status = PlanStatus::ContactPlanningFailed;  // a failed run's plan: every state valid, the goal not reached
   writePlan(f.plan, problem.robot->model, partial);
 
   CliRun r = run("verify " + kProblem + " " + partial);

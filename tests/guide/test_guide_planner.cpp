@@ -110,7 +110,7 @@ TEST(GuidePlanner, InvalidStartOrGoalIsAStatusNotAnException) {
   RootConfiguration tilted = at(0, 0, 0.65);
   tilted.orientation = Quat(Eigen::AngleAxisd(0.3, Vec3::UnitX()));
   EXPECT_EQ(planner.plan(tilted, at(2.5, 0, 1.1)).status, GuideStatus::InvalidStart);
-  EXPECT_STREQ(guideStatusName(GuideStatus::InvalidGoal), "invalid goal");
+  EXPECT_STREQ(toString(GuideStatus::InvalidGoal), "invalid_goal");
 }
 
 TEST(GuidePlanner, UnreachableGoalTimesOut) {
@@ -123,7 +123,7 @@ TEST(GuidePlanner, UnreachableGoalTimesOut) {
   const GuideResult r = planner.plan(at(-0.4 - 0.05, 0, 0.6), at(2.0, 0, 0.6));
   EXPECT_EQ(r.status, GuideStatus::InvalidStart);  // |x| = 0.45 is in the gap
   const GuideResult t = planner.plan(at(-0.6, 0, 0.6), at(2.0, 0, 0.6));
-  EXPECT_EQ(t.status, GuideStatus::Timeout);
+  EXPECT_EQ(t.status, GuideStatus::TimeLimit);
   EXPECT_NE(t.message.find("no guide path found within"), std::string::npos) << t.message;
   // It searched (both trees grew) until the limit stopped it; how long past the limit is
   // measured by bench_guide / bench_resource_check, not asserted here.

@@ -72,6 +72,28 @@ TEST(PlanIo, BadPlansNameTheField) {
   bad = text;
   bad.replace(bad.find("\"waypoints\": ["), 14, "\"waypoints\": 5, \"x\": [");
   EXPECT_NE(err(bad).find("guide.waypoints: expected an array"), std::string::npos) << err(bad);
+  bad = text;
+  bad.replace(bad.find("\"status\": \"solved\""), 18, "\"status\": \"partial\"");
+  EXPECT_NE(err(bad).find("status: unknown plan status 'partial', expected one of: solved, guide_failed, "
+                          "contact_planning_failed, time_limit, invalid_start, invalid_goal, stopped"),
+            std::string::npos)
+      << err(bad);
+}
+
+// One vocabulary: every status reads back from its name, nothing else parses.
+TEST(PlanIo, StatusNamesRoundTrip) {
+  for (const PlanStatus s :
+       {PlanStatus::Solved, PlanStatus::GuideFailed, PlanStatus::ContactPlanningFailed, PlanStatus::TimeLimit,
+        PlanStatus::InvalidStart, PlanStatus::InvalidGoal, PlanStatus::Stopped}) {
+    PlanStatus back = s == PlanStatus::Solved ? PlanStatus::Stopped : PlanStatus::Solved;
+    ASSERT_TRUE(parse(toString(s), back)) << toString(s);
+    EXPECT_EQ(back, s);
+  }
+  PlanStatus unchanged = PlanStatus::TimeLimit;
+  EXPECT_FALSE(parse("Solved", unchanged));
+  EXPECT_FALSE(parse("invalid start", unchanged));
+  EXPECT_FALSE(parse("", unchanged));
+  EXPECT_EQ(unchanged, PlanStatus::TimeLimit);
 }
 
 TEST(PlanIo, SeedsRoundTripExactly) {

@@ -43,7 +43,7 @@ struct HyqPlanFixture {
     plan.problem = problem.name;
     plan.robot = m.name();
     plan.seed = 1;
-    plan.status = "solved";
+    plan.status = PlanStatus::Solved;
     plan.guide.waypoints = {problem.start, problem.goal};
     plan.keyConfigurations = {problem.start};
     PlanState s0;

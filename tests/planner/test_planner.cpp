@@ -9,8 +9,10 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <type_traits>
 
 #include "acyclic/contact/limb_sample_database.hpp"
+#include "acyclic/core/error.hpp"
 #include "acyclic/core/files.hpp"
 #include "acyclic/core/se3.hpp"
 #include "acyclic/planner/planner.hpp"
@@ -65,12 +67,61 @@ TEST(Planner, StatusNames) {
   EXPECT_NE(guideSeed(7, 1), guideSeed(7, 2));
 }
 
+// A problem built in code gets the loader's checks (validate), as an InputError naming the
+// field, before anything is planned; a default Problem's orientation bounds are set.
+TEST(Planner, ProblemsBuiltInCodeAreValidated) {
+  EXPECT_NO_THROW(validate(hyqFlat(0.8, 0)));
+  const Problem fresh;
+  EXPECT_TRUE(fresh.rpyLower.allFinite() && fresh.rpyUpper.allFinite());
+  EXPECT_TRUE((fresh.rpyLower.array() < fresh.rpyUpper.array()).all());
+  auto error = [](const Problem& p) {
+    try {
+      Planner().solve(p);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("<no error>");
+  };
+  EXPECT_EQ(error(fresh), "robot: the problem has no robot");
+  Problem p = hyqFlat(0.8, 0);
+  p.limbs.clear();
+  EXPECT_EQ(error(p),
+            "limbs: the problem plans no limb (list indices of the robot's 4 limbs; a problem file's "
+            "default is all of them)");
+  p = hyqFlat(0.8, 0);
+  p.limbs.push_back(0);
+  EXPECT_EQ(error(p), "limbs: limb 'lf' listed twice");
+  p = hyqFlat(0.8, 0);
+  p.limbs.push_back(7);
+  EXPECT_EQ(error(p), "limbs: no limb 7 (the robot has 4)");
+  p = hyqFlat(0.8, 0);
+  p.heuristics.pop_back();
+  EXPECT_EQ(error(p), "heuristics: expected one entry per robot limb (4), got 3");
+  p = hyqFlat(0.8, 0);
+  p.goal.position.x() = NAN;
+  EXPECT_EQ(error(p), "goal: the root configuration is not finite");
+  p = hyqFlat(0.8, 0);
+  p.start.position.z() = 2.0;
+  EXPECT_EQ(error(p), "start: root position (0, 0, 2) is outside the bounds (-0.5, -0.5, 0.45) .. (1.3, 0.5, 0.7)");
+  p = hyqFlat(0.8, 0);
+  p.positionBounds.setEmpty();
+  EXPECT_EQ(error(p).rfind("bounds.position: expected finite bounds with min <= max", 0), 0u) << error(p);
+  p = hyqFlat(0.8, 0);
+  p.parameters.threads = 0;
+  EXPECT_EQ(error(p), "parameters.threads: expected a number >= 1, got 0");
+  p = hyqFlat(0.8, 0);
+  p.parameters.scale = 0.5;
+  EXPECT_EQ(error(p), "parameters.scale: expected a number in [1, 10], got 0.5");
+  // The set-up owns what it points to: it moves, it does not copy.
+  static_assert(!std::is_copy_constructible_v<PlannerSetup> && std::is_move_constructible_v<PlannerSetup>);
+}
+
 TEST(Planner, HyqWalksOnFlatGround) {
   for (std::uint64_t seed : {0, 1, 2, 3, 4}) {
     const Problem problem = hyqFlat(0.8, seed);
     const PlanResult r = Planner().solve(problem);
     ASSERT_TRUE(r.solved()) << "seed " << seed << ": " << r.message;
-    EXPECT_EQ(r.plan.status, "solved");
+    EXPECT_EQ(r.plan.status, PlanStatus::Solved);
     EXPECT_GE(r.plan.states.size(), r.plan.keyConfigurations.size());
     const VerifyReport v = verifyPlan(problem, r.plan);
     EXPECT_TRUE(v.ok()) << "seed " << seed << ":\n" << dump(v);
@@ -129,7 +180,7 @@ TEST(Planner, StatusesOfBadStartsAndGoals) {
   p.positionBounds.max().z() = 1.5;
   PlanResult r = Planner().solve(p);
   EXPECT_EQ(r.status, PlanStatus::InvalidGoal);
-  EXPECT_EQ(r.plan.status, "invalid_goal");
+  EXPECT_EQ(r.plan.status, PlanStatus::InvalidGoal);
   EXPECT_NE(r.message.find("invalid goal"), std::string::npos) << r.message;
 
   p = hyqFlat(0.8, 0);
@@ -281,7 +332,7 @@ TEST(PlannerSetup, TimeLimitHoldsDuringSetUp) {
   EXPECT_EQ(r.status, PlanStatus::TimeLimit);
   EXPECT_NE(r.message.find("during set-up"), std::string::npos) << r.message;
   EXPECT_TRUE(r.plan.states.empty());
-  EXPECT_EQ(r.plan.status, "time_limit");
+  EXPECT_EQ(r.plan.status, PlanStatus::TimeLimit);
   EXPECT_TRUE(r.plan.timings.count("load"));
   EXPECT_GE(r.plan.timings.at("total"), r.plan.timings.at("setup"));
   // Whatever is in the cache is complete (a job that finished before the limit): no temporary
@@ -345,7 +396,7 @@ TEST(PlannerEmbedding, StopEndsTheSolveWithTheStatusStopped) {
     o.stop = TerminationCondition([]() { return true; });
     const PlanResult r = Planner(o).solve(problem);
     EXPECT_EQ(r.status, PlanStatus::Stopped);
-    EXPECT_EQ(r.plan.status, "stopped");
+    EXPECT_EQ(r.plan.status, PlanStatus::Stopped);
     EXPECT_TRUE(r.plan.states.empty());
     EXPECT_EQ(r.diagnostics.guides, 0) << r.message;
   }
@@ -361,7 +412,7 @@ TEST(PlannerEmbedding, StopEndsTheSolveWithTheStatusStopped) {
   };
   const PlanResult r = Planner(o).solve(problem);
   EXPECT_EQ(r.status, PlanStatus::Stopped) << r.message;
-  EXPECT_EQ(r.plan.status, "stopped");
+  EXPECT_EQ(r.plan.status, PlanStatus::Stopped);
   ASSERT_FALSE(r.plan.states.empty());
   ASSERT_LT(r.plan.states.size(), full.plan.states.size());
   for (std::size_t i = 0; i < r.plan.states.size(); ++i) EXPECT_EQ(r.plan.states[i].q, full.plan.states[i].q) << i;

@@ -102,7 +102,7 @@ TEST(Verify, RootsFollowAGuideThatDoublesBack) {
     return out;
   };
   test::HyqPlanFixture f;
-  f.plan.status = "partial";  // the goal is not reached: only the path is checked here
+  f.plan.status = PlanStatus::ContactPlanningFailed;  // the goal is not reached: only the path is checked here
   RootConfiguration a = f.problem.start, b = a;
   b.position.x() += 0.1;
   f.plan.guide.waypoints = {a, b, a, b};
@@ -192,7 +192,7 @@ struct CreasedFloorPlan {
     s.root = problem.start;
     plan.problem = problem.name;
     plan.robot = m.name();
-    plan.status = "solved";
+    plan.status = PlanStatus::Solved;
     plan.guide.waypoints = {problem.start, problem.goal};
     plan.keyConfigurations = {problem.start};
     plan.states = {s};

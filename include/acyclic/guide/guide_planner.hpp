@@ -42,7 +42,7 @@ struct GuideParameters {
   VecX extraLower, extraUpper;
   double timeLimit = 10.0;  ///< s, for the RRTConnect search (simplification has its own)
   /// Also ends the search when it fires (OMPL's PlannerTerminationCondition, or-ed with the
-  /// time limit); the result is then GuideStatus::Timeout. Planner::solve passes
+  /// time limit); the result is then GuideStatus::TimeLimit. Planner::solve passes
   /// PlannerOptions::stop.
   TerminationCondition stop;
   std::uint64_t seed = 0;
@@ -74,15 +74,17 @@ enum class GuideStatus {
   Solved,
   InvalidStart,  ///< the start violates the condition (or the bounds)
   InvalidGoal,   ///< the goal violates the condition (or the bounds)
-  Timeout,       ///< no path found within timeLimit
+  TimeLimit,     ///< no path found within timeLimit
   /// a discretised key configuration fails the condition even at the validated points next to
   /// it (only with a validation resolution coarser than the obstacles)
   InvalidKeyConfiguration,
 };
-const char* guideStatusName(GuideStatus status);
+/// "solved", "invalid_start", "invalid_goal", "time_limit", "invalid_key_configuration" (the
+/// planner's PlanStatus names where they mean the same).
+const char* toString(GuideStatus status);
 
 struct GuideResult {
-  GuideStatus status = GuideStatus::Timeout;
+  GuideStatus status = GuideStatus::TimeLimit;
   std::string message;                               ///< one line for the user when not solved
   RootPath path;                                     ///< start ... goal (empty unless solved)
   std::vector<RootConfiguration> keyConfigurations;  ///< path.discretize(step), each valid

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "acyclic/guide/root_path.hpp"
+#include "acyclic/planner/plan_status.hpp"
 #include "acyclic/reachability/root_configuration.hpp"
 
 namespace acyclic {
@@ -41,7 +42,7 @@ struct Plan {
   std::string problemFile;  ///< as given to the planner
   std::string robot;        ///< robot name
   std::uint64_t seed = 0;
-  std::string status;  ///< "solved" or the failure status
+  PlanStatus status = PlanStatus::Solved;  ///< written as toString(status)
   std::vector<PlanState> states;
   RootPath guide;                                    ///< the guide path followed (P1)
   std::vector<RootConfiguration> keyConfigurations;  ///< its discretisation

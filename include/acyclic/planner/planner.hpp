@@ -26,11 +26,6 @@
 
 namespace acyclic {
 
-enum class PlanStatus { Solved, GuideFailed, ContactPlanningFailed, TimeLimit, InvalidStart, InvalidGoal, Stopped };
-/// "solved", "guide_failed", "contact_planning_failed", "time_limit", "invalid_start",
-/// "invalid_goal", "stopped" (PlannerOptions::stop fired) (also Plan::status).
-const char* toString(PlanStatus status);
-
 /// Where planning failed and the outcome counts (the paper's Table III).
 struct PlanDiagnostics {
   int guides = 0;                 ///< guides planned (1 + replans)
@@ -96,11 +91,21 @@ struct PlannerOptions {
 /// and the sample databases of the problem's limbs (Planner::prepare). Immutable once built, so
 /// one set-up serves every solve of the same robot, limbs and sample parameters, on any thread
 /// (acyclic bench: N runs, one set-up).
+/// What Planner::prepare builds once per (robot, limbs, sample parameters). Owns everything it
+/// points to (the description is shared; `databases` points into `storage`): it moves but
+/// does not copy, so no pointer into it dangles.
 struct PlannerSetup {
+  PlannerSetup() = default;
+  PlannerSetup(const PlannerSetup&) = delete;
+  PlannerSetup& operator=(const PlannerSetup&) = delete;
+  PlannerSetup(PlannerSetup&&) = default;
+  PlannerSetup& operator=(PlannerSetup&&) = default;
+  ~PlannerSetup() = default;
+
   ReachabilityVolumes volumes;
   std::vector<LimbSampleDatabase> storage;           ///< indexed like the robot's limbs (unused limbs empty)
   std::vector<const LimbSampleDatabase*> databases;  ///< into storage; null for limbs not planned
-  const RobotDescription* robot = nullptr;           ///< the description it was built for
+  std::shared_ptr<const RobotDescription> robot;     ///< the description it was built for
   std::vector<int> limbs;                            ///< the limbs with a database
   int samples = 0;
   double octreeResolution = 0;

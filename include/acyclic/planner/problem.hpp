@@ -3,6 +3,7 @@
 /// A contact planning problem (paper Section II): a robot, a scene, start and goal root
 /// configurations, the limbs used and every parameter of P1 and P2. Loaded from a problem
 /// file by io/problem_io.hpp (format: docs/problem-format.md) or built in code.
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -83,8 +84,10 @@ struct Problem {
   RootConfiguration start, goal;
   std::optional<StartConfiguration> startConfiguration;  ///< when the file gives a full start configuration
 
-  Eigen::AlignedBox3d positionBounds;  ///< root position bounds of P1
-  Vec3 rpyLower, rpyUpper;             ///< root roll/pitch/yaw bounds of P1 [rad]
+  /// Root position bounds of P1 (empty until set: validate() rejects an empty box).
+  Eigen::AlignedBox3d positionBounds;
+  /// Root roll/pitch/yaw bounds of P1 [rad]; the problem file's default, every orientation.
+  Vec3 rpyLower = Vec3(-M_PI, -M_PI / 2, -M_PI), rpyUpper = Vec3(M_PI, M_PI / 2, M_PI);
 
   std::vector<std::string> requiredLimbs;               ///< limbs whose volume must all touch (eq. 5 option)
   std::map<std::string, SurfaceFilter> surfaceFilters;  ///< per limb name: usable surfaces
@@ -108,6 +111,13 @@ struct Problem {
   /// P2's parameters of this problem (MAX_TRIES, limbs, heuristics, contactParameters()).
   SequencePlannerParameters sequenceParameters() const;
 };
+
+/// Checks a problem before planning (loadProblem and Planner::solve call it; a problem built in
+/// code gets the same checks as a file): robot and scene set, limbs listed (indices of the
+/// robot's limbs, no repeat; the file loader's default is every limb), one heuristic per robot
+/// limb or none, finite non-empty bounds, start and goal finite and inside them, parameters in
+/// range. @throws InputError naming the field (problem.file as the file).
+void validate(const Problem& problem);
 
 /// `step: auto`: a quarter of the mean reach of the planned legs (the limbs with a surface
 /// filter narrower than pi; every planned limb when none is), the reach of a limb being the
