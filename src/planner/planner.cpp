@@ -16,6 +16,7 @@
 #include "acyclic/guide/guide_planner.hpp"
 #include "acyclic/reachability/limb_self_collision.hpp"
 #include "acyclic/reachability/reachability_checker.hpp"
+#include "planner/attempts.hpp"
 
 namespace acyclic {
 
@@ -80,63 +81,6 @@ std::uint64_t guideSeed(std::uint64_t seed, int attempt) {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
   return z ^ (z >> 31);
-}
-
-void setKeyRepairBounds(KeyRepairParameters& repair, const GuideParameters& guide, RootValidityFn rootValid) {
-  repair.seed = guide.seed;
-  repair.positionBounds = guide.positionBounds;
-  repair.rpyLower = guide.rpyLower;
-  repair.rpyUpper = guide.rpyUpper;
-  repair.rootValid = std::move(rootValid);
-}
-
-void recordDiagnostics(Plan& plan, const PlanResult& result) {
-  plan.diagnostics.clear();
-  if (result.status == PlanStatus::Solved) return;
-  plan.diagnostics["message"] = result.message;
-  if (!result.diagnostics.reason.empty()) plan.diagnostics["reason"] = result.diagnostics.reason;
-  if (!result.diagnostics.limb.empty()) plan.diagnostics["limb"] = result.diagnostics.limb;
-  if (result.diagnostics.keyConfiguration >= 0)
-    plan.diagnostics["key_configuration"] = std::to_string(result.diagnostics.keyConfiguration);
-}
-
-void recordP2(Plan& plan, const SequenceDiagnostics& p2) {
-  plan.timings["generate"] = p2.generateSeconds;
-  plan.timings["maintain"] = p2.maintainSeconds;
-  plan.timings["collision"] = p2.collisionSeconds;
-  plan.timings["equilibrium"] = p2.equilibriumSeconds;
-  plan.counters["intermediate_states"] = p2.intermediateStates;
-  plan.counters["key_repair_attempts"] = p2.keyRepair.attempts;
-  plan.counters["key_repair_candidates"] = p2.keyRepair.candidates;
-  plan.counters["key_repairs"] = p2.keyRepair.repaired;
-  const ContactOutcomeCounts& o = p2.outcomes;
-  plan.counters["outcome_success"] = static_cast<double>(o.success);
-  plan.counters["outcome_no_candidates"] = static_cast<double>(o.noCandidates);
-  plan.counters["outcome_kinematic"] = static_cast<double>(o.kinematic);
-  plan.counters["outcome_unsupported"] = static_cast<double>(o.unsupported);
-  plan.counters["outcome_collision"] = static_cast<double>(o.collision);
-  plan.counters["outcome_equilibrium"] = static_cast<double>(o.equilibrium);
-}
-
-PlanState toPlanState(const RobotDescription& d, const Scene& scene, const State& s) {
-  PlanState p;
-  p.root = s.root;
-  p.q = s.q;
-  p.com = s.com;
-  p.b0 = s.b0;
-  p.robustness = s.robustness;
-  for (const LimbContact& c : s.contacts) {
-    PlanContact pc;
-    pc.limb = d.limbs[static_cast<std::size_t>(c.limb)].name;
-    pc.placement = c.X_WC;
-    pc.normal = c.normal();
-    pc.friction = c.mu;
-    pc.obstacle = c.obstacle >= 0 ? scene.obstacle(static_cast<std::size_t>(c.obstacle)).name() : std::string();
-    p.contacts.push_back(pc);
-  }
-  if (s.broke >= 0) p.broke = d.limbs[static_cast<std::size_t>(s.broke)].name;
-  if (s.made >= 0) p.made = d.limbs[static_cast<std::size_t>(s.made)].name;
-  return p;
 }
 
 bool PlannerSetup::fits(const Problem& problem) const {
@@ -290,15 +234,7 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
   plan.problemFile = problem.file;
   plan.robot = robot.model.name();
   plan.seed = pp.seed;
-  double guideSeconds = 0, contactSeconds = 0;
-  SequenceDiagnostics p2;  // accumulated over the attempts
-  const ReachabilityVolumes& volumes = setup.volumes;
-  const std::vector<const LimbSampleDatabase*>& databases = setup.databases;
-
-  const ReachabilityRequest reachability = problem.reachabilityRequest();
-  const GuideParameters baseGuide = problem.guideParameters();
-  SequencePlannerParameters sp = problem.sequenceParameters();
-  sp.contacts.hulls = setup.hulls;
+  detail::AttemptTotals totals;  // accumulated over the attempts
   const VecX* start = problem.startConfiguration ? &problem.startConfiguration->q : nullptr;
 
   // Progress reports, one at a time (attempts may run on several threads).
@@ -316,17 +252,16 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
     const std::lock_guard<std::mutex> lock(progressMutex);
     options_.onProgress(pr);
   };
-  const TerminationCondition& user = options_.stop;
   auto finish = [&](PlanStatus status, std::string message) {
     result.status = status;
     result.message = std::move(message);
     plan.status = status;
-    recordDiagnostics(plan, result);
-    result.diagnostics.outcomes = p2.outcomes;
+    detail::recordDiagnostics(plan, result);
+    result.diagnostics.outcomes = totals.p2.outcomes;
     plan.timings["load"] = loadSeconds;
     plan.timings["setup"] = setupSeconds;
-    plan.timings["guide"] = guideSeconds;
-    plan.timings["contacts"] = contactSeconds;
+    plan.timings["guide"] = totals.guideSeconds;
+    plan.timings["contacts"] = totals.contactSeconds;
     plan.timings["total"] = total.seconds();
     int changes = 0;
     for (const PlanState& s : plan.states) changes += !s.broke.empty() + !s.made.empty();
@@ -334,129 +269,27 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
     plan.counters["states"] = static_cast<double>(plan.states.size());
     plan.counters["contact_changes"] = changes;
     plan.counters["key_configurations"] = static_cast<double>(plan.keyConfigurations.size());
-    recordP2(plan, p2);
+    detail::recordP2(plan, totals.p2);
     report(PlanProgress::Phase::Done, result.diagnostics.guides - 1, status, -1, 0, 0);
     return result;
   };
 
-  // One attempt: a guide with the attempt's seed, then P2 along it. Everything mutable is
-  // local (checker, guide planner, contact generator), so attempts run on several threads.
-  struct Attempt {
-    GuideResult guide;
-    SequenceResult p2;
-    bool ranP2 = false;
-    double guideSeconds = 0, contactSeconds = 0;
+  detail::AttemptSpec spec;
+  spec.start = problem.start;
+  spec.runP2 = [start](ContactSequencePlanner& p2, std::vector<RootConfiguration>& keys) {
+    return p2.plan(keys, start);
   };
-  auto runAttempt = [&](int attempt, double remaining, Attempt& a) {
-    ReachabilityChecker checker(volumes, scene);
-    GuideParameters gp = baseGuide;
-    gp.seed = guideSeed(pp.seed, attempt);
-    gp.timeLimit = std::min(pp.guideTimeLimit, remaining);
-    gp.stop = user;
-    problem.setTerrainProjection(gp);
-    report(PlanProgress::Phase::Guide, attempt, PlanStatus::Solved, -1, 0, 0);
-    Stopwatch gw;
-    GuidePlanner guide(reachabilityValidity(checker, reachability), gp, static_cast<int>(robot.extraRootJoints.size()));
-    a.guide = guide.plan(problem.start, problem.goal);
-    a.guideSeconds = gw.seconds();
-    if (!a.guide.solved() || user()) return;
-    SequencePlannerParameters local = sp;
-    local.timeLimit = std::max(0.0, remaining - a.guideSeconds);
-    local.stop = user;
-    if (options_.onProgress)
-      local.onKey = [&, attempt](int key, int keys, int states) {
-        report(PlanProgress::Phase::Contacts, attempt, PlanStatus::Solved, key, keys, states);
-      };
-    setKeyRepairBounds(local.repair, gp, reachabilityValidity(checker, reachability));
-    Stopwatch cw;
-    ContactSequencePlanner sequence(robot, scene, databases, local);
-    a.p2 = sequence.plan(a.guide.keyConfigurations, start);
-    a.ranP2 = true;
-    a.contactSeconds = cw.seconds();
+  spec.store = [&robot, &scene](Plan& out, const GuideResult& g, const std::vector<RootConfiguration>& keys,
+                                const SequenceResult& s) {
+    out.guide = spliceRepairedKeys(g.path, keys, s.keys, s.repairedKeys);
+    out.keyConfigurations = s.keys.empty() ? keys : s.keys;
+    out.states.clear();
+    for (const State& st : s.states) out.states.push_back(detail::toPlanState(robot, scene, st));
   };
-
-  // Attempts 0, 1, ... in rounds of `threads` run in parallel; the results are taken in
-  // attempt order and the first decisive one ends planning, exactly as a serial run would
-  // (same plan and counters for any thread count; only the timings differ).
-  const int threads = std::max(1, pp.threads);
-  const int attempts = std::max(0, pp.maxReplans) + 1;
-  for (int first = 0; first < attempts;) {
-    if (user()) return finish(PlanStatus::Stopped, "stopped before guide " + std::to_string(first));
-    const double remaining = pp.timeLimit - total.seconds();
-    if (remaining <= 0)
-      return finish(PlanStatus::TimeLimit, "time limit of " + std::to_string(pp.timeLimit) + " s reached");
-    const int n = std::min(threads, attempts - first);
-    std::vector<Attempt> round(static_cast<std::size_t>(n));
-    if (n == 1) {
-      runAttempt(first, remaining, round[0]);
-    } else {
-      std::vector<std::thread> workers;
-      std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n));
-      for (int i = 0; i < n; ++i)
-        workers.emplace_back([&, i]() {
-          try {
-            runAttempt(first + i, remaining, round[static_cast<std::size_t>(i)]);
-          } catch (...) {
-            errors[static_cast<std::size_t>(i)] = std::current_exception();
-          }
-        });
-      for (std::thread& w : workers) w.join();
-      for (const std::exception_ptr& e : errors)
-        if (e) std::rethrow_exception(e);
-    }
-    for (int i = 0; i < n; ++i) {
-      const Attempt& a = round[static_cast<std::size_t>(i)];
-      const GuideResult& g = a.guide;
-      guideSeconds += a.guideSeconds;
-      ++result.diagnostics.guides;
-      const std::string stopped = "stopped during guide " + std::to_string(first + i);
-      if (!g.solved() && user()) return finish(PlanStatus::Stopped, stopped);
-      if (g.status == GuideStatus::InvalidStart) return finish(PlanStatus::InvalidStart, "invalid start: " + g.message);
-      if (g.status == GuideStatus::InvalidGoal) return finish(PlanStatus::InvalidGoal, "invalid goal: " + g.message);
-      if (!g.solved()) {
-        if (total.seconds() >= pp.timeLimit) return finish(PlanStatus::TimeLimit, "guide: " + g.message);
-        result.diagnostics.reason = g.message;
-        if (g.status == GuideStatus::TimeLimit) return finish(PlanStatus::GuideFailed, "guide failed: " + g.message);
-        continue;  // an invalid key configuration: another guide
-      }
-      if (!a.ranP2) return finish(PlanStatus::Stopped, stopped);  // stopped between the guide and P2
-      const SequenceResult& s = a.p2;
-      plan.guide = spliceRepairedKeys(g.path, g.keyConfigurations, s.keys, s.repairedKeys);
-      plan.keyConfigurations = s.keys.empty() ? g.keyConfigurations : s.keys;
-      contactSeconds += a.contactSeconds;
-      p2.outcomes += s.diagnostics.outcomes;
-      p2.generateSeconds += s.diagnostics.generateSeconds;
-      p2.maintainSeconds += s.diagnostics.maintainSeconds;
-      p2.collisionSeconds += s.diagnostics.collisionSeconds;
-      p2.equilibriumSeconds += s.diagnostics.equilibriumSeconds;
-      p2.intermediateStates += s.diagnostics.intermediateStates;
-      p2.keyRepair += s.diagnostics.keyRepair;
-      plan.states.clear();
-      for (const State& st : s.states) plan.states.push_back(toPlanState(robot, scene, st));
-      result.diagnostics.keyConfiguration = s.diagnostics.keyConfiguration;
-      result.diagnostics.limb =
-          s.diagnostics.limb >= 0 ? robot.limbs[static_cast<std::size_t>(s.diagnostics.limb)].name : std::string();
-      result.diagnostics.reason = s.diagnostics.reason;
-      if (s.success()) {
-        result.diagnostics.reason.clear();
-        return finish(PlanStatus::Solved, "solved");
-      }
-      if (user()) return finish(PlanStatus::Stopped, stopped);  // the plan as far as P2 got
-      if (s.status == SequenceStatus::InvalidStart)
-        return finish(PlanStatus::InvalidStart, "invalid start: " + s.diagnostics.reason);
-      if (s.status == SequenceStatus::TimeLimit)
-        return finish(PlanStatus::TimeLimit,
-                      "time limit reached at key configuration " + std::to_string(s.diagnostics.keyConfiguration));
-      ACYCLIC_INFO("guide " << first + i << ": contact planning failed at key configuration "
-                            << s.diagnostics.keyConfiguration << ": " << s.diagnostics.reason);
-    }
-    first += n;
-  }
-  return finish(PlanStatus::ContactPlanningFailed,
-                "contact planning failed at key configuration " + std::to_string(result.diagnostics.keyConfiguration) +
-                    " of guide " + std::to_string(result.diagnostics.guides) +
-                    (result.diagnostics.limb.empty() ? std::string() : " (limb " + result.diagnostics.limb + ")") +
-                    ": " + result.diagnostics.reason);
+  if (options_.onProgress) spec.report = report;
+  spec.elapsed = [&total]() { return total.seconds(); };
+  auto [status, message] = detail::runAttempts(problem, setup, options_.stop, spec, result, totals);
+  return finish(status, std::move(message));
 }
 
 }  // namespace acyclic

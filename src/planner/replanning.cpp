@@ -12,6 +12,7 @@
 #include "acyclic/guide/guide_planner.hpp"
 #include "acyclic/reachability/reachability_checker.hpp"
 #include "acyclic/scene/scene_query.hpp"
+#include "planner/attempts.hpp"
 
 namespace acyclic {
 
@@ -203,17 +204,16 @@ PlanResult Replanner::replan(const Plan& current, int k) const {
   }
   plan.guide = prefix;
   plan.keyConfigurations = prefixKeys;
-  double guideSeconds = 0, contactSeconds = 0;
-  SequenceDiagnostics p2;
+  detail::AttemptTotals totals;
   auto finish = [&](PlanStatus status, std::string message) {
     result.status = status;
     result.message = std::move(message);
     plan.status = status;
-    recordDiagnostics(plan, result);
-    result.diagnostics.outcomes = p2.outcomes;
+    detail::recordDiagnostics(plan, result);
+    result.diagnostics.outcomes = totals.p2.outcomes;
     plan.timings["setup"] = 0;  // done once by the Replanner (setupSeconds())
-    plan.timings["guide"] = guideSeconds;
-    plan.timings["contacts"] = contactSeconds;
+    plan.timings["guide"] = totals.guideSeconds;
+    plan.timings["contacts"] = totals.contactSeconds;
     plan.timings["total"] = total.seconds();
     int changes = 0;
     for (std::size_t i = static_cast<std::size_t>(k) + 1; i < plan.states.size(); ++i)
@@ -223,97 +223,48 @@ PlanResult Replanner::replan(const Plan& current, int k) const {
     plan.counters["states"] = static_cast<double>(plan.states.size());
     plan.counters["contact_changes"] = changes;  // of the new part
     plan.counters["key_configurations"] = static_cast<double>(plan.keyConfigurations.size());
-    recordP2(plan, p2);
+    detail::recordP2(plan, totals.p2);
     return result;
   };
 
   State initial;
   if (std::string why = rebuildState(problem, current, k, initial); !why.empty())
     return finish(PlanStatus::InvalidStart, "invalid start: " + why);
-
-  const ReachabilityRequest reachability = problem.reachabilityRequest();
-  const SequencePlannerParameters sp = problem.sequenceParameters();
   {
-    ContactSequencePlanner check(robot, scene, d_->setup->databases, sp);
+    ContactSequencePlanner check(robot, scene, d_->setup->databases, problem.sequenceParameters());
     State s = initial;
     if (!check.validState(s))
       return finish(PlanStatus::InvalidStart, "invalid start: state " + std::to_string(k) +
                                                   " is not valid in the edited scene: " + check.diagnostics().reason);
   }
 
-  const int attempts = std::max(0, pp.maxReplans) + 1;
-  const TerminationCondition& user = options_.stop;
-  for (int attempt = 0; attempt < attempts; ++attempt) {
-    if (user()) return finish(PlanStatus::Stopped, "stopped before guide " + std::to_string(attempt));
-    const double remaining = pp.timeLimit - total.seconds();
-    if (remaining <= 0)
-      return finish(PlanStatus::TimeLimit, "time limit of " + std::to_string(pp.timeLimit) + " s reached");
-    ReachabilityChecker checker(d_->setup->volumes, scene);
-    GuideParameters gp = problem.guideParameters();
-    gp.seed = guideSeed(pp.seed, attempt);
-    gp.timeLimit = std::min(pp.guideTimeLimit, remaining);
-    gp.stop = user;
-    problem.setTerrainProjection(gp);
-    Stopwatch gw;
-    GuidePlanner guide(reachabilityValidity(checker, reachability), gp, static_cast<int>(robot.extraRootJoints.size()));
-    const GuideResult g = guide.plan(initial.root, problem.goal);
-    guideSeconds += gw.seconds();
-    ++result.diagnostics.guides;
-    if (user()) return finish(PlanStatus::Stopped, "stopped during guide " + std::to_string(attempt));
-    if (g.status == GuideStatus::InvalidStart)
-      return finish(PlanStatus::InvalidStart, "invalid start: state " + std::to_string(k) + ": " + g.message);
-    if (g.status == GuideStatus::InvalidGoal) return finish(PlanStatus::InvalidGoal, "invalid goal: " + g.message);
-    if (!g.solved()) {
-      if (total.seconds() >= pp.timeLimit) return finish(PlanStatus::TimeLimit, "guide: " + g.message);
-      result.diagnostics.reason = g.message;
-      if (g.status == GuideStatus::TimeLimit) return finish(PlanStatus::GuideFailed, "guide failed: " + g.message);
-      continue;
-    }
-    SequencePlannerParameters local = sp;
-    local.timeLimit = std::max(0.0, remaining - gw.seconds());
-    local.stop = user;
-    setKeyRepairBounds(local.repair, gp, reachabilityValidity(checker, reachability));
-    Stopwatch cw;
-    ContactSequencePlanner sequence(robot, scene, d_->setup->databases, local);
-    std::vector<RootConfiguration> keys = g.keyConfigurations;
+  // The attempt loop of Planner::solve, from state k: P2 interpolates from its state along the
+  // new guide's keys (the first one state k's root exactly), and the new part follows the
+  // kept one in the plan.
+  detail::AttemptSpec spec;
+  spec.start = initial.root;
+  spec.runP2 = [&initial](ContactSequencePlanner& p2, std::vector<RootConfiguration>& keys) {
     keys.front() = initial.root;  // the guide starts there; keep state k's root exactly
-    const SequenceResult s = sequence.interpolate(initial, keys);
-    contactSeconds += cw.seconds();
-    p2.outcomes += s.diagnostics.outcomes;
-    p2.generateSeconds += s.diagnostics.generateSeconds;
-    p2.maintainSeconds += s.diagnostics.maintainSeconds;
-    p2.collisionSeconds += s.diagnostics.collisionSeconds;
-    p2.equilibriumSeconds += s.diagnostics.equilibriumSeconds;
-    p2.intermediateStates += s.diagnostics.intermediateStates;
-    p2.keyRepair += s.diagnostics.keyRepair;
-    plan.states.resize(static_cast<std::size_t>(k) + 1);
-    for (std::size_t i = 1; i < s.states.size(); ++i) plan.states.push_back(toPlanState(robot, scene, s.states[i]));
-    plan.guide = prefix;
+    return p2.interpolate(initial, keys);
+  };
+  spec.store = [&, k](Plan& out, const GuideResult& g, const std::vector<RootConfiguration>& keys,
+                      const SequenceResult& s) {
+    out.states.resize(static_cast<std::size_t>(k) + 1);
+    for (std::size_t i = 1; i < s.states.size(); ++i)
+      out.states.push_back(detail::toPlanState(robot, scene, s.states[i]));
+    out.guide = prefix;
     for (const RootConfiguration& w : spliceRepairedKeys(g.path, keys, s.keys, s.repairedKeys).waypoints)
-      plan.guide.waypoints.push_back(w);
-    plan.keyConfigurations = prefixKeys;
-    for (const RootConfiguration& key : s.keys.empty() ? keys : s.keys) plan.keyConfigurations.push_back(key);
-    result.diagnostics.keyConfiguration = s.diagnostics.keyConfiguration;
-    result.diagnostics.limb =
-        s.diagnostics.limb >= 0 ? robot.limbs[static_cast<std::size_t>(s.diagnostics.limb)].name : std::string();
-    result.diagnostics.reason = s.diagnostics.reason;
-    if (s.success()) {
-      result.diagnostics.reason.clear();
-      return finish(PlanStatus::Solved, "solved");
-    }
-    if (user()) return finish(PlanStatus::Stopped, "stopped during guide " + std::to_string(attempt));
-    if (s.status == SequenceStatus::TimeLimit)
-      return finish(PlanStatus::TimeLimit,
-                    "time limit reached at key configuration " + std::to_string(s.diagnostics.keyConfiguration));
-    ACYCLIC_INFO("replan from state " << k << ", guide " << attempt << ": contact planning failed at key configuration "
-                                      << s.diagnostics.keyConfiguration << ": " << s.diagnostics.reason);
-  }
-  return finish(PlanStatus::ContactPlanningFailed,
-                "contact planning failed at key configuration " + std::to_string(result.diagnostics.keyConfiguration) +
-                    " of guide " + std::to_string(result.diagnostics.guides) + " of the replan from state " +
-                    std::to_string(k) +
-                    (result.diagnostics.limb.empty() ? std::string() : " (limb " + result.diagnostics.limb + ")") +
-                    ": " + result.diagnostics.reason);
+      out.guide.waypoints.push_back(w);
+    out.keyConfigurations = prefixKeys;
+    for (const RootConfiguration& key : s.keys.empty() ? keys : s.keys) out.keyConfigurations.push_back(key);
+  };
+  spec.invalidStartContext = "state " + std::to_string(k) + ": ";
+  spec.logContext = "replan from state " + std::to_string(k) + ", ";
+  spec.failureContext = " of the replan from state " + std::to_string(k);
+  spec.p2InvalidStart = false;  // state k was checked above
+  spec.elapsed = [&total]() { return total.seconds(); };
+  auto [status, message] = detail::runAttempts(problem, *d_->setup, options_.stop, spec, result, totals);
+  return finish(status, std::move(message));
 }
 
 }  // namespace acyclic

@@ -139,26 +139,12 @@ class Planner {
   PlannerOptions options_;
 };
 
-/// One P2 state as a plan state (limb and obstacle names, contacts, broke/made).
-PlanState toPlanState(const RobotDescription& robot, const Scene& scene, const State& state);
-
 /// The result of a run stopped by its time limit before planning (during loading or set-up):
 /// status time_limit, no states, timings load / setup / total.
 PlanResult timeLimitResult(const Problem& problem, const std::string& where, double loadSeconds, double setupSeconds);
 /// The same for any status (Stopped: PlannerOptions::stop fired before planning).
 PlanResult stoppedEarly(const Problem& problem, PlanStatus status, const std::string& message, double loadSeconds,
                         double setupSeconds);
-
-/// Not solved: where and why (result.message, the failed test with its colliding pair, the
-/// limb, the key configuration) into plan.diagnostics; solved: cleared.
-void recordDiagnostics(Plan& plan, const PlanResult& result);
-
-/// P2's stage timings (generate, maintain, collision, equilibrium) and counters (intermediate
-/// states, Table III outcome counts) into plan.timings / plan.counters.
-void recordP2(Plan& plan, const SequenceDiagnostics& p2);
-/// The key-configuration repair of one P2 run (key_repair.hpp) within the guide's bounds, seeded
-/// by the guide's seed, its candidates checked with `rootValid` (the reachability condition).
-void setKeyRepairBounds(KeyRepairParameters& repair, const GuideParameters& guide, RootValidityFn rootValid);
 
 /// The seed of guide attempt `attempt` (0: the problem's seed itself).
 std::uint64_t guideSeed(std::uint64_t seed, int attempt);

@@ -1,0 +1,201 @@
+#include "planner/attempts.hpp"
+
+#include <algorithm>
+#include <exception>
+#include <thread>
+
+#include "acyclic/core/log.hpp"
+#include "acyclic/core/stopwatch.hpp"
+#include "acyclic/reachability/reachability_checker.hpp"
+
+namespace acyclic::detail {
+
+void setKeyRepairBounds(KeyRepairParameters& repair, const GuideParameters& guide, RootValidityFn rootValid) {
+  repair.seed = guide.seed;
+  repair.positionBounds = guide.positionBounds;
+  repair.rpyLower = guide.rpyLower;
+  repair.rpyUpper = guide.rpyUpper;
+  repair.rootValid = std::move(rootValid);
+}
+
+void recordDiagnostics(Plan& plan, const PlanResult& result) {
+  plan.diagnostics.clear();
+  if (result.status == PlanStatus::Solved) return;
+  plan.diagnostics["message"] = result.message;
+  if (!result.diagnostics.reason.empty()) plan.diagnostics["reason"] = result.diagnostics.reason;
+  if (!result.diagnostics.limb.empty()) plan.diagnostics["limb"] = result.diagnostics.limb;
+  if (result.diagnostics.keyConfiguration >= 0)
+    plan.diagnostics["key_configuration"] = std::to_string(result.diagnostics.keyConfiguration);
+}
+
+void recordP2(Plan& plan, const SequenceDiagnostics& p2) {
+  plan.timings["generate"] = p2.generateSeconds;
+  plan.timings["maintain"] = p2.maintainSeconds;
+  plan.timings["collision"] = p2.collisionSeconds;
+  plan.timings["equilibrium"] = p2.equilibriumSeconds;
+  plan.counters["intermediate_states"] = p2.intermediateStates;
+  plan.counters["key_repair_attempts"] = p2.keyRepair.attempts;
+  plan.counters["key_repair_candidates"] = p2.keyRepair.candidates;
+  plan.counters["key_repairs"] = p2.keyRepair.repaired;
+  const ContactOutcomeCounts& o = p2.outcomes;
+  plan.counters["outcome_success"] = static_cast<double>(o.success);
+  plan.counters["outcome_no_candidates"] = static_cast<double>(o.noCandidates);
+  plan.counters["outcome_kinematic"] = static_cast<double>(o.kinematic);
+  plan.counters["outcome_unsupported"] = static_cast<double>(o.unsupported);
+  plan.counters["outcome_collision"] = static_cast<double>(o.collision);
+  plan.counters["outcome_equilibrium"] = static_cast<double>(o.equilibrium);
+}
+
+PlanState toPlanState(const RobotDescription& d, const Scene& scene, const State& s) {
+  PlanState p;
+  p.root = s.root;
+  p.q = s.q;
+  p.com = s.com;
+  p.b0 = s.b0;
+  p.robustness = s.robustness;
+  for (const LimbContact& c : s.contacts) {
+    PlanContact pc;
+    pc.limb = d.limbs[static_cast<std::size_t>(c.limb)].name;
+    pc.placement = c.X_WC;
+    pc.normal = c.normal();
+    pc.friction = c.mu;
+    pc.obstacle = c.obstacle >= 0 ? scene.obstacle(static_cast<std::size_t>(c.obstacle)).name() : std::string();
+    p.contacts.push_back(pc);
+  }
+  if (s.broke >= 0) p.broke = d.limbs[static_cast<std::size_t>(s.broke)].name;
+  if (s.made >= 0) p.made = d.limbs[static_cast<std::size_t>(s.made)].name;
+  return p;
+}
+
+std::pair<PlanStatus, std::string> runAttempts(const Problem& problem, const PlannerSetup& setup,
+                                               const TerminationCondition& stop, const AttemptSpec& spec,
+                                               PlanResult& result, AttemptTotals& totals) {
+  const RobotDescription& robot = *problem.robot;
+  const Scene& scene = *problem.scene;
+  const ProblemParameters& pp = problem.parameters;
+  const ReachabilityRequest reachability = problem.reachabilityRequest();
+  const GuideParameters baseGuide = problem.guideParameters();
+  SequencePlannerParameters sp = problem.sequenceParameters();
+  sp.contacts.hulls = setup.hulls;
+  auto report = [&](PlanProgress::Phase phase, int attempt, int key, int keys, int states) {
+    if (spec.report) spec.report(phase, attempt, PlanStatus::Solved, key, keys, states);
+  };
+
+  // One attempt: a guide with the attempt's seed, then P2 along it. Everything mutable is
+  // local (checker, guide planner, contact generator), so attempts run on several threads.
+  struct Attempt {
+    GuideResult guide;
+    SequenceResult p2;
+    std::vector<RootConfiguration> keys;  // those P2 ran along
+    bool ranP2 = false;
+    double guideSeconds = 0, contactSeconds = 0;
+  };
+  auto runAttempt = [&](int attempt, double remaining, Attempt& a) {
+    ReachabilityChecker checker(setup.volumes, scene);
+    GuideParameters gp = baseGuide;
+    gp.seed = guideSeed(pp.seed, attempt);
+    gp.timeLimit = std::min(pp.guideTimeLimit, remaining);
+    gp.stop = stop;
+    problem.setTerrainProjection(gp);
+    report(PlanProgress::Phase::Guide, attempt, -1, 0, 0);
+    Stopwatch gw;
+    GuidePlanner guide(reachabilityValidity(checker, reachability), gp, static_cast<int>(robot.extraRootJoints.size()));
+    a.guide = guide.plan(spec.start, problem.goal);
+    a.guideSeconds = gw.seconds();
+    if (!a.guide.solved() || stop()) return;
+    SequencePlannerParameters local = sp;
+    local.timeLimit = std::max(0.0, remaining - a.guideSeconds);
+    local.stop = stop;
+    if (spec.report)
+      local.onKey = [&, attempt](int key, int keys, int states) {
+        report(PlanProgress::Phase::Contacts, attempt, key, keys, states);
+      };
+    setKeyRepairBounds(local.repair, gp, reachabilityValidity(checker, reachability));
+    Stopwatch cw;
+    ContactSequencePlanner sequence(robot, scene, setup.databases, local);
+    a.keys = a.guide.keyConfigurations;
+    a.p2 = spec.runP2(sequence, a.keys);
+    a.ranP2 = true;
+    a.contactSeconds = cw.seconds();
+  };
+
+  const int threads = std::max(1, pp.threads);
+  const int attempts = std::max(0, pp.maxReplans) + 1;
+  for (int first = 0; first < attempts;) {
+    if (stop()) return {PlanStatus::Stopped, "stopped before guide " + std::to_string(first)};
+    const double remaining = pp.timeLimit - spec.elapsed();
+    if (remaining <= 0) return {PlanStatus::TimeLimit, "time limit of " + std::to_string(pp.timeLimit) + " s reached"};
+    const int n = std::min(threads, attempts - first);
+    std::vector<Attempt> round(static_cast<std::size_t>(n));
+    if (n == 1) {
+      runAttempt(first, remaining, round[0]);
+    } else {
+      std::vector<std::thread> workers;
+      std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n));
+      for (int i = 0; i < n; ++i)
+        workers.emplace_back([&, i]() {
+          try {
+            runAttempt(first + i, remaining, round[static_cast<std::size_t>(i)]);
+          } catch (...) {
+            errors[static_cast<std::size_t>(i)] = std::current_exception();
+          }
+        });
+      for (std::thread& w : workers) w.join();
+      for (const std::exception_ptr& e : errors)
+        if (e) std::rethrow_exception(e);
+    }
+    for (int i = 0; i < n; ++i) {
+      const Attempt& a = round[static_cast<std::size_t>(i)];
+      const GuideResult& g = a.guide;
+      totals.guideSeconds += a.guideSeconds;
+      ++result.diagnostics.guides;
+      const std::string stopped = "stopped during guide " + std::to_string(first + i);
+      if (!g.solved() && stop()) return {PlanStatus::Stopped, stopped};
+      if (g.status == GuideStatus::InvalidStart)
+        return {PlanStatus::InvalidStart, "invalid start: " + spec.invalidStartContext + g.message};
+      if (g.status == GuideStatus::InvalidGoal) return {PlanStatus::InvalidGoal, "invalid goal: " + g.message};
+      if (!g.solved()) {
+        if (spec.elapsed() >= pp.timeLimit) return {PlanStatus::TimeLimit, "guide: " + g.message};
+        result.diagnostics.reason = g.message;
+        if (g.status == GuideStatus::TimeLimit) return {PlanStatus::GuideFailed, "guide failed: " + g.message};
+        continue;  // an invalid key configuration: another guide
+      }
+      if (!a.ranP2) return {PlanStatus::Stopped, stopped};  // stopped between the guide and P2
+      const SequenceResult& s = a.p2;
+      totals.contactSeconds += a.contactSeconds;
+      SequenceDiagnostics& p2 = totals.p2;
+      p2.outcomes += s.diagnostics.outcomes;
+      p2.generateSeconds += s.diagnostics.generateSeconds;
+      p2.maintainSeconds += s.diagnostics.maintainSeconds;
+      p2.collisionSeconds += s.diagnostics.collisionSeconds;
+      p2.equilibriumSeconds += s.diagnostics.equilibriumSeconds;
+      p2.intermediateStates += s.diagnostics.intermediateStates;
+      p2.keyRepair += s.diagnostics.keyRepair;
+      spec.store(result.plan, g, a.keys, s);
+      result.diagnostics.keyConfiguration = s.diagnostics.keyConfiguration;
+      result.diagnostics.limb =
+          s.diagnostics.limb >= 0 ? robot.limbs[static_cast<std::size_t>(s.diagnostics.limb)].name : std::string();
+      result.diagnostics.reason = s.diagnostics.reason;
+      if (s.success()) {
+        result.diagnostics.reason.clear();
+        return {PlanStatus::Solved, "solved"};
+      }
+      if (stop()) return {PlanStatus::Stopped, stopped};  // the plan as far as P2 got
+      if (spec.p2InvalidStart && s.status == SequenceStatus::InvalidStart)
+        return {PlanStatus::InvalidStart, "invalid start: " + s.diagnostics.reason};
+      if (s.status == SequenceStatus::TimeLimit)
+        return {PlanStatus::TimeLimit,
+                "time limit reached at key configuration " + std::to_string(s.diagnostics.keyConfiguration)};
+      ACYCLIC_INFO(spec.logContext << "guide " << first + i << ": contact planning failed at key configuration "
+                                   << s.diagnostics.keyConfiguration << ": " << s.diagnostics.reason);
+    }
+    first += n;
+  }
+  return {PlanStatus::ContactPlanningFailed,
+          "contact planning failed at key configuration " + std::to_string(result.diagnostics.keyConfiguration) +
+              " of guide " + std::to_string(result.diagnostics.guides) + spec.failureContext +
+              (result.diagnostics.limb.empty() ? std::string() : " (limb " + result.diagnostics.limb + ")") + ": " +
+              result.diagnostics.reason};
+}
+
+}  // namespace acyclic::detail
