@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <optional>
 #include <thread>
 
 #include "acyclic/core/log.hpp"
@@ -67,58 +68,156 @@ PlanState toPlanState(const RobotDescription& d, const Scene& scene, const State
   return p;
 }
 
+namespace {
+
+// One attempt's outcome: a guide with the attempt's seed, then P2 along it.
+struct Attempt {
+  GuideResult guide;
+  SequenceResult p2;
+  std::vector<RootConfiguration> keys;  // those P2 ran along
+  bool ranP2 = false;
+  double guideSeconds = 0, contactSeconds = 0;
+};
+
+// What every attempt of one request shares (read only: attempts run on several threads).
+struct AttemptContext {
+  const Problem& problem;
+  const PlannerSetup& setup;
+  const TerminationCondition& stop;
+  const AttemptSpec& spec;
+  ReachabilityRequest reachability;
+  GuideParameters guide;
+  SequencePlannerParameters sequence;
+};
+
+void report(const AttemptContext& c, PlanProgress::Phase phase, int attempt, int key, int keys, int states) {
+  if (c.spec.report) c.spec.report(phase, attempt, PlanStatus::Solved, key, keys, states);
+}
+
+// Plans the guide (P1), then the contacts along it (P2). Everything mutable is local
+// (checker, guide planner, contact generator).
+void runAttempt(const AttemptContext& c, int attempt, double remaining, Attempt& a) {
+  const Problem& problem = c.problem;
+  const RobotDescription& robot = *problem.robot;
+  ReachabilityChecker checker(c.setup.volumes, *problem.scene);
+  GuideParameters gp = c.guide;
+  gp.seed = guideSeed(problem.parameters.seed, attempt);
+  gp.timeLimit = std::min(problem.parameters.guideTimeLimit, remaining);
+  gp.stop = c.stop;
+  problem.setTerrainProjection(gp);
+  report(c, PlanProgress::Phase::Guide, attempt, -1, 0, 0);
+  Stopwatch gw;
+  GuidePlanner guide(reachabilityValidity(checker, c.reachability), gp, static_cast<int>(robot.extraRootJoints.size()));
+  a.guide = guide.plan(c.spec.start, problem.goal);
+  a.guideSeconds = gw.seconds();
+  if (!a.guide.solved() || c.stop()) return;
+  SequencePlannerParameters local = c.sequence;
+  local.timeLimit = std::max(0.0, remaining - a.guideSeconds);
+  local.stop = c.stop;
+  if (c.spec.report)
+    local.onKey = [&c, attempt](int key, int keys, int states) {
+      report(c, PlanProgress::Phase::Contacts, attempt, key, keys, states);
+    };
+  setKeyRepairBounds(local.repair, gp, reachabilityValidity(checker, c.reachability));
+  Stopwatch cw;
+  ContactSequencePlanner sequence(robot, *problem.scene, c.setup.databases, local);
+  a.keys = a.guide.keyConfigurations;
+  a.p2 = c.spec.runP2(sequence, a.keys);
+  a.ranP2 = true;
+  a.contactSeconds = cw.seconds();
+}
+
+// Attempts first .. first + n - 1, in parallel when n > 1.
+std::vector<Attempt> runRound(const AttemptContext& c, int first, int n, double remaining) {
+  std::vector<Attempt> round(static_cast<std::size_t>(n));
+  if (n == 1) {
+    runAttempt(c, first, remaining, round[0]);
+    return round;
+  }
+  std::vector<std::thread> workers;
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)
+    workers.emplace_back([&, i]() {
+      try {
+        runAttempt(c, first + i, remaining, round[static_cast<std::size_t>(i)]);
+      } catch (...) {
+        errors[static_cast<std::size_t>(i)] = std::current_exception();
+      }
+    });
+  for (std::thread& w : workers) w.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+  return round;
+}
+
+void addP2(SequenceDiagnostics& sum, const SequenceDiagnostics& d) {
+  sum.outcomes += d.outcomes;
+  sum.generateSeconds += d.generateSeconds;
+  sum.maintainSeconds += d.maintainSeconds;
+  sum.collisionSeconds += d.collisionSeconds;
+  sum.equilibriumSeconds += d.equilibriumSeconds;
+  sum.intermediateStates += d.intermediateStates;
+  sum.keyRepair += d.keyRepair;
+}
+
+using Decision = std::optional<std::pair<PlanStatus, std::string>>;
+
+// Takes attempt `index` into the result: a decision ends planning, none means another guide.
+Decision takeAttempt(const AttemptContext& c, int index, const Attempt& a, PlanResult& result, AttemptTotals& totals) {
+  const ProblemParameters& pp = c.problem.parameters;
+  const GuideResult& g = a.guide;
+  totals.guideSeconds += a.guideSeconds;
+  ++result.diagnostics.guides;
+  const std::string stopped = "stopped during guide " + std::to_string(index);
+  if (!g.solved() && c.stop()) return {{PlanStatus::Stopped, stopped}};
+  if (g.status == GuideStatus::InvalidStart)
+    return {{PlanStatus::InvalidStart, "invalid start: " + c.spec.invalidStartContext + g.message}};
+  if (g.status == GuideStatus::InvalidGoal) return {{PlanStatus::InvalidGoal, "invalid goal: " + g.message}};
+  if (!g.solved()) {
+    if (c.spec.elapsed() >= pp.timeLimit) return {{PlanStatus::TimeLimit, "guide: " + g.message}};
+    result.diagnostics.reason = g.message;
+    if (g.status == GuideStatus::TimeLimit) return {{PlanStatus::GuideFailed, "guide failed: " + g.message}};
+    return std::nullopt;  // an invalid key configuration: another guide
+  }
+  if (!a.ranP2) return {{PlanStatus::Stopped, stopped}};  // stopped between the guide and P2
+  const SequenceResult& s = a.p2;
+  totals.contactSeconds += a.contactSeconds;
+  addP2(totals.p2, s.diagnostics);
+  c.spec.store(result.plan, g, a.keys, s);
+  const RobotDescription& robot = *c.problem.robot;
+  result.diagnostics.keyConfiguration = s.diagnostics.keyConfiguration;
+  result.diagnostics.limb =
+      s.diagnostics.limb >= 0 ? robot.limbs[static_cast<std::size_t>(s.diagnostics.limb)].name : std::string();
+  result.diagnostics.reason = s.diagnostics.reason;
+  if (s.success()) {
+    result.diagnostics.reason.clear();
+    return {{PlanStatus::Solved, "solved"}};
+  }
+  if (c.stop()) return {{PlanStatus::Stopped, stopped}};  // the plan as far as P2 got
+  if (c.spec.p2InvalidStart && s.status == SequenceStatus::InvalidStart)
+    return {{PlanStatus::InvalidStart, "invalid start: " + s.diagnostics.reason}};
+  if (s.status == SequenceStatus::TimeLimit)
+    return {{PlanStatus::TimeLimit,
+             "time limit reached at key configuration " + std::to_string(s.diagnostics.keyConfiguration)}};
+  ACYCLIC_INFO(c.spec.logContext << "guide " << index << ": contact planning failed at key configuration "
+                                 << s.diagnostics.keyConfiguration << ": " << s.diagnostics.reason);
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::pair<PlanStatus, std::string> runAttempts(const Problem& problem, const PlannerSetup& setup,
                                                const TerminationCondition& stop, const AttemptSpec& spec,
                                                PlanResult& result, AttemptTotals& totals) {
-  const RobotDescription& robot = *problem.robot;
-  const Scene& scene = *problem.scene;
+  AttemptContext c{problem,
+                   setup,
+                   stop,
+                   spec,
+                   problem.reachabilityRequest(),
+                   problem.guideParameters(),
+                   problem.sequenceParameters()};
+  c.sequence.contacts.hulls = setup.hulls;
   const ProblemParameters& pp = problem.parameters;
-  const ReachabilityRequest reachability = problem.reachabilityRequest();
-  const GuideParameters baseGuide = problem.guideParameters();
-  SequencePlannerParameters sp = problem.sequenceParameters();
-  sp.contacts.hulls = setup.hulls;
-  auto report = [&](PlanProgress::Phase phase, int attempt, int key, int keys, int states) {
-    if (spec.report) spec.report(phase, attempt, PlanStatus::Solved, key, keys, states);
-  };
-
-  // One attempt: a guide with the attempt's seed, then P2 along it. Everything mutable is
-  // local (checker, guide planner, contact generator), so attempts run on several threads.
-  struct Attempt {
-    GuideResult guide;
-    SequenceResult p2;
-    std::vector<RootConfiguration> keys;  // those P2 ran along
-    bool ranP2 = false;
-    double guideSeconds = 0, contactSeconds = 0;
-  };
-  auto runAttempt = [&](int attempt, double remaining, Attempt& a) {
-    ReachabilityChecker checker(setup.volumes, scene);
-    GuideParameters gp = baseGuide;
-    gp.seed = guideSeed(pp.seed, attempt);
-    gp.timeLimit = std::min(pp.guideTimeLimit, remaining);
-    gp.stop = stop;
-    problem.setTerrainProjection(gp);
-    report(PlanProgress::Phase::Guide, attempt, -1, 0, 0);
-    Stopwatch gw;
-    GuidePlanner guide(reachabilityValidity(checker, reachability), gp, static_cast<int>(robot.extraRootJoints.size()));
-    a.guide = guide.plan(spec.start, problem.goal);
-    a.guideSeconds = gw.seconds();
-    if (!a.guide.solved() || stop()) return;
-    SequencePlannerParameters local = sp;
-    local.timeLimit = std::max(0.0, remaining - a.guideSeconds);
-    local.stop = stop;
-    if (spec.report)
-      local.onKey = [&, attempt](int key, int keys, int states) {
-        report(PlanProgress::Phase::Contacts, attempt, key, keys, states);
-      };
-    setKeyRepairBounds(local.repair, gp, reachabilityValidity(checker, reachability));
-    Stopwatch cw;
-    ContactSequencePlanner sequence(robot, scene, setup.databases, local);
-    a.keys = a.guide.keyConfigurations;
-    a.p2 = spec.runP2(sequence, a.keys);
-    a.ranP2 = true;
-    a.contactSeconds = cw.seconds();
-  };
-
   const int threads = std::max(1, pp.threads);
   const int attempts = std::max(0, pp.maxReplans) + 1;
   for (int first = 0; first < attempts;) {
@@ -126,69 +225,9 @@ std::pair<PlanStatus, std::string> runAttempts(const Problem& problem, const Pla
     const double remaining = pp.timeLimit - spec.elapsed();
     if (remaining <= 0) return {PlanStatus::TimeLimit, "time limit of " + std::to_string(pp.timeLimit) + " s reached"};
     const int n = std::min(threads, attempts - first);
-    std::vector<Attempt> round(static_cast<std::size_t>(n));
-    if (n == 1) {
-      runAttempt(first, remaining, round[0]);
-    } else {
-      std::vector<std::thread> workers;
-      std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n));
-      for (int i = 0; i < n; ++i)
-        workers.emplace_back([&, i]() {
-          try {
-            runAttempt(first + i, remaining, round[static_cast<std::size_t>(i)]);
-          } catch (...) {
-            errors[static_cast<std::size_t>(i)] = std::current_exception();
-          }
-        });
-      for (std::thread& w : workers) w.join();
-      for (const std::exception_ptr& e : errors)
-        if (e) std::rethrow_exception(e);
-    }
-    for (int i = 0; i < n; ++i) {
-      const Attempt& a = round[static_cast<std::size_t>(i)];
-      const GuideResult& g = a.guide;
-      totals.guideSeconds += a.guideSeconds;
-      ++result.diagnostics.guides;
-      const std::string stopped = "stopped during guide " + std::to_string(first + i);
-      if (!g.solved() && stop()) return {PlanStatus::Stopped, stopped};
-      if (g.status == GuideStatus::InvalidStart)
-        return {PlanStatus::InvalidStart, "invalid start: " + spec.invalidStartContext + g.message};
-      if (g.status == GuideStatus::InvalidGoal) return {PlanStatus::InvalidGoal, "invalid goal: " + g.message};
-      if (!g.solved()) {
-        if (spec.elapsed() >= pp.timeLimit) return {PlanStatus::TimeLimit, "guide: " + g.message};
-        result.diagnostics.reason = g.message;
-        if (g.status == GuideStatus::TimeLimit) return {PlanStatus::GuideFailed, "guide failed: " + g.message};
-        continue;  // an invalid key configuration: another guide
-      }
-      if (!a.ranP2) return {PlanStatus::Stopped, stopped};  // stopped between the guide and P2
-      const SequenceResult& s = a.p2;
-      totals.contactSeconds += a.contactSeconds;
-      SequenceDiagnostics& p2 = totals.p2;
-      p2.outcomes += s.diagnostics.outcomes;
-      p2.generateSeconds += s.diagnostics.generateSeconds;
-      p2.maintainSeconds += s.diagnostics.maintainSeconds;
-      p2.collisionSeconds += s.diagnostics.collisionSeconds;
-      p2.equilibriumSeconds += s.diagnostics.equilibriumSeconds;
-      p2.intermediateStates += s.diagnostics.intermediateStates;
-      p2.keyRepair += s.diagnostics.keyRepair;
-      spec.store(result.plan, g, a.keys, s);
-      result.diagnostics.keyConfiguration = s.diagnostics.keyConfiguration;
-      result.diagnostics.limb =
-          s.diagnostics.limb >= 0 ? robot.limbs[static_cast<std::size_t>(s.diagnostics.limb)].name : std::string();
-      result.diagnostics.reason = s.diagnostics.reason;
-      if (s.success()) {
-        result.diagnostics.reason.clear();
-        return {PlanStatus::Solved, "solved"};
-      }
-      if (stop()) return {PlanStatus::Stopped, stopped};  // the plan as far as P2 got
-      if (spec.p2InvalidStart && s.status == SequenceStatus::InvalidStart)
-        return {PlanStatus::InvalidStart, "invalid start: " + s.diagnostics.reason};
-      if (s.status == SequenceStatus::TimeLimit)
-        return {PlanStatus::TimeLimit,
-                "time limit reached at key configuration " + std::to_string(s.diagnostics.keyConfiguration)};
-      ACYCLIC_INFO(spec.logContext << "guide " << first + i << ": contact planning failed at key configuration "
-                                   << s.diagnostics.keyConfiguration << ": " << s.diagnostics.reason);
-    }
+    const std::vector<Attempt> round = runRound(c, first, n, remaining);
+    for (int i = 0; i < n; ++i)
+      if (Decision d = takeAttempt(c, first + i, round[static_cast<std::size_t>(i)], result, totals)) return *d;
     first += n;
   }
   return {PlanStatus::ContactPlanningFailed,

@@ -278,39 +278,52 @@ std::size_t compactMeshCollide(const Obstacle& ob, const fcl::BVHModel<fcl::OBBR
   return result.numContacts();
 }
 
-std::size_t compactCollide(const Obstacle& ob, const fcl::CollisionObjectd& query,
-                           const fcl::CollisionRequestd& request, fcl::CollisionResultd& result,
-                           const ContactRegion* region, SceneQueryData& data) {
-  if (result.numContacts() >= request.num_max_contacts) return result.numContacts();
-  const fcl::CollisionGeometryd& g = *query.collisionGeometry();
-  const fcl::Transform3d& tf2 = query.getTransform();
+// Calls shape(s) with the query's geometry as its FCL shape type (box, sphere, cylinder,
+// capsule, cone, ellipsoid) or mesh(m) with its triangle BVH; anything else is an InputError
+// naming the obstacle (`what`: the kind of query).
+template <class ShapeF, class MeshF>
+decltype(auto) compactDispatch(const Obstacle& ob, const fcl::CollisionGeometryd& g, const char* what, ShapeF&& shape,
+                               MeshF&& mesh) {
   switch (g.getNodeType()) {
     case fcl::GEOM_SPHERE:
-      return compactShapeCollide(ob, static_cast<const fcl::Sphered&>(g), tf2, request, result, region, data.nodes);
+      return shape(static_cast<const fcl::Sphered&>(g));
     case fcl::GEOM_BOX:
-      return compactShapeCollide(ob, static_cast<const fcl::Boxd&>(g), tf2, request, result, region, data.nodes);
+      return shape(static_cast<const fcl::Boxd&>(g));
     case fcl::GEOM_CYLINDER:
-      return compactShapeCollide(ob, static_cast<const fcl::Cylinderd&>(g), tf2, request, result, region, data.nodes);
+      return shape(static_cast<const fcl::Cylinderd&>(g));
     case fcl::GEOM_CAPSULE:
-      return compactShapeCollide(ob, static_cast<const fcl::Capsuled&>(g), tf2, request, result, region, data.nodes);
+      return shape(static_cast<const fcl::Capsuled&>(g));
     case fcl::GEOM_CONE:
-      return compactShapeCollide(ob, static_cast<const fcl::Coned&>(g), tf2, request, result, region, data.nodes);
+      return shape(static_cast<const fcl::Coned&>(g));
     case fcl::GEOM_ELLIPSOID:
-      return compactShapeCollide(ob, static_cast<const fcl::Ellipsoidd&>(g), tf2, request, result, region, data.nodes);
+      return shape(static_cast<const fcl::Ellipsoidd&>(g));
     case fcl::BV_OBBRSS: {
-      const auto& mesh = static_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(g);
-      if (mesh.getModelType() == fcl::BVH_MODEL_TRIANGLES)
-        return compactMeshCollide(ob, mesh, tf2, request, result, data.nodePairs);
+      const auto& m = static_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(g);
+      if (m.getModelType() == fcl::BVH_MODEL_TRIANGLES) return mesh(m);
       break;
     }
     default:
       break;
   }
   throw InputError("", ob.name(),
-                   "collision queries against an obstacle of more than " + std::to_string(kCompactBvhTriangles) +
+                   std::string(what) + " queries against an obstacle of more than " +
+                       std::to_string(kCompactBvhTriangles) +
                        " triangles take boxes, spheres, cylinders, capsules, cones, ellipsoids and triangle meshes "
                        "(FCL node type " +
                        std::to_string(static_cast<int>(g.getNodeType())) + " given)");
+}
+
+std::size_t compactCollide(const Obstacle& ob, const fcl::CollisionObjectd& query,
+                           const fcl::CollisionRequestd& request, fcl::CollisionResultd& result,
+                           const ContactRegion* region, SceneQueryData& data) {
+  if (result.numContacts() >= request.num_max_contacts) return result.numContacts();
+  const fcl::Transform3d& tf2 = query.getTransform();
+  return compactDispatch(
+      ob, *query.collisionGeometry(), "collision",
+      [&](const auto& shape) { return compactShapeCollide(ob, shape, tf2, request, result, region, data.nodes); },
+      [&](const fcl::BVHModel<fcl::OBBRSSd>& mesh) {
+        return compactMeshCollide(ob, mesh, tf2, request, result, data.nodePairs);
+      });
 }
 
 // Distance between a query and a compact obstacle, below `bound`, filling res as
@@ -423,36 +436,11 @@ void compactMeshDistance(const Obstacle& ob, const fcl::BVHModel<fcl::OBBRSSd>& 
 void compactDistance(const Obstacle& ob, const fcl::CollisionObjectd& query, const fcl::DistanceRequestd& request,
                      fcl::DistanceResultd& res, double bound, SceneQueryData& data) {
   DistanceBest out{bound, false, &res};
-  const fcl::CollisionGeometryd& g = *query.collisionGeometry();
   const fcl::Transform3d& tf = query.getTransform();
-  auto& stack = data.stack;
-  switch (g.getNodeType()) {
-    case fcl::GEOM_SPHERE:
-      return compactShapeDistance(ob, static_cast<const fcl::Sphered&>(g), tf, request, out, stack);
-    case fcl::GEOM_BOX:
-      return compactShapeDistance(ob, static_cast<const fcl::Boxd&>(g), tf, request, out, stack);
-    case fcl::GEOM_CYLINDER:
-      return compactShapeDistance(ob, static_cast<const fcl::Cylinderd&>(g), tf, request, out, stack);
-    case fcl::GEOM_CAPSULE:
-      return compactShapeDistance(ob, static_cast<const fcl::Capsuled&>(g), tf, request, out, stack);
-    case fcl::GEOM_CONE:
-      return compactShapeDistance(ob, static_cast<const fcl::Coned&>(g), tf, request, out, stack);
-    case fcl::GEOM_ELLIPSOID:
-      return compactShapeDistance(ob, static_cast<const fcl::Ellipsoidd&>(g), tf, request, out, stack);
-    case fcl::BV_OBBRSS: {
-      const auto& mesh = static_cast<const fcl::BVHModel<fcl::OBBRSSd>&>(g);
-      if (mesh.getModelType() == fcl::BVH_MODEL_TRIANGLES)
-        return compactMeshDistance(ob, mesh, tf, out, data.nodePairs);
-      break;
-    }
-    default:
-      break;
-  }
-  throw InputError("", ob.name(),
-                   "distance queries against an obstacle of more than " + std::to_string(kCompactBvhTriangles) +
-                       " triangles take boxes, spheres, cylinders, capsules, cones, ellipsoids and triangle meshes "
-                       "(FCL node type " +
-                       std::to_string(static_cast<int>(g.getNodeType())) + " given)");
+  compactDispatch(
+      ob, *query.collisionGeometry(), "distance",
+      [&](const auto& shape) { compactShapeDistance(ob, shape, tf, request, out, data.stack); },
+      [&](const fcl::BVHModel<fcl::OBBRSSd>& mesh) { compactMeshDistance(ob, mesh, tf, out, data.nodePairs); });
 }
 
 }  // namespace

@@ -76,10 +76,18 @@ TEST(Replanning, EditedSceneInvalidatesTheOldPlanAndTheReplanVerifies) {
   EXPECT_TRUE(v.ok()) << dump(v);
   EXPECT_NEAR(r.plan.states.back().root.position.x(), 2.1, 1e-9);
 
-  // Deterministic: the same replan gives the same states.
+  // Deterministic: the same replan gives the same states, and so does one with two threads
+  // (the planner's attempt loop: attempts in parallel rounds, results taken in attempt order).
   const PlanResult again = replanner.replan(old, s.k);
   ASSERT_EQ(again.plan.states.size(), r.plan.states.size());
   for (std::size_t i = 0; i < r.plan.states.size(); ++i) expectSameState(again.plan.states[i], r.plan.states[i]);
+  Problem threaded = s.problem;
+  threaded.parameters.threads = 2;
+  const PlanResult two = Replanner(threaded).replan(old, s.k);
+  EXPECT_EQ(two.status, r.status);
+  EXPECT_EQ(two.plan.counters.at("guides"), r.plan.counters.at("guides"));
+  ASSERT_EQ(two.plan.states.size(), r.plan.states.size());
+  for (std::size_t i = 0; i < r.plan.states.size(); ++i) expectSameState(two.plan.states[i], r.plan.states[i]);
 }
 
 TEST(Replanning, LostSupportAndBadStateIndex) {
