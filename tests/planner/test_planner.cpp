@@ -275,8 +275,10 @@ TEST(PlanCli, DefaultProblemOutputPolicyAndByteStablePlans) {
   r = cli(dir, "plan --seed 1 --force");
   EXPECT_EQ(r.code, 0) << r.out;
   // Same seed, same file apart from the timings; also with parallel attempts.
-  ASSERT_EQ(cli(dir, "plan " + stairs + " --seed 2 -o a.json").code, 0);
-  ASSERT_EQ(cli(dir, "plan " + stairs + " --seed 2 -o b.json --threads 2").code, 0);
+  r = cli(dir, "plan " + stairs + " --seed 2 -o a.json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  r = cli(dir, "plan " + stairs + " --seed 2 -o b.json --threads 2");
+  ASSERT_EQ(r.code, 0) << r.out;
   const std::string a = withoutTimings(dir / "a.json");
   EXPECT_GT(a.size(), 1000u);
   EXPECT_EQ(a, withoutTimings(dir / "b.json"));
