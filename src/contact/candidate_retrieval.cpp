@@ -455,9 +455,9 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
   const Iso3 X_LW = X_WL.inverse();
   q.X_LW = X_LW;
   q.limbRootW = X_WL.translation();
-  q.cone = request.maxNormalAngle < M_PI;
-  q.minDot = std::cos(request.maxNormalAngle);
-  q.up = request.normalDirection.normalized();
+  q.cone = request.surface.restricts();
+  q.minDot = std::cos(request.surface.maxAngle);
+  q.up = request.surface.up.normalized();
   q.facing = request.facingLimbRoot;
   double offsets = 0;  // largest plane / edge offset of the kept triangles
   for (std::size_t o = 0; o < scene.size(); ++o) {

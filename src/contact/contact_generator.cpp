@@ -181,8 +181,7 @@ void ContactGenerator::generate(const ContactRequest& req, ContactResult& result
   CandidateRequest creq;
   creq.epsilon = parameters_.epsilon;
   if (L < parameters_.surfaceFilters.size()) {
-    creq.normalDirection = parameters_.surfaceFilters[L].up;
-    creq.maxNormalAngle = parameters_.surfaceFilters[L].maxAngle;
+    creq.surface = parameters_.surfaceFilters[L];
   }
   const Heuristic& h = *heuristics_[L];
   const bool lazy = !h.usesContext();

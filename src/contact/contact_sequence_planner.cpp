@@ -292,8 +292,8 @@ bool ContactSequencePlanner::initialState(const RootConfiguration& root, const V
     chain.get(state.q, ql);
     chain.update(ql);
     const Iso3 X_WC = chain.X_WC();
-    nreq.normalDirection = X_WC.linear().col(2);
-    nreq.maxNormalAngle = limb.contactType == ContactType::Surface ? parameters_.contacts.supportAngle : 3.2;
+    nreq.surface.up = X_WC.linear().col(2);
+    nreq.surface.maxAngle = limb.contactType == ContactType::Surface ? parameters_.contacts.supportAngle : 3.2;
     nreq.maxDistance = parameters_.startProjection;
     if (!nearestSurfacePoint(scene_, X_WC.translation(), nreq, nres, s.sq)) {
       nreq.maxDistance = std::numeric_limits<double>::infinity();

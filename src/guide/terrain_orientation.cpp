@@ -55,8 +55,7 @@ bool TerrainOrientation::project(RootConfiguration& r) {
   const Mat3 yaw = Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()).toRotationMatrix();
   m.points.clear();
   for (std::size_t i = 0; i < m.effectors.size(); ++i) {
-    m.req.normalDirection = m.filters[i].up;
-    m.req.maxNormalAngle = m.filters[i].maxAngle;
+    m.req.surface = m.filters[i];
     // Where the leg rests with a level trunk of this yaw.
     if (nearestSurfacePoint(*m.scene, r.position + yaw * m.effectors[i], m.req, m.res, m.sq))
       m.points.push_back(m.res.point);

@@ -235,40 +235,40 @@ void checkReferences(const Problem& problem, const Plan& plan, VerifyReport& rep
 
 }  // namespace
 
-VerifyReport verifyPlan(const Problem& problem, const Plan& plan, const VerifyOptions& o) {
-  const RobotDescription& robot = *problem.robot;
-  const RobotModel& model = robot.model;
-  const Scene& scene = *problem.scene;
-  VerifyReport report;
-  auto fail = [&report](int state, const char* check, std::string message) {
-    report.violations.push_back({state, check, std::move(message)});
-  };
-  if (!plan.robot.empty() && plan.robot != model.name())
-    throw InputError(plan.problemFile, "robot", "plan is for robot '" + plan.robot + "', not " + model.name());
-  if (plan.states.empty()) {
-    fail(-1, "plan", "the plan has no state");
-    return report;
-  }
-  checkReferences(problem, plan, report);
+namespace {
 
-  RobotData data(model);
-  RobotCollisionData collision(robot.collision);
+// What the checks of one verification share: the inputs, the report, the scratch.
+struct Verifier {
+  const Problem& problem;
+  const Plan& plan;
+  const VerifyOptions& o;
+  VerifyReport& report;
+  const RobotDescription& robot;
+  const RobotModel& model;
+  const Scene& scene;
+  RobotData data;
+  RobotCollisionData collision;
   SceneQueryData query;
   StaticEquilibrium lp;
+  double previousArc = 0;  // how far along the guide the states have come
 
-  std::vector<ActiveContact> active;
-  double previousArc = 0;
-  for (std::size_t i = 0; i < plan.states.size(); ++i) {
-    const PlanState& s = plan.states[i];
-    const int si = static_cast<int>(i);
-    ++report.statesChecked;
-    if (s.q.size() != model.nq() || !s.q.allFinite()) {
-      fail(
-          si, "plan",
-          "configuration has " + std::to_string(s.q.size()) + " finite values, expected " + std::to_string(model.nq()));
-      continue;
-    }
-    // Joint limits.
+  Verifier(const Problem& p, const Plan& pl, const VerifyOptions& opt, VerifyReport& r)
+      : problem(p),
+        plan(pl),
+        o(opt),
+        report(r),
+        robot(*p.robot),
+        model(robot.model),
+        scene(*p.scene),
+        data(model),
+        collision(robot.collision) {}
+
+  void fail(int state, const char* check, std::string message) {
+    report.violations.push_back({state, check, std::move(message)});
+  }
+
+  // Joint limits.
+  void limits(int si, const PlanState& s) {
     for (int j = 1; j < model.njoints(); ++j) {
       const Joint& jt = model.joint(j);
       if (jt.nq != 1) continue;
@@ -277,10 +277,12 @@ VerifyReport verifyPlan(const Problem& problem, const Plan& plan, const VerifyOp
         fail(si, "limits",
              "joint " + jt.name + " = " + num(v) + " outside [" + num(jt.lower) + ", " + num(jt.upper) + "]");
     }
-    forwardKinematics(model, data, s.q);
-    collision.update(model, robot.collision, data);
+  }
 
-    // Root: the state's root agrees with its configuration and lies on the guide.
+  // Root: the state's root agrees with its configuration, lies on the guide (ahead of the
+  // previous state), and the first and last states are at the start and the goal.
+  void root(std::size_t i, const PlanState& s) {
+    const int si = static_cast<int>(i);
     RootConfiguration fromQ;
     const Iso3 X_WR = rootPlacement(model, s.q);
     fromQ.position = X_WR.translation();
@@ -305,10 +307,38 @@ VerifyReport verifyPlan(const Problem& problem, const Plan& plan, const VerifyOp
     if (i + 1 == plan.states.size() && plan.status == PlanStatus::Solved &&
         rootDistance(fromQ, problem.goal) > o.rootTolerance)
       fail(si, "root", "the last state is not at the problem's goal");
+  }
 
-    // Contacts: on a usable surface, aligned, matching FK; build the equilibrium contact set.
-    ContactSet contacts;
-    active.clear();
+  // Supporting surface of one contact: the contact point (and each sole corner) within
+  // tolerance of a contact-usable triangle whose normal agrees.
+  void support(int si, const PlanContact& c, const Limb& limb) {
+    const Vec3 pc = c.placement.translation();
+    std::vector<Vec3> points{pc};
+    const double hx = 0.5 * limb.soleSize.x(), hy = 0.5 * limb.soleSize.y();
+    if (limb.contactType == ContactType::Surface)
+      for (int cx : {-1, 1})
+        for (int cy : {-1, 1}) points.push_back(c.placement * Vec3(cx * hx, cy * hy, 0));
+    NearestPointRequest nreq;
+    nreq.maxDistance = o.contactTolerance;
+    nreq.surface.up = c.normal;
+    nreq.surface.maxAngle = o.normalTolerance * kDeg;
+    nreq.filter.contactOnly = true;
+    for (std::size_t pi = 0; pi < points.size(); ++pi) {
+      NearestPointResult nres;
+      const double angle = pi == 0 ? o.normalTolerance : o.supportAngle;
+      nreq.surface.maxAngle = angle * kDeg;
+      nearestSurfacePoint(scene, points[pi], nreq, nres, query);
+      if (!nres.found)
+        fail(si, "contact",
+             c.limb + (pi == 0 ? ": contact point" : ": sole corner " + std::to_string(pi)) +
+                 " is not on a usable scene surface aligned with the normal (within " + num(o.contactTolerance * 1e3) +
+                 " mm, " + num(angle) + " deg)");
+    }
+  }
+
+  // Contacts: on a usable surface, aligned, matching FK; their equilibrium contact set and the
+  // active contacts (for the contact-zone rule) as results.
+  void contacts(int si, const PlanState& s, ContactSet& set, std::vector<ActiveContact>& active) {
     for (const PlanContact& c : s.contacts) {
       int k = -1;
       const Limb* limb = findLimb(robot, c.limb, &k);
@@ -332,38 +362,19 @@ VerifyReport verifyPlan(const Problem& problem, const Plan& plan, const VerifyOp
       if (angleDeg(c.placement.linear().col(2), c.normal) > o.normalTolerance)
         fail(si, "contact", c.limb + ": contact frame z is not the contact normal");
       if (!(c.friction > 0) || !std::isfinite(c.friction)) fail(si, "contact", c.limb + ": friction must be > 0");
-      // Supporting surface: the contact point (and each sole corner) within tolerance of a
-      // contact-usable triangle whose normal agrees.
-      std::vector<Vec3> points{pc};
-      const double hx = 0.5 * limb->soleSize.x(), hy = 0.5 * limb->soleSize.y();
+      support(si, c, *limb);
       if (limb->contactType == ContactType::Surface)
-        for (int cx : {-1, 1})
-          for (int cy : {-1, 1}) points.push_back(c.placement * Vec3(cx * hx, cy * hy, 0));
-      NearestPointRequest nreq;
-      nreq.maxDistance = o.contactTolerance;
-      nreq.normalDirection = c.normal;
-      nreq.maxNormalAngle = o.normalTolerance * kDeg;
-      nreq.filter.contactOnly = true;
-      for (std::size_t pi = 0; pi < points.size(); ++pi) {
-        NearestPointResult nres;
-        const double angle = pi == 0 ? o.normalTolerance : o.supportAngle;
-        nreq.maxNormalAngle = angle * kDeg;
-        nearestSurfacePoint(scene, points[pi], nreq, nres, query);
-        if (!nres.found)
-          fail(si, "contact",
-               c.limb + (pi == 0 ? ": contact point" : ": sole corner " + std::to_string(pi)) +
-                   " is not on a usable scene surface aligned with the normal (within " +
-                   num(o.contactTolerance * 1e3) + " mm, " + num(angle) + " deg)");
-      }
-      if (limb->contactType == ContactType::Surface)
-        contacts.addSurface(c.placement, hx, hy, c.friction);
+        set.addSurface(c.placement, 0.5 * limb->soleSize.x(), 0.5 * limb->soleSize.y(), c.friction);
       else
-        contacts.addPoint(pc, c.normal, c.friction);
+        set.addPoint(pc, c.normal, c.friction);
       active.push_back({k, c});
     }
+  }
 
-    // Collisions with the scene under the contact-zone rule (docs/contact-generation.md,
-    // "Contact acceptance"; checked here pair by pair, independently of the planner's kernel).
+  // Collisions with the scene under the contact-zone rule (docs/contact-generation.md,
+  // "Contact acceptance"; checked here pair by pair, independently of the planner's kernel),
+  // and self-collisions.
+  void collisions(int si, const std::vector<ActiveContact>& active) {
     for (int g = 0; g < robot.collision.ngeometries(); ++g) {
       const std::string failure = sceneCollision(robot, scene, collision, g, active);
       if (!failure.empty()) fail(si, "collision", failure);
@@ -373,59 +384,100 @@ VerifyReport verifyPlan(const Problem& problem, const Plan& plan, const VerifyOp
     if (sres.collision)
       fail(si, "self-collision",
            robot.collision.geometry(sres.first).name + " collides with " + robot.collision.geometry(sres.second).name);
+  }
 
-    // Equilibrium, from scratch with CLP.
+  // Equilibrium, from scratch with CLP.
+  void equilibrium(int si, const PlanState& s, const ContactSet& set) {
     const Vec3 com = centerOfMass(model, data);
     if ((com - s.com).norm() > 1e-6) fail(si, "equilibrium", "the state's COM is not the COM of its configuration");
-    if (contacts.empty()) {
+    if (set.empty()) {
       fail(si, "equilibrium", "no contact: the robot cannot be in static equilibrium");
-    } else {
-      lp.setContacts(contacts);
-      EquilibriumRequest ereq;
-      ereq.com = com;
-      ereq.mass = model.totalMass();
-      ereq.backend = EquilibriumBackend::Clp;
-      const EquilibriumResult eres = lp.solve(ereq);
-      if (!eres.equilibrium)
-        fail(si, "equilibrium",
-             std::string("not in static equilibrium (LP ") + toString(eres.status) + ", r = " + num(eres.robustness) +
-                 " N)");
-      else if (eres.robustness < problem.parameters.robustness - o.equilibriumTolerance)
-        fail(si, "equilibrium",
-             "robustness r = " + num(eres.robustness) + " N below the threshold " + num(problem.parameters.robustness) +
-                 " N");
+      return;
     }
-
-    // Transition from the previous state.
-    if (i > 0) {
-      const PlanState& prev = plan.states[i - 1];
-      std::set<std::string> broke, made;
-      for (const PlanContact& a : prev.contacts) {
-        const PlanContact* b = nullptr;
-        for (const PlanContact& c : s.contacts)
-          if (c.limb == a.limb) b = &c;
-        const bool moved = b && ((b->placement.translation() - a.placement.translation()).norm() > o.contactTolerance ||
-                                 angleDeg(b->normal, a.normal) > o.normalTolerance);
-        if (!b || moved) broke.insert(a.limb);
-        if (moved) made.insert(a.limb);
-      }
-      for (const PlanContact& c : s.contacts) {
-        bool before = false;
-        for (const PlanContact& a : prev.contacts) before |= (a.limb == c.limb);
-        if (!before) made.insert(c.limb);
-      }
-      if (broke.size() > 1 || made.size() > 1)
-        fail(si, "transition",
-             std::to_string(broke.size()) + " contacts broken and " + std::to_string(made.size()) +
-                 " created since the previous state (at most one of each)");
-      const std::string b = broke.size() == 1 ? *broke.begin() : "";
-      const std::string m = made.size() == 1 ? *made.begin() : "";
-      if (broke.size() <= 1 && made.size() <= 1 && (b != s.broke || m != s.made))
-        fail(si, "transition",
-             "broke/made fields (" + (s.broke.empty() ? "-" : s.broke) + "/" + (s.made.empty() ? "-" : s.made) +
-                 ") disagree with the contacts (" + (b.empty() ? "-" : b) + "/" + (m.empty() ? "-" : m) + ")");
-    }
+    lp.setContacts(set);
+    EquilibriumRequest ereq;
+    ereq.com = com;
+    ereq.mass = model.totalMass();
+    ereq.backend = EquilibriumBackend::Clp;
+    const EquilibriumResult eres = lp.solve(ereq);
+    if (!eres.equilibrium)
+      fail(si, "equilibrium",
+           std::string("not in static equilibrium (LP ") + toString(eres.status) + ", r = " + num(eres.robustness) +
+               " N)");
+    else if (eres.robustness < problem.parameters.robustness - o.equilibriumTolerance)
+      fail(si, "equilibrium",
+           "robustness r = " + num(eres.robustness) + " N below the threshold " + num(problem.parameters.robustness) +
+               " N");
   }
+
+  // Transition from the previous state: at most one contact broken and one created, as the
+  // state's broke/made fields say.
+  void transition(int si, const PlanState& prev, const PlanState& s) {
+    std::set<std::string> broke, made;
+    for (const PlanContact& a : prev.contacts) {
+      const PlanContact* b = nullptr;
+      for (const PlanContact& c : s.contacts)
+        if (c.limb == a.limb) b = &c;
+      const bool moved = b && ((b->placement.translation() - a.placement.translation()).norm() > o.contactTolerance ||
+                               angleDeg(b->normal, a.normal) > o.normalTolerance);
+      if (!b || moved) broke.insert(a.limb);
+      if (moved) made.insert(a.limb);
+    }
+    for (const PlanContact& c : s.contacts) {
+      bool before = false;
+      for (const PlanContact& a : prev.contacts) before |= (a.limb == c.limb);
+      if (!before) made.insert(c.limb);
+    }
+    if (broke.size() > 1 || made.size() > 1)
+      fail(si, "transition",
+           std::to_string(broke.size()) + " contacts broken and " + std::to_string(made.size()) +
+               " created since the previous state (at most one of each)");
+    const std::string b = broke.size() == 1 ? *broke.begin() : "";
+    const std::string m = made.size() == 1 ? *made.begin() : "";
+    if (broke.size() <= 1 && made.size() <= 1 && (b != s.broke || m != s.made))
+      fail(si, "transition",
+           "broke/made fields (" + (s.broke.empty() ? "-" : s.broke) + "/" + (s.made.empty() ? "-" : s.made) +
+               ") disagree with the contacts (" + (b.empty() ? "-" : b) + "/" + (m.empty() ? "-" : m) + ")");
+  }
+
+  // Every check of one state, in the report's order.
+  void state(std::size_t i) {
+    const PlanState& s = plan.states[i];
+    const int si = static_cast<int>(i);
+    ++report.statesChecked;
+    if (s.q.size() != model.nq() || !s.q.allFinite()) {
+      fail(
+          si, "plan",
+          "configuration has " + std::to_string(s.q.size()) + " finite values, expected " + std::to_string(model.nq()));
+      return;
+    }
+    limits(si, s);
+    forwardKinematics(model, data, s.q);
+    collision.update(model, robot.collision, data);
+    root(i, s);
+    ContactSet set;
+    std::vector<ActiveContact> active;
+    contacts(si, s, set, active);
+    collisions(si, active);
+    equilibrium(si, s, set);
+    if (i > 0) transition(si, plan.states[i - 1], s);
+  }
+};
+
+}  // namespace
+
+VerifyReport verifyPlan(const Problem& problem, const Plan& plan, const VerifyOptions& o) {
+  const RobotModel& model = problem.robot->model;
+  VerifyReport report;
+  if (!plan.robot.empty() && plan.robot != model.name())
+    throw InputError(plan.problemFile, "robot", "plan is for robot '" + plan.robot + "', not " + model.name());
+  if (plan.states.empty()) {
+    report.violations.push_back({-1, "plan", "the plan has no state"});
+    return report;
+  }
+  checkReferences(problem, plan, report);
+  Verifier v(problem, plan, o, report);
+  for (std::size_t i = 0; i < plan.states.size(); ++i) v.state(i);
   return report;
 }
 

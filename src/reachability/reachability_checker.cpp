@@ -83,7 +83,7 @@ std::unique_ptr<ReachabilityChecker::FilteredSurfaces> ReachabilityChecker::merg
   f->filter = filter;
   const Vec3 up = filter.up.normalized();
   const double cosMax = std::cos(filter.maxAngle);
-  const bool any = filter.maxAngle >= 3.14159265358979323846;
+  const bool any = !filter.restricts();
   TriangleMesh merged;
   for (std::size_t o = 0; o < scene_.size(); ++o) {
     const Obstacle& ob = scene_.obstacle(o);
@@ -148,7 +148,7 @@ bool ReachabilityChecker::limbTest(int limb, const Iso3& X_WR, const RootConfigu
   }
   const Vec3 up = filter.up.normalized();
   const double cosMax = std::cos(filter.maxAngle);
-  const bool any = filter.maxAngle >= 3.14159265358979323846;
+  const bool any = !filter.restricts();
   for (const int o : fs.large) {
     const Obstacle& ob = scene_.obstacle(static_cast<std::size_t>(o));
     if (!ob.bounds().intersects(aabb)) continue;

@@ -759,9 +759,9 @@ bool nearestSurfacePoint(const Scene& scene, const Vec3& p_W, const NearestPoint
   int bestObstacle = -1, bestTriangle = -1;
   Vec3 bestPoint_O = Vec3::Zero();
   auto& stack = data.stack;
-  const bool coneFilter = request.maxNormalAngle < M_PI;
-  const double minDot = std::cos(request.maxNormalAngle);
-  const Vec3 axis = request.normalDirection.normalized();
+  const bool coneFilter = request.surface.restricts();
+  const double minDot = std::cos(request.surface.maxAngle);
+  const Vec3 axis = request.surface.up.normalized();
   for (const auto& [lb, oi] : candidates) {
     if (lb > best) break;
     const Obstacle& o = scene.obstacle(static_cast<std::size_t>(oi));

@@ -78,7 +78,7 @@ std::vector<Candidate> bruteForceFiltered(const LimbSampleDatabase& db, const Sc
     for (std::size_t t = 0; t < world.triangles.size(); ++t) {
       const Vec3& n = ob.worldNormals()[t];
       const Vec3& a = world.vertices[static_cast<std::size_t>(world.triangles[t][0])];
-      if (n.dot(creq.normalDirection.normalized()) < std::cos(creq.maxNormalAngle) - 1e-12) continue;
+      if (n.dot(creq.surface.up.normalized()) < std::cos(creq.surface.maxAngle) - 1e-12) continue;
       if (creq.facingLimbRoot && !(n.dot(X_WL.translation() - a) > 0)) continue;
       const int base = static_cast<int>(mesh.vertices.size());
       for (int i = 0; i < 3; ++i)
@@ -212,7 +212,7 @@ TEST(CandidateRetrieval, OctreeQueryEqualsBruteForceOnRubble) {
                                Quat(Eigen::AngleAxisd(rng.uniform(-3, 3), Vec3::UnitZ()))));
       const Iso3 X_WL = limbRoot(d, limb, q);
       // Every other query with the feet's 45 deg cone, every third without the facing rule.
-      req.maxNormalAngle = k % 2 ? 0.785398 : M_PI;
+      req.surface.maxAngle = k % 2 ? 0.785398 : M_PI;
       req.facingLimbRoot = k % 3 != 0;
       findCandidates(db, scene, X_WL, req, r, data);
       expectSameSets(resolveCandidates(db, X_WL, r, data), bruteForceFiltered(db, scene, X_WL, req));
@@ -250,7 +250,7 @@ TEST(CandidateRetrieval, SkipsTrianglesFacingAwayOrOutsideTheNormalCone) {
   ASSERT_FALSE(r.candidates.empty());
   for (const Candidate& c : resolveCandidates(db, X_WL, r, data))
     EXPECT_GT(c.normal.dot(X_WL.translation() - c.point), 0);
-  req.maxNormalAngle = 0.785398;
+  req.surface.maxAngle = 0.785398;
   findCandidates(db, scene, X_WL, req, r, data);
   ASSERT_FALSE(r.candidates.empty());
   for (const Candidate& c : resolveCandidates(db, X_WL, r, data)) EXPECT_GE(c.normal.z(), std::cos(0.785398) - 1e-12);
@@ -400,7 +400,7 @@ TEST(CandidateRetrieval, NodeElementsAndTrianglesGiveTheSameCandidatesToTheBit) 
       const Iso3 X_WL = randomLimbRoot(*d, limb, poses, 0.4);
       CandidateRequest req;
       req.epsilon = k % 2 ? 0.03 : 0.01;
-      req.maxNormalAngle = k % 3 ? M_PI : 0.8;
+      req.surface.maxAngle = k % 3 ? M_PI : 0.8;
       expectPathsAgree(db, scene, compact, X_WL, req, nonEmpty);
     }
   }

@@ -256,7 +256,7 @@ TEST(SceneQuery, NearestPointWithinANormalCone) {
   SceneQueryData data;
   NearestPointResult r;
   NearestPointRequest up;
-  up.maxNormalAngle = 0.5;
+  up.surface.maxAngle = 0.5;
   ASSERT_TRUE(nearestSurfacePoint(s, Vec3(0.25, 0, 0.1), NearestPointRequest{}, r, data));
   EXPECT_EQ(r.obstacle, 1);
   EXPECT_TRUE(r.normal.isApprox(-Vec3::UnitX(), 1e-12));
@@ -270,7 +270,7 @@ TEST(SceneQuery, NearestPointWithinANormalCone) {
   Rng rng(3);
   s.add(Obstacle::box("ramp", Vec3(1, 1, 0.1), makeIso(Vec3(-1, 0, 0.3), Quat(Eigen::AngleAxisd(0.3, Vec3::UnitY())))));
   s.add(Obstacle("ball", makeSphereMesh(0.3, 24), makeIso(Vec3(0, -1, 0.6))));
-  const double minDot = std::cos(up.maxNormalAngle);
+  const double minDot = std::cos(up.surface.maxAngle);
   for (int k = 0; k < 300; ++k) {
     const Vec3 p(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-0.2, 1.5));
     double best = std::numeric_limits<double>::infinity();

@@ -26,10 +26,9 @@ struct CandidateRequest {
   double epsilon = 0.03;  ///< m: a sample qualifies when its contact point is within epsilon of a surface
   /// Usable obstacles (by default contact surfaces only: Obstacle::contact()).
   ObstacleFilter filter{true, {}};
-  /// Usable triangles: world normal within maxNormalAngle (rad) of normalDirection (the
-  /// problem's per-limb surface filter; the default pi accepts every orientation).
-  Vec3 normalDirection = Vec3::UnitZ();
-  double maxNormalAngle = 3.14159265358979323846;
+  /// Usable triangles: world normal within surface.maxAngle (rad) of surface.up (the problem's
+  /// per-limb surface filter; the default accepts every orientation).
+  SurfaceFilter surface;
   /// Usable triangles face the limb: the limb root (origin of the database frame L) lies on
   /// the outer side of the triangle's plane. A triangle seen from behind (the underside of a
   /// floor, the far face of a block) can only be reached through its obstacle.

@@ -31,6 +31,7 @@
 #include "acyclic/contact/heuristic.hpp"
 #include "acyclic/contact/limb_kinematics.hpp"
 #include "acyclic/contact/limb_sample_database.hpp"
+#include "acyclic/core/error.hpp"
 #include "acyclic/equilibrium/contact_set.hpp"
 #include "acyclic/equilibrium/static_equilibrium.hpp"
 #include "acyclic/reachability/reachability_checker.hpp"

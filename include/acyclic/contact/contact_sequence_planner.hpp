@@ -31,6 +31,7 @@
 #include "acyclic/contact/contact_generator.hpp"
 #include "acyclic/contact/key_repair.hpp"
 #include "acyclic/contact/state.hpp"
+#include "acyclic/core/error.hpp"
 #include "acyclic/core/termination.hpp"
 
 namespace acyclic {

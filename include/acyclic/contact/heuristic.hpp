@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "acyclic/contact/limb_sample_database.hpp"
+#include "acyclic/core/error.hpp"
 
 namespace acyclic {
 

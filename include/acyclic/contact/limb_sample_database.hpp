@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "acyclic/contact/limb_kinematics.hpp"
+#include "acyclic/core/error.hpp"
 #include "acyclic/core/termination.hpp"
 #include "acyclic/core/types.hpp"
 #include "acyclic/robot/robot_description.hpp"

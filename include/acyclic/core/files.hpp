@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "acyclic/core/error.hpp"
+
 namespace acyclic {
 
 /// Reads a whole regular file of at most `maxBytes` (checked with fstat() before reading;

@@ -7,6 +7,8 @@
 /// problems need, and low enough that a rejected input costs well under 200 MB.
 #include <cstddef>
 
+#include "acyclic/core/error.hpp"
+
 namespace acyclic::limits {
 
 /// Input text files read whole (YAML problem/robot/scene files, URDF, SRDF, plan JSON,

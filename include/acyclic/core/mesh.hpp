@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "acyclic/core/error.hpp"
 #include "acyclic/core/limits.hpp"
 #include "acyclic/core/types.hpp"
 

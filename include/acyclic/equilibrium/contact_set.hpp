@@ -6,6 +6,7 @@
 /// origin) per generator, so G beta is the contact wrench for generator coefficients beta (N).
 #include <vector>
 
+#include "acyclic/core/error.hpp"
 #include "acyclic/core/types.hpp"
 
 namespace acyclic {

@@ -17,6 +17,7 @@
 #include <memory>
 #include <string>
 
+#include "acyclic/core/error.hpp"
 #include "acyclic/core/types.hpp"
 #include "acyclic/equilibrium/contact_set.hpp"
 

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "acyclic/core/error.hpp"
 #include "acyclic/core/termination.hpp"
 #include "acyclic/core/types.hpp"
 #include "acyclic/guide/root_path.hpp"

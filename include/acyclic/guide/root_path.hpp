@@ -5,6 +5,7 @@
 /// discretisation into the key root configurations P2 generates contacts for.
 #include <vector>
 
+#include "acyclic/core/error.hpp"
 #include "acyclic/reachability/root_configuration.hpp"
 
 namespace acyclic {

@@ -15,6 +15,7 @@
 /// docs/viewer.md.
 #include <string>
 
+#include "acyclic/core/error.hpp"
 #include "acyclic/planner/plan.hpp"
 #include "acyclic/planner/problem.hpp"
 #include "acyclic/reachability/reachability_volumes.hpp"

@@ -4,6 +4,7 @@
 /// rename): a failed or interrupted write leaves the previous file intact.
 #include <string>
 
+#include "acyclic/core/error.hpp"
 #include "acyclic/planner/plan.hpp"
 #include "acyclic/planner/problem.hpp"
 #include "acyclic/robot/robot_model.hpp"

@@ -3,6 +3,7 @@
 /// Problem files (YAML; format and defaults in docs/problem-format.md).
 #include <string>
 
+#include "acyclic/core/error.hpp"
 #include "acyclic/planner/problem.hpp"
 
 namespace acyclic {

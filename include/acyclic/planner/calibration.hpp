@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "acyclic/contact/contact_generator.hpp"
+#include "acyclic/core/error.hpp"
 #include "acyclic/planner/planner.hpp"
 #include "acyclic/planner/problem.hpp"
 

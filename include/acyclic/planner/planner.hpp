@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "acyclic/contact/contact_generator.hpp"
+#include "acyclic/core/error.hpp"
 #include "acyclic/core/termination.hpp"
 #include "acyclic/planner/plan.hpp"
 #include "acyclic/planner/problem.hpp"

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "acyclic/contact/contact_sequence_planner.hpp"
+#include "acyclic/core/error.hpp"
 #include "acyclic/guide/guide_planner.hpp"
 #include "acyclic/reachability/reachability_checker.hpp"
 #include "acyclic/reachability/root_configuration.hpp"

@@ -28,6 +28,7 @@
 /// Deterministic: same problem, plan, state and seed → the same plan (apart from timings).
 #include <memory>
 
+#include "acyclic/core/error.hpp"
 #include "acyclic/planner/plan.hpp"
 #include "acyclic/planner/planner.hpp"
 #include "acyclic/planner/problem.hpp"

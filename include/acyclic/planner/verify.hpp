@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "acyclic/core/error.hpp"
 #include "acyclic/planner/plan.hpp"
 #include "acyclic/planner/problem.hpp"
 

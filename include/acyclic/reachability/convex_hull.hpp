@@ -5,6 +5,7 @@
 /// half-space point-in-hull test.
 #include <vector>
 
+#include "acyclic/core/error.hpp"
 #include "acyclic/core/mesh.hpp"
 #include "acyclic/core/types.hpp"
 

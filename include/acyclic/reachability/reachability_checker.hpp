@@ -25,24 +25,16 @@
 #include <string>
 #include <vector>
 
+#include "acyclic/core/error.hpp"
 #include "acyclic/reachability/reachability_volumes.hpp"
 #include "acyclic/scene/scene.hpp"
+#include "acyclic/scene/surface_filter.hpp"
 
 namespace acyclic {
 
 namespace detail {
 struct ShapeBox;
 }
-
-/// Which scene triangles a limb may touch: those whose world normal is within `maxAngle`
-/// (rad) of `up`, on obstacles usable as contact surfaces. The default accepts any contact
-/// surface (hands); legs typically use 45 degrees (0.785398).
-struct SurfaceFilter {
-  double maxAngle = 3.14159265358979323846;
-  Vec3 up = Vec3::UnitZ();
-  bool operator==(const SurfaceFilter& o) const { return maxAngle == o.maxAngle && up == o.up; }
-  bool operator!=(const SurfaceFilter& o) const { return !(*this == o); }
-};
 
 struct ReachabilityRequest {
   double scale = 1.2;  ///< s of eq. 5 (W0 scaled about each box centre); the paper's 1.2 for HRP-2

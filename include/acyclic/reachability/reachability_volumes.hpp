@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "acyclic/core/error.hpp"
 #include "acyclic/reachability/convex_hull.hpp"
 #include "acyclic/reachability/root_configuration.hpp"
 #include "acyclic/robot/robot_description.hpp"

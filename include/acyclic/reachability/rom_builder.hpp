@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "acyclic/core/error.hpp"
 #include "acyclic/core/termination.hpp"
 #include "acyclic/reachability/convex_hull.hpp"
 #include "acyclic/reachability/limb_self_collision.hpp"

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "acyclic/core/error.hpp"
 #include "acyclic/core/types.hpp"
 #include "acyclic/robot/robot_model.hpp"
 

@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "acyclic/core/error.hpp"
 #include "acyclic/core/mesh.hpp"
 #include "acyclic/core/types.hpp"
 #include "acyclic/robot/kinematics.hpp"

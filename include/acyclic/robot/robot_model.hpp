@@ -18,6 +18,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "acyclic/core/error.hpp"
 #include "acyclic/core/types.hpp"
 
 namespace acyclic {

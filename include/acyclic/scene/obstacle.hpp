@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "acyclic/core/error.hpp"
 #include "acyclic/core/mesh.hpp"
 #include "acyclic/core/types.hpp"
 

@@ -12,6 +12,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "acyclic/core/error.hpp"
 #include "acyclic/scene/obstacle.hpp"
 
 namespace acyclic {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "acyclic/core/error.hpp"
 #include "acyclic/scene/scene.hpp"
 
 namespace acyclic {

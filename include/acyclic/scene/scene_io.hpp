@@ -5,6 +5,7 @@
 /// pose, an optional friction coefficient and a contact flag.
 #include <string>
 
+#include "acyclic/core/error.hpp"
 #include "acyclic/scene/scene.hpp"
 
 namespace acyclic {

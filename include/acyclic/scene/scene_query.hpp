@@ -24,6 +24,7 @@
 
 #include "acyclic/core/types.hpp"
 #include "acyclic/scene/scene.hpp"
+#include "acyclic/scene/surface_filter.hpp"
 
 namespace acyclic {
 
@@ -105,11 +106,9 @@ struct NearestPointRequest {
   /// Search radius: a surface point farther than this is not reported (found = false).
   /// Set it to epsilon for "is this point within epsilon of a surface".
   double maxDistance = std::numeric_limits<double>::infinity();
-  /// Only triangles whose outward world normal n satisfies n . normalDirection >=
-  /// cos(maxNormalAngle) (e.g. surfaces a foot can stand on: UnitZ, 0.5 rad). The default
-  /// angle (pi) accepts every triangle.
-  Vec3 normalDirection = Vec3::UnitZ();
-  double maxNormalAngle = 3.14159265358979323846;
+  /// Only triangles whose outward world normal n satisfies n . up >= cos(maxAngle) (e.g.
+  /// surfaces a foot can stand on: UnitZ, 0.5 rad). The default accepts every triangle.
+  SurfaceFilter surface;
 };
 
 struct NearestPointResult {
