@@ -23,8 +23,8 @@ namespace acyclic {
 
 namespace {
 
-void checkOptions(const Problem& problem, const CalibrationOptions& options) {
-  if (!problem.robot || !problem.scene) throw InputError(problem.file, "robot", "the problem has no robot or scene");
+// (The problem itself is validated by Planner::prepare.)
+void checkOptions(const CalibrationOptions& options) {
   for (double s : options.scales)
     if (!(s >= 1.0) || !std::isfinite(s))
       throw InputError("", "scales",
@@ -189,7 +189,7 @@ struct Calibrator {
 
 CalibrationResult calibrate(const Problem& problem, const CalibrationOptions& options) {
   Stopwatch clock;
-  checkOptions(problem, options);
+  checkOptions(options);
   // The planner's set-up: limb volumes and sample databases (caches).
   PlannerOptions po = options.planner;
   po.progress = po.progress || options.progress;

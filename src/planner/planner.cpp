@@ -207,6 +207,7 @@ PlanResult Planner::solve(const Problem& problem) const {
 }
 
 PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup) const {
+  validate(problem);  // (solve(problem) validates in prepare)
   const double load =
       options_.start ? std::chrono::duration<double>(std::chrono::steady_clock::now() - *options_.start).count() : 0.0;
   return solve(problem, setup, 0.0, load);
@@ -221,7 +222,6 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
     double before;
     double seconds() const { return before + clock.seconds(); }
   } total{clock, loadSeconds + setupSeconds};
-  validate(problem);
   if (!setup.fits(problem))
     throw InputError(problem.file, "setup",
                      "the planner set-up was prepared for another robot, limbs or sample parameters");

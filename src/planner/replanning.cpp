@@ -152,7 +152,7 @@ Replanner::Replanner(const Problem& problem, PlannerOptions options)
 
 Replanner::Replanner(const Problem& problem, std::shared_ptr<const PlannerSetup> setup, PlannerOptions options)
     : problem_(problem), options_(std::move(options)), d_(std::make_unique<Data>()) {
-  if (!problem.robot || !problem.scene) throw InputError(problem.file, "robot", "the problem has no robot or scene");
+  validate(problem);
   if (!setup || !setup->fits(problem))
     throw InputError(problem.file, "setup", "the planner set-up does not fit the problem (robot, limbs, samples)");
   d_->setup = std::move(setup);

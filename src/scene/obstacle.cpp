@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 
 #include "acyclic/core/error.hpp"
 #include "scene/obstacle_bvh.hpp"

@@ -90,6 +90,15 @@ bool primitiveShape(const fcl::CollisionGeometryd& g, detail::CcdShape& shape, d
 // A sphere's contact points lie on the triangle (pad 0); the other shapes' (libccd's MPR) lie
 // within half the penetration depth of it, less than the shape's circumradius. The other
 // contacts come out in the same order, so the first one outside the region is the same.
+// True when every contact under a node (box centre and half extents in O, placed by X_WO) lies
+// inside the region: its bounding ball, widened by a rounding slack and `pad`, is inside.
+bool regionHoldsNode(const ContactRegion& region, const Iso3& X_WO, const Vec3& centre, const Vec3& extent,
+                     double pad) {
+  const Vec3 c = X_WO * centre;
+  const double r = extent.norm() * (1 + 1e-12) + 1e-9 * (1 + c.cwiseAbs().maxCoeff()) + pad;
+  return region.containsBall(c, r);
+}
+
 template <class Shape, class Solver>
 class RegionPrunedMeshShapeNode final : public fcl::detail::MeshShapeCollisionTraversalNodeOBBRSS<Shape, Solver> {
  public:
@@ -98,9 +107,7 @@ class RegionPrunedMeshShapeNode final : public fcl::detail::MeshShapeCollisionTr
   bool BVTesting(int b1, int b2) const override {
     if (region) {
       const fcl::OBBd& obb = this->model1->getBV(b1).bv.obb;
-      const Vec3 c = this->tf1 * obb.To;
-      const double r = obb.extent.norm() * (1 + 1e-12) + 1e-9 * (1 + c.cwiseAbs().maxCoeff()) + pad;
-      if (region->containsBall(c, r)) return true;  // disjoint for the traversal: not descended
+      if (regionHoldsNode(*region, this->tf1, obb.To, obb.extent, pad)) return true;  // not descended
     }
     return fcl::detail::MeshShapeCollisionTraversalNodeOBBRSS<Shape, Solver>::BVTesting(b1, b2);
   }
@@ -196,11 +203,7 @@ std::size_t compactShapeCollide(const Obstacle& ob, const Shape& shape, const fc
     const int i = stack.back();
     stack.pop_back();
     const Vec3 centre = bvh.centre(i), extent = bvh.extent(i);
-    if (region) {  // as RegionPrunedMeshShapeNode
-      const Vec3 c = tf1 * centre;
-      const double r = extent.norm() * (1 + 1e-12) + 1e-9 * (1 + c.cwiseAbs().maxCoeff()) + pad;
-      if (region->containsBall(c, r)) continue;
-    }
+    if (region && regionHoldsNode(*region, tf1, centre, extent, pad)) continue;  // as RegionPrunedMeshShapeNode
     if (fcl::obbDisjoint<double>(qAxis, qCentre - centre, extent, obb.extent)) continue;
     if (!bvh.leaf(i)) {
       stack.push_back(bvh.right(i));
@@ -340,7 +343,7 @@ struct DistanceBest {
     if (!(dd < best || (d <= 0 && !found))) return;
     best = dd;
     found = true;
-    res->min_distance = d <= 0 ? 0.0 : d;
+    res->min_distance = dd;
     res->nearest_points[0] = onObstacle;
     res->nearest_points[1] = onQuery;
     res->b1 = triangle;
