@@ -27,9 +27,11 @@
 #include "acyclic/io/plan_io.hpp"
 #include "acyclic/io/problem_io.hpp"
 #include "acyclic/planner/planner.hpp"
+#include "acyclic/planner/planner_setup.hpp"
 #include "acyclic/planner/replanning.hpp"
 #include "acyclic/planner/verify.hpp"
 #include "acyclic/robot/robot_description.hpp"
+#include "acyclic/scene/scene.hpp"
 #include "acyclic/scene/scene_edit.hpp"
 #include "acyclic/scene/scene_io.hpp"
 
@@ -297,6 +299,9 @@ PYBIND11_MODULE(acyclic, m) {
       .def(
           "remove", [](Scene& s, const std::string& name) { applyEdit(s, SceneEdit::remove(name)); }, py::arg("name"),
           "Removes an obstacle. Raises InputError for an unknown name.")
+      .def(
+          "copy", [](const Scene& s) { return std::make_shared<Scene>(s.clone()); },
+          "A copy to edit (obstacles copied, their bounding-volume hierarchies shared).")
       .def("__repr__", [](const Scene& s) {
         return "<acyclic.Scene, " + std::to_string(s.size()) + " obstacles, " + std::to_string(s.triangleCount()) +
                " triangles>";
@@ -339,12 +344,13 @@ PYBIND11_MODULE(acyclic, m) {
       .def_property_readonly("robot",
                              [](const Problem& p) { return std::const_pointer_cast<RobotDescription>(p.robot); })
       .def_property(
-          "scene", [](const Problem& p) { return p.scene; },
+          "scene", [](const Problem& p) { return std::const_pointer_cast<Scene>(p.scene); },
           [](Problem& p, std::shared_ptr<Scene> s) {
             if (!s) throw InputError("", "scene", "expected a Scene");
             p.scene = std::move(s);
           },
-          "The scene (shared with copies of the problem); edit it in place or assign another.")
+          "The scene (shared with copies of the problem). apply_edit gives the problem an edited copy; editing "
+          "this object in place changes it for every problem sharing it.")
       .def_property(
           "parameters", [](Problem& p) -> ProblemParameters& { return p.parameters; },
           [](Problem& p, const ProblemParameters& v) { p.parameters = v; }, py::return_value_policy::reference_internal,
@@ -391,9 +397,11 @@ PYBIND11_MODULE(acyclic, m) {
               throw InputError(
                   p.file, "edits",
                   "no edit " + std::to_string(i) + " (the problem has " + std::to_string(p.edits.size()) + ")");
-            applyEdits(*p.scene, p.edits[static_cast<std::size_t>(i)].operations);
+            p.scene = edited(*p.scene, p.edits[static_cast<std::size_t>(i)].operations);
           },
-          py::arg("edit"), "Applies edit `edit` (0-based) of the problem file to the problem's scene.")
+          py::arg("edit"),
+          "Gives the problem its scene with edit `edit` (0-based) of the problem file applied (a new scene: copies "
+          "of the problem keep the old one).")
       .def(
           "copy", [](const Problem& p) { return std::make_shared<Problem>(p); },
           "A copy with its own parameters, sharing the robot and the scene (for threads planning other seeds).")

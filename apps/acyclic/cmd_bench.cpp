@@ -30,6 +30,7 @@
 #include "acyclic/io/problem_io.hpp"
 #include "acyclic/planner/planner.hpp"
 #include "acyclic/planner/verify.hpp"
+#include "acyclic/robot/robot_description.hpp"
 #include "commands.hpp"
 
 namespace acyclic::cli {

@@ -16,6 +16,7 @@
 #include "acyclic/io/plan_io.hpp"
 #include "acyclic/io/problem_io.hpp"
 #include "acyclic/planner/planner.hpp"
+#include "acyclic/planner/planner_setup.hpp"
 #include "commands.hpp"
 
 namespace acyclic::cli {

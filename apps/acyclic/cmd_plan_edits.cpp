@@ -38,7 +38,7 @@ int runEdits(Problem& problem, const PlanResult& first, const std::string& planP
                     edit.name.c_str(), edit.atX);
       return 1;
     }
-    applyEdits(*problem.scene, edit.operations);
+    problem.scene = edited(*problem.scene, edit.operations);  // the replanner plans on problem.scene
     std::string what;
     for (const SceneEdit& op : edit.operations)
       what += std::string(what.empty() ? "" : ", ") + toString(op.kind) + " " + op.name;

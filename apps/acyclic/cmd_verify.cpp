@@ -42,7 +42,7 @@ void registerVerify(CLI::App& app, Runner& run) {
                                    "counters.scene_edits, 0 when absent)");
   sub->callback([&run, editsOpt]() {
     run = [editsOpt]() {
-      const Problem problem = loadProblem(problemFile);
+      Problem problem = loadProblem(problemFile);
       const Plan plan = readPlan(planFile, problem);
       // A plan of the edit story (acyclic plan of a problem with `edits`) is checked against
       // the scene with its edits applied: counters.scene_edits = N, or --edits N.
@@ -54,7 +54,8 @@ void registerVerify(CLI::App& app, Runner& run) {
         throw InputError(planFile, "counters.scene_edits",
                          "the plan was made after " + std::to_string(edits) + " scene edits, the problem has " +
                              std::to_string(problem.edits.size()));
-      for (int i = 0; i < edits; ++i) applyEdits(*problem.scene, problem.edits[static_cast<std::size_t>(i)].operations);
+      for (int i = 0; i < edits; ++i)
+        problem.scene = edited(*problem.scene, problem.edits[static_cast<std::size_t>(i)].operations);
       if (edits > 0 && !quiet) std::printf("scene with edits 1..%d of the problem applied\n", edits);
       const VerifyReport report = verifyPlan(problem, plan, options);
       // A valid plan of a failed run stops short of the goal: scripts counting exit codes must

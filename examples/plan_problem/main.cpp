@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
       for (const acyclic::PlanContact& c : s.contacts) std::printf(" %s", c.limb.c_str());
       std::printf("\n");
     }
-    if (argc > 2) acyclic::writePlan(result.plan, problem.robot->model, argv[2]);
+    if (argc > 2) acyclic::writePlan(result.plan, problem, argv[2]);
     return result.solved() ? 0 : 1;
   } catch (const acyclic::InputError& e) {
     return std::fprintf(stderr, "plan_problem: %s\n", e.what()), 2;

@@ -7,7 +7,7 @@
 
 #include "acyclic/reachability/limb_self_collision.hpp"
 #include "acyclic/robot/kinematics.hpp"
-#include "acyclic/robot/robot_collision.hpp"
+#include "acyclic/robot/self_collision.hpp"
 #include "acyclic/scene/robot_scene.hpp"
 #include "acyclic/scene/scene_query.hpp"
 #include "reachability/convex_gjk.hpp"

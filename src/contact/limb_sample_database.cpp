@@ -1,5 +1,7 @@
 #include "acyclic/contact/limb_sample_database.hpp"
 
+#include <octomap/OcTree.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

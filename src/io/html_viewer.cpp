@@ -8,6 +8,7 @@
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/files.hpp"
 #include "acyclic/robot/kinematics.hpp"
+#include "acyclic/scene/scene.hpp"
 #include "io/viewer_page.hpp"
 
 namespace acyclic {

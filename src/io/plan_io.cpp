@@ -9,6 +9,7 @@
 #include "acyclic/core/limits.hpp"
 #include "acyclic/core/se3.hpp"
 #include "acyclic/robot/kinematics.hpp"
+#include "acyclic/robot/robot_description.hpp"
 
 namespace acyclic {
 namespace {
@@ -206,6 +207,10 @@ std::string planToJson(const Plan& plan, const RobotModel& model) {
 
 void writePlan(const Plan& plan, const RobotModel& model, const std::string& path) {
   writeFileAtomic(path, planToJson(plan, model));
+}
+
+void writePlan(const Plan& plan, const Problem& problem, const std::string& path) {
+  writePlan(plan, problem.robot->model, path);
 }
 
 Plan readPlanFromString(const std::string& text, const std::string& name, const RobotModel& model) {

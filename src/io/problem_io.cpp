@@ -7,8 +7,12 @@
 #include "acyclic/core/files.hpp"
 #include "acyclic/core/limits.hpp"
 #include "acyclic/core/se3.hpp"
+#include "acyclic/guide/guide_planner.hpp"
 #include "acyclic/guide/root_path.hpp"
+#include "acyclic/reachability/reachability_checker.hpp"
 #include "acyclic/robot/kinematics.hpp"
+#include "acyclic/robot/robot_description.hpp"
+#include "acyclic/scene/scene.hpp"
 #include "acyclic/scene/scene_io.hpp"
 #include "core/yaml_reader.hpp"
 #include "scene/scene_yaml.hpp"
@@ -265,8 +269,9 @@ Problem parse(const YamlReader& top, const std::string& file) {
       s.fail("scene file '" + p.sceneFile + "' " + why);
     p.scene = std::make_shared<Scene>(loadScene(p.sceneFile));
   } else {
-    p.scene = std::make_shared<Scene>();
-    readObstacles(top["obstacles"], std::filesystem::path(file).parent_path().string(), *p.scene);
+    auto scene = std::make_shared<Scene>();
+    readObstacles(top["obstacles"], std::filesystem::path(file).parent_path().string(), *scene);
+    p.scene = std::move(scene);
   }
   if (p.scene->empty()) top.fail("the scene has no obstacle: nothing to make contact with");
 

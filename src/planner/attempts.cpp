@@ -7,6 +7,7 @@
 
 #include "acyclic/core/log.hpp"
 #include "acyclic/core/stopwatch.hpp"
+#include "acyclic/planner/planner_setup.hpp"
 #include "acyclic/reachability/reachability_checker.hpp"
 
 namespace acyclic::detail {

@@ -13,9 +13,10 @@
 #include "acyclic/core/rng.hpp"
 #include "acyclic/core/se3.hpp"
 #include "acyclic/core/stopwatch.hpp"
+#include "acyclic/planner/planner_setup.hpp"
 #include "acyclic/reachability/reachability_checker.hpp"
 #include "acyclic/robot/kinematics.hpp"
-#include "acyclic/robot/robot_collision.hpp"
+#include "acyclic/robot/self_collision.hpp"
 #include "acyclic/scene/robot_scene.hpp"
 #include "acyclic/scene/scene_query.hpp"
 

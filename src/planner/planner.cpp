@@ -14,8 +14,10 @@
 #include "acyclic/core/stopwatch.hpp"
 #include "acyclic/core/termination.hpp"
 #include "acyclic/guide/guide_planner.hpp"
+#include "acyclic/planner/planner_setup.hpp"
 #include "acyclic/reachability/limb_self_collision.hpp"
 #include "acyclic/reachability/reachability_checker.hpp"
+#include "acyclic/reachability/rom_builder.hpp"
 #include "planner/attempts.hpp"
 
 namespace acyclic {

@@ -9,8 +9,14 @@
 
 #include "acyclic/core/error.hpp"
 
+#include "acyclic/contact/contact_generator.hpp"
+#include "acyclic/contact/contact_sequence_planner.hpp"
+#include "acyclic/guide/guide_planner.hpp"
 #include "acyclic/guide/terrain_orientation.hpp"
+#include "acyclic/reachability/reachability_checker.hpp"
 #include "acyclic/robot/kinematics.hpp"
+#include "acyclic/robot/robot_description.hpp"
+#include "acyclic/scene/scene.hpp"
 
 namespace acyclic {
 

@@ -10,6 +10,7 @@
 #include "acyclic/core/log.hpp"
 #include "acyclic/core/stopwatch.hpp"
 #include "acyclic/guide/guide_planner.hpp"
+#include "acyclic/planner/planner_setup.hpp"
 #include "acyclic/reachability/reachability_checker.hpp"
 #include "acyclic/scene/scene_query.hpp"
 #include "planner/attempts.hpp"

@@ -1,4 +1,4 @@
-#include "acyclic/robot/robot_collision.hpp"
+#include "acyclic/robot/self_collision.hpp"
 
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>

@@ -1,5 +1,10 @@
 #include "acyclic/scene/obstacle.hpp"
 
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/collision_object.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -178,6 +183,10 @@ Obstacle::Obstacle(const Obstacle& o)
       geometry_(o.geometry_),
       object_(std::make_unique<fcl::CollisionObjectd>(o.geometry_, o.X_WO_)),
       index_(-1) {}
+
+Obstacle::Obstacle(Obstacle&&) noexcept = default;
+Obstacle& Obstacle::operator=(Obstacle&&) noexcept = default;
+Obstacle::~Obstacle() = default;
 
 Obstacle& Obstacle::operator=(const Obstacle& o) {
   if (this != &o) {

@@ -1,5 +1,7 @@
 #include "acyclic/scene/scene.hpp"
 
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+
 #include "acyclic/core/error.hpp"
 
 namespace acyclic {

@@ -1,6 +1,8 @@
 #include "acyclic/scene/scene_edit.hpp"
 
 #include "acyclic/core/error.hpp"
+#include "acyclic/scene/obstacle.hpp"
+#include "acyclic/scene/scene.hpp"
 
 namespace acyclic {
 
@@ -59,6 +61,12 @@ void applyEdit(Scene& scene, const SceneEdit& edit) {
 
 void applyEdits(Scene& scene, const std::vector<SceneEdit>& edits) {
   for (const SceneEdit& e : edits) applyEdit(scene, e);
+}
+
+std::shared_ptr<const Scene> edited(const Scene& scene, const std::vector<SceneEdit>& edits) {
+  auto copy = std::make_shared<Scene>(scene.clone());
+  applyEdits(*copy, edits);
+  return copy;
 }
 
 }  // namespace acyclic

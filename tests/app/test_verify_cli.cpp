@@ -8,6 +8,7 @@
 
 #include "acyclic/io/plan_io.hpp"
 #include "acyclic/io/problem_io.hpp"
+#include "acyclic/robot/robot_description.hpp"
 #include "planner/plan_fixture.hpp"
 
 #include "app/cli_runner.hpp"

@@ -15,6 +15,8 @@
 #include <regex>
 
 #include "acyclic/io/problem_io.hpp"
+#include "acyclic/robot/robot_description.hpp"
+#include "acyclic/scene/scene.hpp"
 
 #include "app/cli_runner.hpp"
 

@@ -13,6 +13,7 @@
 #include "acyclic/core/rng.hpp"
 #include "acyclic/robot/kinematics.hpp"
 #include "acyclic/robot/robot_description.hpp"
+#include "acyclic/robot/self_collision.hpp"
 
 using namespace acyclic;
 

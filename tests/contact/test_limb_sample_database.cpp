@@ -1,6 +1,7 @@
 // The limb sample database: valid samples, heuristic inputs, memory budget, octree index and
 // the binary cache (round trip, stale and corrupt files rebuilt).
 #include <gtest/gtest.h>
+#include <octomap/OcTree.h>
 
 #include <atomic>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/files.hpp"
 #include "acyclic/robot/kinematics.hpp"
+#include "acyclic/robot/self_collision.hpp"
 #include "contact/contact_test_utils.hpp"
 
 using namespace acyclic;

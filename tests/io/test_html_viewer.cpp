@@ -11,6 +11,7 @@
 #include "acyclic/core/error.hpp"
 #include "acyclic/io/html_viewer.hpp"
 #include "acyclic/robot/kinematics.hpp"
+#include "acyclic/scene/scene.hpp"
 #include "io/viewer_page.hpp"
 #include "planner/plan_fixture.hpp"
 

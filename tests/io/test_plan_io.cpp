@@ -7,6 +7,7 @@
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/limits.hpp"
 #include "acyclic/io/plan_io.hpp"
+#include "acyclic/robot/robot_description.hpp"
 #include "planner/plan_fixture.hpp"
 
 using namespace acyclic;

@@ -4,6 +4,7 @@
 
 #include "acyclic/core/error.hpp"
 #include "acyclic/io/problem_io.hpp"
+#include "acyclic/scene/scene.hpp"
 
 using namespace acyclic;
 

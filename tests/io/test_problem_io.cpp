@@ -9,7 +9,11 @@
 #include <functional>
 
 #include "acyclic/core/error.hpp"
+#include "acyclic/guide/guide_planner.hpp"
 #include "acyclic/io/problem_io.hpp"
+#include "acyclic/reachability/reachability_checker.hpp"
+#include "acyclic/robot/robot_description.hpp"
+#include "acyclic/scene/scene.hpp"
 
 using namespace acyclic;
 

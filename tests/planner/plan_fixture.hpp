@@ -8,6 +8,8 @@
 #include "acyclic/planner/plan.hpp"
 #include "acyclic/planner/problem.hpp"
 #include "acyclic/robot/kinematics.hpp"
+#include "acyclic/robot/robot_description.hpp"
+#include "acyclic/scene/scene.hpp"
 
 namespace acyclic::test {
 

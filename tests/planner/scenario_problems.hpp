@@ -7,6 +7,8 @@
 
 #include "acyclic/core/se3.hpp"
 #include "acyclic/planner/problem.hpp"
+#include "acyclic/robot/robot_description.hpp"
+#include "acyclic/scene/scene.hpp"
 #include "acyclic/scene/scene_io.hpp"
 
 namespace acyclic::test {

@@ -57,8 +57,9 @@ TEST(Replanning, EditedSceneInvalidatesTheOldPlanAndTheReplanVerifies) {
         found = true;
       }
   ASSERT_TRUE(found);
-  applyEdit(*s.problem.scene,
-            SceneEdit::add(Obstacle::box("plate", Vec3(0.3, 0.3, 0.03), makeIso(spot + Vec3(0, 0, 0.015)))));
+  s.problem.scene =
+      edited(*s.problem.scene,
+             {SceneEdit::add(Obstacle::box("plate", Vec3(0.3, 0.3, 0.03), makeIso(spot + Vec3(0, 0, 0.015))))});
   const VerifyReport stale = verifyPlan(s.problem, old);
   EXPECT_FALSE(stale.ok()) << "the old plan should not fit the edited scene";
 
@@ -97,12 +98,12 @@ TEST(Replanning, LostSupportAndBadStateIndex) {
   EXPECT_THROW(replanner.replan(s.first.plan, static_cast<int>(s.first.plan.states.size())), InputError);
   EXPECT_THROW(replanner.replan(s.first.plan, -1), InputError);
   // The floor under state k's feet is removed (and replaced by one 1 m lower): invalid start.
-  applyEdit(*s.problem.scene, SceneEdit::move("floor", makeIso(Vec3(1, 0, -1.05))));
+  s.problem.scene = edited(*s.problem.scene, {SceneEdit::move("floor", makeIso(Vec3(1, 0, -1.05)))});
   PlanResult r = replanner.replan(s.first.plan, s.k);
   EXPECT_EQ(r.status, PlanStatus::InvalidStart);
   EXPECT_NE(r.message.find("no longer on obstacle 'floor' (moved)"), std::string::npos) << r.message;
   EXPECT_EQ(r.plan.states.size(), static_cast<std::size_t>(s.k) + 1);  // the prefix is still there
-  applyEdit(*s.problem.scene, SceneEdit::remove("floor"));
+  s.problem.scene = edited(*s.problem.scene, {SceneEdit::remove("floor")});
   r = replanner.replan(s.first.plan, s.k);
   EXPECT_EQ(r.status, PlanStatus::InvalidStart);
   EXPECT_NE(r.message.find("which the scene no longer has"), std::string::npos) << r.message;

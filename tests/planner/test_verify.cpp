@@ -5,6 +5,8 @@
 
 #include "acyclic/planner/verify.hpp"
 #include "acyclic/robot/kinematics.hpp"
+#include "acyclic/robot/robot_description.hpp"
+#include "acyclic/scene/scene.hpp"
 #include "planner/plan_fixture.hpp"
 #include "planner/report_dump.hpp"
 

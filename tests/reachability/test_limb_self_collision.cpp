@@ -8,7 +8,7 @@
 #include "acyclic/core/rng.hpp"
 #include "acyclic/reachability/limb_self_collision.hpp"
 #include "acyclic/robot/kinematics.hpp"
-#include "acyclic/robot/robot_collision.hpp"
+#include "acyclic/robot/self_collision.hpp"
 
 using namespace acyclic;
 

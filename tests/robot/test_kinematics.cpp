@@ -9,6 +9,7 @@
 #include "acyclic/robot/kinematics.hpp"
 #include "acyclic/robot/robot_description.hpp"
 #include "acyclic/robot/robot_model.hpp"
+#include "acyclic/robot/self_collision.hpp"
 #include "robot/robot_test_utils.hpp"
 
 // Counting allocator: malloc is interposed (Eigen allocates with malloc, operator new ends in

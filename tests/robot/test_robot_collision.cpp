@@ -9,7 +9,7 @@
 
 #include "acyclic/core/se3.hpp"
 #include "acyclic/robot/kinematics.hpp"
-#include "acyclic/robot/robot_collision.hpp"
+#include "acyclic/robot/self_collision.hpp"
 #include "robot/robot_test_utils.hpp"
 
 using namespace acyclic;

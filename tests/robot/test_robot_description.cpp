@@ -8,6 +8,7 @@
 #include "acyclic/core/files.hpp"
 #include "acyclic/robot/kinematics.hpp"
 #include "acyclic/robot/robot_description.hpp"
+#include "acyclic/robot/self_collision.hpp"
 #include "robot/robot_test_utils.hpp"
 
 using namespace acyclic;

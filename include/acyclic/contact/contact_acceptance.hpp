@@ -24,6 +24,8 @@
 #include <string>
 #include <vector>
 
+#include "acyclic/contact/contact_outcome.hpp"
+#include "acyclic/core/error.hpp"
 #include "acyclic/equilibrium/contact_set.hpp"
 #include "acyclic/equilibrium/static_equilibrium.hpp"
 #include "acyclic/robot/robot_description.hpp"
@@ -47,10 +49,6 @@ struct LimbContact {
 
 /// Adds a limb contact to an equilibrium contact set (a point, or the sole's 4 corners).
 void addToContactSet(const LimbContact& contact, ContactSet& set);
-
-enum class ContactStatus { Success, NoCandidates, Kinematic, Unsupported, Collision, Equilibrium };
-/// "success", "no_candidates", "kinematic", "unsupported", "collision", "equilibrium".
-const char* toString(ContactStatus status);
 
 /// Why a configuration (or a contact candidate) was rejected: the first failed test and what
 /// failed. Plain data (no allocation); describe() turns it into one line.

@@ -28,6 +28,7 @@
 
 #include "acyclic/contact/candidate_retrieval.hpp"
 #include "acyclic/contact/contact_acceptance.hpp"
+#include "acyclic/contact/contact_outcome.hpp"
 #include "acyclic/contact/heuristic.hpp"
 #include "acyclic/contact/limb_kinematics.hpp"
 #include "acyclic/contact/limb_sample_database.hpp"
@@ -69,14 +70,6 @@ struct ContactGeneratorParameters {
 
 /// The acceptance rule's parameters (contact_acceptance.hpp) of these generator parameters.
 AcceptanceParameters acceptanceParameters(const ContactGeneratorParameters& parameters);
-
-/// Outcome counts (the paper's Table III and its finer reasons).
-struct ContactOutcomeCounts {
-  long success = 0, noCandidates = 0, kinematic = 0, unsupported = 0, collision = 0, equilibrium = 0;
-  void record(ContactStatus status, long n = 1);
-  long total() const { return success + noCandidates + kinematic + unsupported + collision + equilibrium; }
-  ContactOutcomeCounts& operator+=(const ContactOutcomeCounts& o);
-};
 
 struct ContactRequest {
   const VecX* configuration = nullptr;                 ///< whole-body q (root + other limbs), size nq

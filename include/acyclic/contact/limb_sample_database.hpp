@@ -22,8 +22,6 @@
 /// `acyclic cache list`), written atomically; see
 /// docs/contact-generation.md for the layout. Stale (key mismatch) and corrupt (bad magic,
 /// version, size or checksum, truncated) files are detected and rebuilt with a warning.
-#include <octomap/OcTree.h>
-
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -34,6 +32,11 @@
 #include "acyclic/core/termination.hpp"
 #include "acyclic/core/types.hpp"
 #include "acyclic/robot/robot_description.hpp"
+
+namespace octomap {  // <octomap/OcTree.h>: only the database and its tests read the octree
+class OcTree;
+class OcTreeKey;
+}  // namespace octomap
 
 namespace acyclic {
 

@@ -17,6 +17,8 @@ namespace acyclic {
 std::string planToJson(const Plan& plan, const RobotModel& model);
 /// Writes planToJson atomically. @throws Error naming the file when it cannot be written.
 void writePlan(const Plan& plan, const RobotModel& model, const std::string& path);
+/// writePlan with `problem`'s robot model.
+void writePlan(const Plan& plan, const Problem& problem, const std::string& path);
 
 /// Reads a plan file against a robot model (configurations by joint name).
 /// @throws InputError naming the file and field: malformed JSON, missing fields, unknown

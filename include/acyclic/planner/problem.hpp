@@ -11,16 +11,22 @@
 #include <string>
 #include <vector>
 
-#include "acyclic/contact/contact_sequence_planner.hpp"
 #include "acyclic/core/error.hpp"
-#include "acyclic/guide/guide_planner.hpp"
-#include "acyclic/reachability/reachability_checker.hpp"
+#include "acyclic/core/types.hpp"
 #include "acyclic/reachability/root_configuration.hpp"
-#include "acyclic/robot/robot_description.hpp"
-#include "acyclic/scene/scene.hpp"
 #include "acyclic/scene/scene_edit.hpp"
+#include "acyclic/scene/surface_filter.hpp"
 
 namespace acyclic {
+
+// A Problem names these by pointer or as results; their headers are included by whoever reads
+// them (robot/robot_description.hpp, scene/scene.hpp, ...), so planner.hpp stays light.
+struct RobotDescription;
+class Scene;
+struct ReachabilityRequest;
+struct GuideParameters;
+struct ContactGeneratorParameters;
+struct SequencePlannerParameters;
 
 /// Parameters of the planner, with the defaults documented in docs/problem-format.md.
 struct ProblemParameters {
@@ -43,7 +49,7 @@ struct ProblemParameters {
   int threads = 1;                 ///< independent seeded attempts run in parallel; first success kept
   bool simplifyGuide = false;      ///< OMPL path shortening that keeps every state valid
   /// Guide motion validation: states every this much weighted distance along each edge.
-  double validationResolution = GuideParameters{}.validationResolution;
+  double validationResolution = 0.03;  ///< GuideParameters::validationResolution (the same default)
   /// `step: auto` (the default): the step derived from the planned limbs' reach (autoStep()),
   /// `step` is then set from it at load time. False: `step` as given.
   bool autoStep = true;
@@ -77,7 +83,7 @@ struct Problem {
   std::string name;  ///< from the file (default: the file name without extension)
   std::string file;  ///< the problem file, empty when built in code
   std::shared_ptr<const RobotDescription> robot;
-  std::shared_ptr<Scene> scene;
+  std::shared_ptr<const Scene> scene;
   std::string sceneFile;                ///< the scene file when the scene was given by file
   std::vector<int> limbs;               ///< limbs used (indices into robot->limbs), default all
   std::vector<std::string> heuristics;  ///< per robot limb (size robot->limbs): heuristic name in use

@@ -7,9 +7,10 @@
 /// databases, loaded once by Planner::prepare) and uses it for every replan of the session:
 /// they depend on the robot only, not on the scene, so an edit never invalidates them; the
 /// first plan can use the same set-up (Planner::solve(problem, setup)). The scene is the
-/// problem's (`problem.scene`), edited in place by the caller (scene_edit.hpp; its broad phase
-/// is updated incrementally); every replan builds its own reachability checker and contact
-/// planner over the scene as it is then.
+/// problem's (`problem.scene`, immutable and shared): after an edit the caller gives the problem
+/// the edited scene, `problem.scene = edited(*problem.scene, operations)` (scene_edit.hpp; the
+/// Replanner refers to the problem, so it sees the new scene); every replan builds its own
+/// reachability checker and contact planner over the scene as it is then.
 ///
 /// replan(current, k):
 ///  1. keeps states 0..k of `current` unchanged (the executed prefix, copied as they are);

@@ -30,7 +30,9 @@
 #include <utility>
 #include <vector>
 
+#include "acyclic/reachability/rom_parameters.hpp"
 #include "acyclic/robot/robot_description.hpp"
+#include "acyclic/robot/self_collision.hpp"
 
 namespace acyclic {
 
@@ -40,11 +42,6 @@ class ConvexSupport;  // src/reachability/convex_gjk.hpp
 /// 3: mesh pairs the GJK proof cannot separate go to the meshes directly (FCL's GJK on the
 /// hulls missed touching hulls of meshes that collide).
 inline constexpr int kSamplingCheckVersion = 3;
-
-enum class MeshTest {
-  Exact,  ///< hulls first, meshes when the hulls touch (the mesh-mesh verdict)
-  Hull,   ///< hulls only (conservative)
-};
 
 /// The hulls (and GJK supports) of a robot's geometries for the sampling check, each computed
 /// once on first use and then shared by every limb's model, the ROMs' and the databases' (qhull

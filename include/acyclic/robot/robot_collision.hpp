@@ -8,12 +8,8 @@
 /// Boxes, cylinders and spheres become FCL primitives (fcl::Boxd, Cylinderd along z,
 /// Sphered); meshes (core loadMesh with the URDF scale) become fcl::BVHModel<fcl::OBBRSSd>.
 /// Every geometry also carries a TriangleMesh in its own frame G (the mesh itself, or a
-/// tessellated primitive) for viewers and conservative bounding boxes.
-#include <fcl/geometry/collision_geometry.h>
-#include <fcl/narrowphase/collision_object.h>
-#include <fcl/narrowphase/collision_request.h>
-#include <fcl/narrowphase/collision_result.h>
-
+/// tessellated primitive) for viewers and conservative bounding boxes. The per-caller data and
+/// the self-collision test are in robot/self_collision.hpp (they hold FCL objects by value).
 #include <memory>
 #include <string>
 #include <utility>
@@ -22,6 +18,7 @@
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/mesh.hpp"
 #include "acyclic/core/types.hpp"
+#include "acyclic/detail/fcl_fwd.hpp"
 #include "acyclic/robot/kinematics.hpp"
 #include "acyclic/robot/robot_model.hpp"
 
@@ -80,50 +77,5 @@ class RobotCollisionModel {
   std::vector<std::pair<int, int>> pairs_;
   std::vector<std::pair<std::string, std::string>> disabled_;
 };
-
-/// Per-caller collision scratch: one fcl::CollisionObjectd per geometry (same order as
-/// RobotCollisionModel::geometries()), placed in world by update().
-struct RobotCollisionData {
-  explicit RobotCollisionData(const RobotCollisionModel& collisionModel);
-
-  std::vector<fcl::CollisionObjectd> objects;
-  /// Sets every object's world transform (and AABB) from forward kinematics; no allocation.
-  void update(const RobotModel& model, const RobotCollisionModel& collisionModel, const RobotData& kinematics);
-
-  // Scratch reused by selfCollision (no allocation per call once warmed up).
-  std::vector<char> mask;
-  fcl::CollisionRequestd request;
-  fcl::CollisionResultd result;
-};
-
-/// An optional proof stage of selfCollision (e.g. GJK on convex hulls): apart() is true only
-/// when pair `pair` (an index into RobotCollisionModel::selfCollisionPairs()) is known not to
-/// collide at the objects' current placements; the exact test is then skipped.
-class SelfCollisionPrefilter {
- public:
-  virtual bool apart(std::size_t pair, const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) = 0;
-
- protected:
-  ~SelfCollisionPrefilter() = default;
-};
-
-struct SelfCollisionRequest {
-  /// Optional subset of geometry ids: only pairs with at least one geometry in the subset are
-  /// tested (e.g. a moving limb against the whole robot). nullptr: all pairs.
-  const std::vector<int>* geometries = nullptr;
-  /// Optional proof stage run before each exact pair test (nullptr: none).
-  SelfCollisionPrefilter* prefilter = nullptr;
-};
-
-struct SelfCollisionResult {
-  bool collision = false;
-  int first = -1, second = -1;  ///< the first colliding pair found (geometry ids), -1 if none
-  int pairsTested = 0;
-};
-
-/// Self-collision test over the model's pairs, stopping at the first contact. Needs
-/// collisionData.update() for the current configuration.
-void selfCollision(const RobotModel& model, const RobotCollisionModel& collisionModel,
-                   RobotCollisionData& collisionData, const SelfCollisionRequest& request, SelfCollisionResult& result);
 
 }  // namespace acyclic

@@ -6,10 +6,6 @@
 /// meshes of more than kCompactBvhTriangles triangles). Obstacles are the contact surfaces of the paper's
 /// Section V (candidate contacts "within epsilon of an obstacle") and the obstacles the
 /// reachability condition (eq. 5) and the collision checks of Algorithm 1 avoid.
-#include <fcl/geometry/bvh/BVH_model.h>
-#include <fcl/math/bv/OBBRSS.h>
-#include <fcl/narrowphase/collision_object.h>
-
 #include <memory>
 #include <optional>
 #include <string>
@@ -18,6 +14,7 @@
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/mesh.hpp"
 #include "acyclic/core/types.hpp"
+#include "acyclic/detail/fcl_fwd.hpp"
 
 namespace acyclic {
 
@@ -75,9 +72,9 @@ class Obstacle {
   /// Copies share the (immutable) BVH and get their own collision object, not in any scene.
   Obstacle(const Obstacle& other);
   Obstacle& operator=(const Obstacle& other);
-  Obstacle(Obstacle&&) noexcept = default;
-  Obstacle& operator=(Obstacle&&) noexcept = default;
-  ~Obstacle() = default;
+  Obstacle(Obstacle&&) noexcept;
+  Obstacle& operator=(Obstacle&&) noexcept;
+  ~Obstacle();
 
   const std::string& name() const { return name_; }
   ObstacleKind kind() const { return kind_; }

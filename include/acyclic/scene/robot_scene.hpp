@@ -7,7 +7,7 @@
 /// during the guide path (Section IV).
 #include <vector>
 
-#include "acyclic/robot/robot_collision.hpp"
+#include "acyclic/robot/self_collision.hpp"
 #include "acyclic/scene/scene_query.hpp"
 
 namespace acyclic {

@@ -5,8 +5,6 @@
 /// dynamic AABB tree as broad phase. Obstacles can be added, removed and moved after
 /// construction (the replanning scenario of Section VIII edits the scene and replans); each
 /// edit updates the broad phase incrementally instead of rebuilding it.
-#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
-
 #include <memory>
 #include <string>
 #include <unordered_map>

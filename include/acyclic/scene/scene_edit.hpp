@@ -10,9 +10,12 @@
 #include <vector>
 
 #include "acyclic/core/error.hpp"
-#include "acyclic/scene/scene.hpp"
+#include "acyclic/core/types.hpp"
 
 namespace acyclic {
+
+class Obstacle;  // acyclic/scene/obstacle.hpp
+class Scene;     // acyclic/scene/scene.hpp
 
 struct SceneEdit {
   enum class Kind { Add, Remove, Move };
@@ -34,5 +37,9 @@ const char* toString(SceneEdit::Kind kind);
 void applyEdit(Scene& scene, const SceneEdit& edit);
 /// Applies the edits in order; on an error the edits before it stay applied.
 void applyEdits(Scene& scene, const std::vector<SceneEdit>& edits);
+/// A new scene: a copy of `scene` with the edits applied in order (`scene` is unchanged). How a
+/// Problem's scene, shared and immutable (Problem::scene), is edited: problem.scene =
+/// edited(*problem.scene, edit.operations). @throws InputError as applyEdit (no scene returned).
+std::shared_ptr<const Scene> edited(const Scene& scene, const std::vector<SceneEdit>& edits);
 
 }  // namespace acyclic
