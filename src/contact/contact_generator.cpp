@@ -61,6 +61,26 @@ struct ContactGenerator::Scratch {
   EquilibriumResult eqr;
   VecX q;
   LimbVector ql;
+
+  struct Better {  // heap: best on top
+    bool operator()(const Ranked& a, const Ranked& b) const {
+      return a.score < b.score || (a.score == b.score && a.sample > b.sample);
+    }
+  };
+  static double scoreOf(double x) { return std::isnan(x) ? -std::numeric_limits<double>::infinity() : x; }
+
+  // The steps of generate (the paper's GenerateContact), on this scratch.
+  void rankBlockSamples(const LimbSampleDatabase& db, const Heuristic& h);
+  int rankCandidates(const LimbSampleDatabase& db, const Heuristic& h, const Scene& scene, const RobotModel& model,
+                     const ContactRequest& req, const Iso3& X_WL, const ContactGeneratorParameters& parameters);
+  const Candidate* nextLazyCandidate(const LimbSampleDatabase& db, const Scene& scene, const Iso3& X_WL, double epsilon,
+                                     Candidate& out, ContactResult& result);
+  const Candidate* nextCandidate(bool lazy, const LimbSampleDatabase& db, const Scene& scene, const Iso3& X_WL,
+                                 double epsilon, std::size_t& next, Candidate& out, ContactResult& result);
+  bool reachCandidate(const LimbSampleDatabase& db, LimbChain& chain, const Limb& limb, const Candidate& cand,
+                      const ContactGeneratorParameters& parameters, IkResult& ik, Rejection& why);
+  void placeContact(LimbChain& chain, const Candidate& cand, const Scene& scene, double defaultFriction,
+                    LimbContact& contact);
 };
 
 AcceptanceParameters acceptanceParameters(const ContactGeneratorParameters& p) {
@@ -153,26 +173,179 @@ int stageRank(ContactStatus s) {
   }
   return 0;
 }
-}  // namespace
 
-void ContactGenerator::generate(const ContactRequest& req, ContactResult& result) {
-  const RobotModel& model = description_.model;
+// The request's limb database, after the request is checked.
+const LimbSampleDatabase& requestedDatabase(const RobotDescription& d,
+                                            const std::vector<const LimbSampleDatabase*>& databases,
+                                            const ContactRequest& req) {
+  const RobotModel& model = d.model;
   if (!req.configuration || req.configuration->size() != model.nq())
     throw InputError("", "configuration", "expected a configuration of size " + std::to_string(model.nq()));
-  if (req.limb < 0 || req.limb >= static_cast<int>(description_.limbs.size()))
+  if (req.limb < 0 || req.limb >= static_cast<int>(d.limbs.size()))
     throw InputError("", "limb", "no limb " + std::to_string(req.limb));
   const auto L = static_cast<std::size_t>(req.limb);
-  const LimbSampleDatabase* db = databases_[L];
-  if (!db) throw InputError("", "limb", "limb '" + description_.limbs[L].name + "' has no sample database");
-  Scratch& s = *s_;
-  const Limb& limb = description_.limbs[L];
-  LimbChain& chain = s.chains[L];
+  const LimbSampleDatabase* db = databases[L];
+  if (!db) throw InputError("", "limb", "limb '" + d.limbs[L].name + "' has no sample database");
+  return *db;
+}
+
+// The contact a limb makes, before it is placed.
+LimbContact unplacedContact(int limbIndex, const Limb& limb) {
+  LimbContact contact;
+  contact.limb = limbIndex;
+  contact.type = limb.contactType;
+  contact.halfSize = 0.5 * limb.soleSize;
+  return contact;
+}
+
+// A rejected candidate counted; its rejection kept when it went at least as far as any before.
+void recordRejection(const Rejection& why, ContactStatus& furthest, ContactResult& result) {
+  result.rejected.record(why.status);
+  if (stageRank(why.status) >= stageRank(furthest)) {
+    furthest = why.status;
+    result.why = why;
+  }
+}
+
+void recordSuccess(const VecX& q, const LimbContact& contact, int sample, ContactResult& result) {
+  result.status = ContactStatus::Success;
+  result.configuration = q;
+  result.contact = contact;
+  result.sample = sample;
+  result.why = Rejection();
+}
+
+void resetResult(ContactResult& result) {
   result.status = ContactStatus::NoCandidates;
   result.sample = -1;
   result.candidates = result.tried = 0;
   result.rejected = ContactOutcomeCounts();
   result.ik = IkResult();
   result.why = Rejection();
+}
+}  // namespace
+
+// Lazy ranking. The score does not depend on the surface: rank every sample of the blocks near
+// the scene, and run the exact surface test only on those popped in order (the same sequence
+// as ranking the exact candidates).
+void ContactGenerator::Scratch::rankBlockSamples(const LimbSampleDatabase& db, const Heuristic& h) {
+  heap.clear();
+  const HeuristicContext none;
+  for (std::size_t b = 0; b < cq.blocks.size(); ++b) {
+    for (int i = cq.blocks[b].first; i < cq.blocks[b].last; ++i)
+      heap.push_back({scoreOf(h.score(db, i, none)), i, static_cast<int>(b)});
+  }
+  std::make_heap(heap.begin(), heap.end(), Better());
+}
+
+// Eager ranking: each exact candidate scored in its context (the root's motion, the surface
+// normal and friction, in L). @return the number of candidates to try.
+int ContactGenerator::Scratch::rankCandidates(const LimbSampleDatabase& db, const Heuristic& h, const Scene& scene,
+                                              const RobotModel& model, const ContactRequest& req, const Iso3& X_WL,
+                                              const ContactGeneratorParameters& parameters) {
+  const Mat3 R_LW = X_WL.linear().transpose();
+  HeuristicContext ctx;
+  if (req.hasPreviousRoot) {
+    const Vec3 d = rootPlacement(model, q).translation() - req.previousRoot;
+    if (d.norm() > 1e-12) ctx.motion = R_LW * d.normalized();
+  }
+  heap.clear();
+  for (std::size_t c = 0; c < cand.candidates.size(); ++c) {
+    const CandidateRef& ref = cand.candidates[c];
+    const CandidateQueryData::Triangle& T = cq.triangles[static_cast<std::size_t>(ref.triangle)];
+    ctx.normal = R_LW * T.nW;
+    const auto& f = scene.obstacle(static_cast<std::size_t>(T.obstacle)).friction();
+    ctx.mu = f ? *f : parameters.defaultFriction;
+    heap.push_back({scoreOf(h.score(db, ref.sample, ctx)), ref.sample, static_cast<int>(c)});
+  }
+  // Only the first maxCandidates are ever tried: a partial sort orders just those (best
+  // score first, ties to the lower sample index).
+  const int tries = std::min<int>(std::max(0, parameters.maxCandidates), static_cast<int>(heap.size()));
+  std::partial_sort(heap.begin(), heap.begin() + tries, heap.end(),
+                    [](const Ranked& a, const Ranked& b) { return Better()(b, a); });
+  return tries;
+}
+
+// The best-ranked block sample left that passes the exact surface test (into `out`), or
+// nullptr when none is left.
+const Candidate* ContactGenerator::Scratch::nextLazyCandidate(const LimbSampleDatabase& db, const Scene& scene,
+                                                              const Iso3& X_WL, double epsilon, Candidate& out,
+                                                              ContactResult& result) {
+  while (!heap.empty()) {
+    std::pop_heap(heap.begin(), heap.end(), Better());
+    const Ranked top = heap.back();
+    heap.pop_back();
+    if (evaluateCandidate(db, scene, X_WL, epsilon, cq, top.block, top.sample, out)) {
+      ++result.candidates;
+      return &out;
+    }
+  }
+  return nullptr;
+}
+
+// The next candidate to try (into `out`): the lazy ranking's next that passes the exact
+// surface test (nullptr when none is left), or the eager ranking's next one.
+const Candidate* ContactGenerator::Scratch::nextCandidate(bool lazy, const LimbSampleDatabase& db, const Scene& scene,
+                                                          const Iso3& X_WL, double epsilon, std::size_t& next,
+                                                          Candidate& out, ContactResult& result) {
+  if (lazy) return nextLazyCandidate(db, scene, X_WL, epsilon, out, result);
+  resolveCandidate(db, X_WL, cq, cand.candidates[static_cast<std::size_t>(heap[next++].block)], out);
+  return &out;
+}
+
+// The limb on a candidate: the sample's joints, the contact normal within maxNormalDeviation of
+// the surface normal, then the IK onto the point (and the normal: surface contacts) within the
+// joint limits. false with the kinematic rejection in `why` (its status already Kinematic).
+bool ContactGenerator::Scratch::reachCandidate(const LimbSampleDatabase& db, LimbChain& chain, const Limb& limb,
+                                               const Candidate& cand, const ContactGeneratorParameters& parameters,
+                                               IkResult& ik, Rejection& why) {
+  db.joints(cand.sample, ql);
+  chain.update(ql);
+  IkTarget target;
+  target.position = cand.point;
+  if (limb.contactType == ContactType::Surface) {
+    target.kind = IkTarget::Kind::Pose;
+    target.rotation = alignContactRotation(chain.X_WC().linear(), cand.normal);
+  }
+  const double alignment =
+      limb.contactType == ContactType::Surface ? chain.X_WC().linear().col(2).dot(cand.normal) : 1.0;
+  const bool aligned = alignment >= std::cos(parameters.maxNormalDeviation);
+  if (!aligned) {
+    why.normalDeviation = std::acos(std::clamp(alignment, -1.0, 1.0));
+    return false;
+  }
+  if (!(solveIk(chain, target, parameters.ik, ql, ik) && chain.withinLimits(ql))) {
+    kinematicRejection(chain, limb, ql, ik, why);
+    return false;
+  }
+  return true;
+}
+
+// The reached posture into q, and the contact it makes.
+void ContactGenerator::Scratch::placeContact(LimbChain& chain, const Candidate& cand, const Scene& scene,
+                                             double defaultFriction, LimbContact& contact) {
+  chain.set(ql, q);
+  chain.update(ql);
+  // The contact frame: on the surface point, z = the surface normal (the IK reached both
+  // within tolerance; the exact values are what the equilibrium and the plan use).
+  const Mat3 R = alignContactRotation(chain.X_WC().linear(), cand.normal);
+  contact.X_WC = Iso3::Identity();
+  contact.X_WC.linear() = R;
+  contact.X_WC.translation() = cand.point;
+  const auto& f = scene.obstacle(static_cast<std::size_t>(cand.obstacle)).friction();
+  contact.mu = f ? *f : defaultFriction;
+  contact.obstacle = cand.obstacle;
+  contact.triangle = cand.triangle;
+}
+
+void ContactGenerator::generate(const ContactRequest& req, ContactResult& result) {
+  const LimbSampleDatabase& db = requestedDatabase(description_, databases_, req);
+  const RobotModel& model = description_.model;
+  const auto L = static_cast<std::size_t>(req.limb);
+  Scratch& s = *s_;
+  const Limb& limb = description_.limbs[L];
+  LimbChain& chain = s.chains[L];
+  resetResult(result);
 
   s.q = *req.configuration;
   forwardKinematics(model, s.data, s.q);
@@ -185,130 +358,43 @@ void ContactGenerator::generate(const ContactRequest& req, ContactResult& result
   }
   const Heuristic& h = *heuristics_[L];
   const bool lazy = !h.usesContext();
-  auto better = [](const Scratch::Ranked& a, const Scratch::Ranked& b) {
-    return a.score < b.score || (a.score == b.score && a.sample > b.sample);  // heap: best on top
-  };
-  auto scoreOf = [](double x) { return std::isnan(x) ? -std::numeric_limits<double>::infinity() : x; };
   int tries = 0;
   if (lazy) {
-    // The score does not depend on the surface: rank every sample of the blocks near the
-    // scene, and run the exact surface test only on those popped in order (the same sequence
-    // as ranking the exact candidates).
     creq.blockLevels = parameters_.lazyBlockLevels;
-    collectCandidateBlocks(*db, scene_, X_WL, creq, s.cand, s.cq);
-    s.heap.clear();
-    const HeuristicContext none;
-    for (std::size_t b = 0; b < s.cq.blocks.size(); ++b) {
-      for (int i = s.cq.blocks[b].first; i < s.cq.blocks[b].last; ++i)
-        s.heap.push_back({scoreOf(h.score(*db, i, none)), i, static_cast<int>(b)});
-    }
-    std::make_heap(s.heap.begin(), s.heap.end(), better);
+    collectCandidateBlocks(db, scene_, X_WL, creq, s.cand, s.cq);
+    s.rankBlockSamples(db, h);
     tries = std::max(0, parameters_.maxCandidates);
   } else {
-    findCandidates(*db, scene_, X_WL, creq, s.cand, s.cq);
+    findCandidates(db, scene_, X_WL, creq, s.cand, s.cq);
     result.candidates = static_cast<int>(s.cand.candidates.size());
     if (s.cand.candidates.empty()) {
       counts_.record(result.status);
       return;
     }
-    const Mat3 R_LW = X_WL.linear().transpose();
-    HeuristicContext ctx;
-    if (req.hasPreviousRoot) {
-      const Vec3 d = rootPlacement(model, s.q).translation() - req.previousRoot;
-      if (d.norm() > 1e-12) ctx.motion = R_LW * d.normalized();
-    }
-    s.heap.clear();
-    for (std::size_t c = 0; c < s.cand.candidates.size(); ++c) {
-      const CandidateRef& cand = s.cand.candidates[c];
-      const CandidateQueryData::Triangle& T = s.cq.triangles[static_cast<std::size_t>(cand.triangle)];
-      ctx.normal = R_LW * T.nW;
-      const auto& f = scene_.obstacle(static_cast<std::size_t>(T.obstacle)).friction();
-      ctx.mu = f ? *f : parameters_.defaultFriction;
-      s.heap.push_back({scoreOf(h.score(*db, cand.sample, ctx)), cand.sample, static_cast<int>(c)});
-    }
-    // Only the first maxCandidates are ever tried: a partial sort orders just those (best
-    // score first, ties to the lower sample index).
-    tries = std::min<int>(std::max(0, parameters_.maxCandidates), static_cast<int>(s.heap.size()));
-    std::partial_sort(s.heap.begin(), s.heap.begin() + tries, s.heap.end(),
-                      [&](const Scratch::Ranked& a, const Scratch::Ranked& b) { return better(b, a); });
+    tries = s.rankCandidates(db, h, scene_, model, req, X_WL, parameters_);
   }
 
+  // The candidates in order until one is accepted.
   ContactStatus furthest = ContactStatus::NoCandidates;
-  LimbContact contact;
-  contact.limb = req.limb;
-  contact.type = limb.contactType;
-  contact.halfSize = 0.5 * limb.soleSize;
-  Candidate lazyCandidate;
+  LimbContact contact = unplacedContact(req.limb, limb);
+  Candidate resolved;
   std::size_t next = 0;
   while (result.tried < tries) {
-    const Candidate* pc = nullptr;
-    if (lazy) {
-      while (!s.heap.empty() && !pc) {
-        std::pop_heap(s.heap.begin(), s.heap.end(), better);
-        const Scratch::Ranked top = s.heap.back();
-        s.heap.pop_back();
-        if (evaluateCandidate(*db, scene_, X_WL, creq.epsilon, s.cq, top.block, top.sample, lazyCandidate)) {
-          pc = &lazyCandidate;
-          ++result.candidates;
-        }
-      }
-      if (!pc) break;
-    } else {
-      resolveCandidate(*db, X_WL, s.cq, s.cand.candidates[static_cast<std::size_t>(s.heap[next++].block)],
-                       lazyCandidate);
-      pc = &lazyCandidate;
-    }
+    const Candidate* pc = s.nextCandidate(lazy, db, scene_, X_WL, creq.epsilon, next, resolved, result);
+    if (!pc) break;
     const Candidate& cand = *pc;
     ++result.tried;
-    db->joints(cand.sample, s.ql);
-    chain.update(s.ql);
-    IkTarget target;
-    target.position = cand.point;
-    if (limb.contactType == ContactType::Surface) {
-      target.kind = IkTarget::Kind::Pose;
-      target.rotation = alignContactRotation(chain.X_WC().linear(), cand.normal);
-    }
     Rejection why;
     why.status = ContactStatus::Kinematic;
-    const double alignment =
-        limb.contactType == ContactType::Surface ? chain.X_WC().linear().col(2).dot(cand.normal) : 1.0;
-    const bool aligned = alignment >= std::cos(parameters_.maxNormalDeviation);
-    bool ok = false;
-    if (!aligned) {
-      why.normalDeviation = std::acos(std::clamp(alignment, -1.0, 1.0));
-    } else if (!(solveIk(chain, target, parameters_.ik, s.ql, result.ik) && chain.withinLimits(s.ql))) {
-      kinematicRejection(chain, limb, s.ql, result.ik, why);
-    } else {
-      ok = true;
-    }
-    if (ok) {
-      chain.set(s.ql, s.q);
-      chain.update(s.ql);
-      // The contact frame: on the surface point, z = the surface normal (the IK reached both
-      // within tolerance; the exact values are what the equilibrium and the plan use).
-      const Mat3 R = alignContactRotation(chain.X_WC().linear(), cand.normal);
-      contact.X_WC = Iso3::Identity();
-      contact.X_WC.linear() = R;
-      contact.X_WC.translation() = cand.point;
-      const auto& f = scene_.obstacle(static_cast<std::size_t>(cand.obstacle)).friction();
-      contact.mu = f ? *f : parameters_.defaultFriction;
-      contact.obstacle = cand.obstacle;
-      contact.triangle = cand.triangle;
+    if (s.reachCandidate(db, chain, limb, cand, parameters_, result.ik, why)) {
+      s.placeContact(chain, cand, scene_, parameters_.defaultFriction, contact);
       if (accept(req.limb, contact, true, true, req.contacts, why, result)) {
-        result.status = ContactStatus::Success;
-        result.configuration = s.q;
-        result.contact = contact;
-        result.sample = cand.sample;
-        result.why = Rejection();
+        recordSuccess(s.q, contact, cand.sample, result);
         counts_.record(result.status);
         return;
       }
     }
-    result.rejected.record(why.status);
-    if (stageRank(why.status) >= stageRank(furthest)) {
-      furthest = why.status;
-      result.why = why;
-    }
+    recordRejection(why, furthest, result);
   }
   result.status = result.candidates == 0 ? ContactStatus::NoCandidates : furthest;
   counts_.record(result.status);
