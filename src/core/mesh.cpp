@@ -206,39 +206,76 @@ bool readSimpleObj(const std::string& b, TriangleMesh& out) {
   return true;
 }
 
-// PLY with exactly the elements `vertex` (float or double x, y, z first, other scalar
-// properties after) and `face` (one list property), ASCII or binary little endian.
-bool readPly(const std::string& b, TriangleMesh& out) {
-  if (b.compare(0, 4, "ply\n") != 0 && b.compare(0, 5, "ply\r\n") != 0) return false;
-  const std::size_t headerEnd = b.find("end_header");
-  if (headerEnd == std::string::npos) return false;
-  std::istringstream header(b.substr(0, headerEnd));
-  std::string line, format;
+// Bytes of a PLY scalar type (0: not a scalar type).
+int plyTypeSize(const std::string& t) {
+  if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+  if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+  if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32") return 4;
+  if (t == "double" || t == "float64") return 8;
+  return 0;
+}
+
+// A PLY scalar of type t at q (binary little endian).
+double plyScalar(const char* q, const std::string& t) {
+  if (t == "float" || t == "float32") {
+    float f;
+    std::memcpy(&f, q, 4);
+    return f;
+  }
+  if (t == "double" || t == "float64") {
+    double d;
+    std::memcpy(&d, q, 8);
+    return d;
+  }
+  if (t == "char" || t == "int8") return static_cast<double>(static_cast<signed char>(*q));
+  if (t == "uchar" || t == "uint8") return static_cast<double>(static_cast<unsigned char>(*q));
+  if (t == "short" || t == "int16") {
+    std::int16_t v;
+    std::memcpy(&v, q, 2);
+    return v;
+  }
+  if (t == "ushort" || t == "uint16") {
+    std::uint16_t v;
+    std::memcpy(&v, q, 2);
+    return v;
+  }
+  if (t == "int" || t == "int32") {
+    std::int32_t v;
+    std::memcpy(&v, q, 4);
+    return v;
+  }
+  std::uint32_t v;
+  std::memcpy(&v, q, 4);
+  return v;
+}
+
+// What readPly reads of a PLY header.
+struct PlyHeader {
+  std::string format;
   std::size_t nv = 0, nf = 0;
   std::vector<std::string> vertexTypes;
   std::string countType, indexType;
+};
+
+// The header (the text before end_header): false unless it has the elements readPly reads.
+bool readPlyHeader(const std::string& text, PlyHeader& h) {
+  std::istringstream header(text);
+  std::string line;
   int element = 0;  // 1 vertex, 2 face
-  auto size = [](const std::string& t) -> int {
-    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
-    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
-    if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32") return 4;
-    if (t == "double" || t == "float64") return 8;
-    return 0;
-  };
   while (std::getline(header, line)) {
     std::istringstream ls(line);
     std::string w;
     ls >> w;
     if (w == "format") {
-      ls >> format;
+      ls >> h.format;
     } else if (w == "element") {
       std::string name;
       std::size_t count = 0;
       ls >> name >> count;
       if (name == "vertex" && element == 0) {
-        element = 1, nv = count;
+        element = 1, h.nv = count;
       } else if (name == "face" && element == 1) {
-        element = 2, nf = count;
+        element = 2, h.nf = count;
       } else {
         return false;
       }
@@ -246,12 +283,14 @@ bool readPly(const std::string& b, TriangleMesh& out) {
       std::string t;
       ls >> t;
       if (element == 1) {
-        if (t == "list" || size(t) == 0) return false;
-        vertexTypes.push_back(t);
+        if (t == "list" || plyTypeSize(t) == 0) return false;
+        h.vertexTypes.push_back(t);
       } else if (element == 2) {
-        if (t != "list" || !indexType.empty()) return false;
-        ls >> countType >> indexType;
-        if (size(countType) == 0 || size(indexType) == 0 || indexType == "float" || indexType == "double") return false;
+        if (t != "list" || !h.indexType.empty()) return false;
+        ls >> h.countType >> h.indexType;
+        if (plyTypeSize(h.countType) == 0 || plyTypeSize(h.indexType) == 0 || h.indexType == "float" ||
+            h.indexType == "double")
+          return false;
       } else {
         return false;
       }
@@ -259,106 +298,95 @@ bool readPly(const std::string& b, TriangleMesh& out) {
       return false;
     }
   }
-  if (vertexTypes.size() < 3 || indexType.empty()) return false;
+  if (h.vertexTypes.size() < 3 || h.indexType.empty()) return false;
   for (int k = 0; k < 3; ++k)
-    if (vertexTypes[k] != "float" && vertexTypes[k] != "double" && vertexTypes[k] != "float32" &&
-        vertexTypes[k] != "float64")
+    if (h.vertexTypes[k] != "float" && h.vertexTypes[k] != "double" && h.vertexTypes[k] != "float32" &&
+        h.vertexTypes[k] != "float64")
       return false;
-  std::size_t pos = b.find('\n', headerEnd);
-  if (pos == std::string::npos) return false;
-  ++pos;
-  out.vertices.reserve(nv);
-  out.triangles.reserve(nf);
+  return true;
+}
+
+// The ASCII body from b[pos].
+bool readPlyAscii(const std::string& b, std::size_t pos, const PlyHeader& h, TriangleMesh& out) {
   std::vector<long> poly;
-  if (format == "ascii") {
-    const char* p = b.c_str() + pos;
-    const char* end = b.c_str() + b.size();
-    for (std::size_t i = 0; i < nv; ++i) {
-      double v[3], skip;
-      for (double& c : v)
-        if (!parseDouble(p, end, c)) return false;
-      for (std::size_t k = 3; k < vertexTypes.size(); ++k)
-        if (!parseDouble(p, end, skip)) return false;
-      out.vertices.emplace_back(v[0], v[1], v[2]);
-    }
-    for (std::size_t i = 0; i < nf; ++i) {
-      long n;
-      while (p < end && (*p == '\n' || *p == ' ')) ++p;
-      if (!parseLong(p, end, n) || n < 0) return false;
-      poly.resize(static_cast<std::size_t>(n));
-      for (long& k : poly) {
-        while (p < end && *p == '\n') ++p;
-        if (!parseLong(p, end, k) || k < 0 || k >= static_cast<long>(nv)) return false;
-      }
-      for (std::size_t k = 2; k < poly.size(); ++k)
-        out.triangles.emplace_back(static_cast<int>(poly[0]), static_cast<int>(poly[k - 1]), static_cast<int>(poly[k]));
-    }
-    return true;
+  const char* p = b.c_str() + pos;
+  const char* end = b.c_str() + b.size();
+  for (std::size_t i = 0; i < h.nv; ++i) {
+    double v[3], skip;
+    for (double& c : v)
+      if (!parseDouble(p, end, c)) return false;
+    for (std::size_t k = 3; k < h.vertexTypes.size(); ++k)
+      if (!parseDouble(p, end, skip)) return false;
+    out.vertices.emplace_back(v[0], v[1], v[2]);
   }
-  if (format != "binary_little_endian") return false;
-  auto scalar = [](const char* q, const std::string& t) -> double {
-    if (t == "float" || t == "float32") {
-      float f;
-      std::memcpy(&f, q, 4);
-      return f;
+  for (std::size_t i = 0; i < h.nf; ++i) {
+    long n;
+    while (p < end && (*p == '\n' || *p == ' ')) ++p;
+    if (!parseLong(p, end, n) || n < 0) return false;
+    poly.resize(static_cast<std::size_t>(n));
+    for (long& k : poly) {
+      while (p < end && *p == '\n') ++p;
+      if (!parseLong(p, end, k) || k < 0 || k >= static_cast<long>(h.nv)) return false;
     }
-    if (t == "double" || t == "float64") {
-      double d;
-      std::memcpy(&d, q, 8);
-      return d;
-    }
-    if (t == "char" || t == "int8") return static_cast<double>(static_cast<signed char>(*q));
-    if (t == "uchar" || t == "uint8") return static_cast<double>(static_cast<unsigned char>(*q));
-    if (t == "short" || t == "int16") {
-      std::int16_t v;
-      std::memcpy(&v, q, 2);
-      return v;
-    }
-    if (t == "ushort" || t == "uint16") {
-      std::uint16_t v;
-      std::memcpy(&v, q, 2);
-      return v;
-    }
-    if (t == "int" || t == "int32") {
-      std::int32_t v;
-      std::memcpy(&v, q, 4);
-      return v;
-    }
-    std::uint32_t v;
-    std::memcpy(&v, q, 4);
-    return v;
-  };
+    for (std::size_t k = 2; k < poly.size(); ++k)
+      out.triangles.emplace_back(static_cast<int>(poly[0]), static_cast<int>(poly[k - 1]), static_cast<int>(poly[k]));
+  }
+  return true;
+}
+
+// The binary little-endian body from b[pos].
+bool readPlyBinary(const std::string& b, std::size_t pos, const PlyHeader& h, TriangleMesh& out) {
+  std::vector<long> poly;
   std::size_t stride = 0;
-  for (const auto& t : vertexTypes) stride += static_cast<std::size_t>(size(t));
-  if (pos + nv * stride > b.size()) return false;
+  for (const auto& t : h.vertexTypes) stride += static_cast<std::size_t>(plyTypeSize(t));
+  if (pos + h.nv * stride > b.size()) return false;
   const char* p = b.data() + pos;
-  for (std::size_t i = 0; i < nv; ++i, p += stride) {
+  for (std::size_t i = 0; i < h.nv; ++i, p += stride) {
     const char* q = p;
     double v[3];
     for (int k = 0; k < 3; ++k) {
-      v[k] = scalar(q, vertexTypes[static_cast<std::size_t>(k)]);
-      q += size(vertexTypes[static_cast<std::size_t>(k)]);
+      v[k] = plyScalar(q, h.vertexTypes[static_cast<std::size_t>(k)]);
+      q += plyTypeSize(h.vertexTypes[static_cast<std::size_t>(k)]);
     }
     out.vertices.emplace_back(v[0], v[1], v[2]);
   }
   const char* end = b.data() + b.size();
-  const std::size_t cs = static_cast<std::size_t>(size(countType)), is = static_cast<std::size_t>(size(indexType));
-  for (std::size_t i = 0; i < nf; ++i) {
+  const std::size_t cs = static_cast<std::size_t>(plyTypeSize(h.countType));
+  const std::size_t is = static_cast<std::size_t>(plyTypeSize(h.indexType));
+  for (std::size_t i = 0; i < h.nf; ++i) {
     if (p + cs > end) return false;
-    const double n = scalar(p, countType);
+    const double n = plyScalar(p, h.countType);
     p += cs;
     if (n < 0 || p + static_cast<std::size_t>(n) * is > end) return false;
     poly.resize(static_cast<std::size_t>(n));
     for (long& k : poly) {
-      const double d = scalar(p, indexType);
+      const double d = plyScalar(p, h.indexType);
       p += is;
-      if (d < 0 || d >= static_cast<double>(nv)) return false;
+      if (d < 0 || d >= static_cast<double>(h.nv)) return false;
       k = static_cast<long>(d);
     }
     for (std::size_t k = 2; k < poly.size(); ++k)
       out.triangles.emplace_back(static_cast<int>(poly[0]), static_cast<int>(poly[k - 1]), static_cast<int>(poly[k]));
   }
   return true;
+}
+
+// PLY with exactly the elements `vertex` (float or double x, y, z first, other scalar
+// properties after) and `face` (one list property), ASCII or binary little endian.
+bool readPly(const std::string& b, TriangleMesh& out) {
+  if (b.compare(0, 4, "ply\n") != 0 && b.compare(0, 5, "ply\r\n") != 0) return false;
+  const std::size_t headerEnd = b.find("end_header");
+  if (headerEnd == std::string::npos) return false;
+  PlyHeader h;
+  if (!readPlyHeader(b.substr(0, headerEnd), h)) return false;
+  std::size_t pos = b.find('\n', headerEnd);
+  if (pos == std::string::npos) return false;
+  ++pos;
+  out.vertices.reserve(h.nv);
+  out.triangles.reserve(h.nf);
+  if (h.format == "ascii") return readPlyAscii(b, pos, h, out);
+  if (h.format != "binary_little_endian") return false;
+  return readPlyBinary(b, pos, h, out);
 }
 
 bool readNative(const std::string& path, int maxTriangles, TriangleMesh& out) {
