@@ -235,13 +235,9 @@ void readEdits(const YamlReader& list, const std::string& baseDir, Problem& p) {
   }
 }
 
-Problem parse(const YamlReader& top, const std::string& file) {
-  top.checkKeys({"name", "robot", "scene", "obstacles", "limbs", "start", "goal", "bounds", "parameters", "heuristics",
-                 "required_limbs", "surface_filters", "edits"});
-  Problem p;
-  p.file = file;
+// `name`: it makes the default output file name (<name>.plan.json) and appears in messages.
+void readName(const YamlReader& top, const std::string& file, Problem& p) {
   p.name = top.getString("name", std::filesystem::path(file).stem().string());
-  // The name makes the default output file name (<name>.plan.json) and appears in messages.
   if (top.has("name")) {
     if (p.name.size() > limits::kMaxNameLength)
       top["name"].fail("a name of " + std::to_string(p.name.size()) + " characters, expected at most " +
@@ -249,14 +245,19 @@ Problem parse(const YamlReader& top, const std::string& file) {
     if (p.name.empty() || p.name.find_first_of("/\\") != std::string::npos || p.name.find('\0') != std::string::npos)
       top["name"].fail("expected a non-empty name without '/' (it names the output file)");
   }
+}
 
+// `robot`: the robot description file (relative to the problem file).
+void readRobot(const YamlReader& top, const std::string& file, Problem& p) {
   const YamlReader robotNode = top["robot"];
   const std::string robotPath = resolveRelativeTo(file, robotNode.asString());
   if (const std::string why = whyNotReadable(robotPath); !why.empty())
     robotNode.fail("robot description '" + robotPath + "' " + why);
   p.robot = std::make_shared<const RobotDescription>(loadRobotDescription(robotPath));
-  const RobotDescription& robot = *p.robot;
+}
 
+// `scene` (a scene file) or `obstacles` (inline).
+void readScene(const YamlReader& top, const std::string& file, Problem& p) {
   if (top.has("scene") == top.has("obstacles")) top.fail("give exactly one of 'scene' (a scene file) or 'obstacles'");
   if (top.has("scene")) {
     const YamlReader s = top["scene"];
@@ -269,7 +270,10 @@ Problem parse(const YamlReader& top, const std::string& file) {
     readObstacles(top["obstacles"], std::filesystem::path(file).parent_path().string(), *p.scene);
   }
   if (p.scene->empty()) top.fail("the scene has no obstacle: nothing to make contact with");
+}
 
+// `limbs`: the planned limbs, by name (default: all of the robot's).
+void readLimbs(const YamlReader& top, const RobotDescription& robot, Problem& p) {
   if (auto l = top.child("limbs")) {
     for (const YamlReader& e : l->sequence()) {
       const std::string name = e.asString();
@@ -282,7 +286,10 @@ Problem parse(const YamlReader& top, const std::string& file) {
   } else {
     for (std::size_t k = 0; k < robot.limbs.size(); ++k) p.limbs.push_back(static_cast<int>(k));
   }
+}
 
+// `heuristics`: {LIMB: NAME}, over the robot description's.
+void readHeuristics(const YamlReader& top, const RobotDescription& robot, Problem& p) {
   for (const Limb& limb : robot.limbs) p.heuristics.push_back(limb.heuristic);
   if (auto h = top.child("heuristics")) {
     for (const std::string& name : h->keys()) {
@@ -294,6 +301,10 @@ Problem parse(const YamlReader& top, const std::string& file) {
       p.heuristics[static_cast<std::size_t>(k)] = value;
     }
   }
+}
+
+// `required_limbs`: [LIMB...].
+void readRequiredLimbs(const YamlReader& top, const RobotDescription& robot, Problem& p) {
   if (auto r = top.child("required_limbs")) {
     for (const YamlReader& e : r->sequence()) {
       const std::string name = e.asString();
@@ -301,6 +312,10 @@ Problem parse(const YamlReader& top, const std::string& file) {
       p.requiredLimbs.push_back(name);
     }
   }
+}
+
+// `surface_filters`: {LIMB: {max_angle_deg, up}}.
+void readSurfaceFilters(const YamlReader& top, const RobotDescription& robot, Problem& p) {
   if (auto f = top.child("surface_filters")) {
     for (const std::string& name : f->keys()) {
       const YamlReader v = (*f)[name];
@@ -320,9 +335,11 @@ Problem parse(const YamlReader& top, const std::string& file) {
       p.surfaceFilters[name] = filter;
     }
   }
+}
 
-  // Bounds of P1: default the scene's bounds grown by 0.5 m (z up to 2 m above), any yaw,
-  // roll and pitch within +-pi/2 ... users restrict them (e.g. keep a humanoid upright).
+// `bounds`: of P1. Default the scene's bounds grown by 0.5 m (z up to 2 m above), any yaw,
+// roll and pitch within +-pi/2 ... users restrict them (e.g. keep a humanoid upright).
+void readBounds(const YamlReader& top, Problem& p) {
   const auto sb = p.scene->bounds();
   p.positionBounds = Eigen::AlignedBox3d(sb.min() - Vec3(0.5, 0.5, 0.0), sb.max() + Vec3(0.5, 0.5, 2.0));
   p.rpyLower = Vec3(-kDeg * 180, -kDeg * 90, -kDeg * 180);
@@ -346,12 +363,10 @@ Problem parse(const YamlReader& top, const std::string& file) {
       p.rpyUpper = hi;
     }
   }
+}
 
-  if (auto params = top.child("parameters")) readParameters(*params, p.parameters);
-  if (p.parameters.robustnessFractionOfWeight >= 0)
-    p.parameters.robustness =
-        p.parameters.robustnessFractionOfWeight * robot.model.totalMass() * 9.81;  // |EquilibriumRequest::gravity|
-
+// `start` and `goal`, within the bounds and not too many steps apart.
+void readStartAndGoal(const YamlReader& top, const RobotDescription& robot, Problem& p) {
   std::optional<VecX> full;
   const YamlReader start = top["start"];
   p.start = readProblemRoot(start, robot, &full);
@@ -367,16 +382,40 @@ Problem parse(const YamlReader& top, const std::string& file) {
     top.fail("parameters.step " + formatNumber(p.parameters.step) + " makes more than " +
              std::to_string(limits::kMaxKeyConfigurations) +
              " key configurations from start to goal (resource policy, docs/reliability.md)");
+}
+
+// W0 with the upper limbs (parameters.trunk_limb_links): this problem's own copy of the
+// description.
+void addTrunkLimbLinks(Problem& p) {
+  const std::shared_ptr<const RobotDescription> original = p.robot;
+  auto extended = std::make_shared<RobotDescription>(*original);
+  addLimbLinksToTrunk(*extended, p.limbs, p.parameters.trunkLimbLinks);
+  p.robot = std::move(extended);
+}
+
+Problem parse(const YamlReader& top, const std::string& file) {
+  top.checkKeys({"name", "robot", "scene", "obstacles", "limbs", "start", "goal", "bounds", "parameters", "heuristics",
+                 "required_limbs", "surface_filters", "edits"});
+  Problem p;
+  p.file = file;
+  readName(top, file, p);
+  readRobot(top, file, p);
+  const RobotDescription& robot = *p.robot;
+  readScene(top, file, p);
+  readLimbs(top, robot, p);
+  readHeuristics(top, robot, p);
+  readRequiredLimbs(top, robot, p);
+  readSurfaceFilters(top, robot, p);
+  readBounds(top, p);
+  if (auto params = top.child("parameters")) readParameters(*params, p.parameters);
+  if (p.parameters.robustnessFractionOfWeight >= 0)
+    p.parameters.robustness =
+        p.parameters.robustnessFractionOfWeight * robot.model.totalMass() * 9.81;  // |EquilibriumRequest::gravity|
+  readStartAndGoal(top, robot, p);
   if (auto e = top.child("edits")) readEdits(*e, std::filesystem::path(file).parent_path().string(), p);
   if (p.parameters.autoStep) p.parameters.step = autoStep(robot, p.limbs, p.reachabilityRequest().filters);
-  if (p.parameters.trunkLimbLinks > 0) {
-    // W0 with the upper limbs: this problem's own copy of the description (`robot` stays valid:
-    // the original is kept alive until the copy replaces it).
-    const std::shared_ptr<const RobotDescription> original = p.robot;
-    auto extended = std::make_shared<RobotDescription>(*original);
-    addLimbLinksToTrunk(*extended, p.limbs, p.parameters.trunkLimbLinks);
-    p.robot = std::move(extended);
-  }
+  // `robot` stays valid until the copy replaces it (the original is kept alive until then).
+  if (p.parameters.trunkLimbLinks > 0) addTrunkLimbLinks(p);
   try {
     validate(p);  // what the loader did not check field by field (one rule for files and code)
   } catch (const InputError& e) {
