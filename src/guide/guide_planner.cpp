@@ -253,6 +253,13 @@ struct GuidePlanner::Impl {
   std::shared_ptr<ResolutionMotionValidator> validator;
   mutable RootConfiguration scratch;
   mutable long checks = 0;
+
+  // The steps of plan.
+  ob::PlannerStatus search(const GuideParameters& parameters, const RootConfiguration& start,
+                           const RootConfiguration& goal, std::shared_ptr<ob::ProblemDefinition>& pdef);
+  std::string closestToGoal(ob::PlannerStatus st, const RootConfiguration& start, const RootConfiguration& goal,
+                            int& treeStates) const;
+  void simplify(const GuideParameters& parameters, og::PathGeometric& geometric, GuideResult& res) const;
 };
 
 namespace {
@@ -381,6 +388,128 @@ bool GuidePlanner::isValid(const RootConfiguration& q) const {
   return withinBounds(q) && impl_->validity(q);
 }
 
+// The search from start to goal (RRT-Connect) within the time limit, or until parameters.stop.
+ob::PlannerStatus GuidePlanner::Impl::search(const GuideParameters& parameters, const RootConfiguration& start,
+                                             const RootConfiguration& goal,
+                                             std::shared_ptr<ob::ProblemDefinition>& pdef) {
+  // A fresh problem and a cleared planner for every call: the same inputs give the same path.
+  pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<> s(space), g(space);
+  fromRoot(start, s.get());
+  fromRoot(goal, g.get());
+  pdef->setStartAndGoalStates(s, g);
+  // A new planner per call as well: RRTConnect's own RNG and trees start from the seed again.
+  planner = std::make_shared<SeededRRTConnect>(si, ompl32(parameters.seed, 1));
+  if (parameters.range > 0) planner->setRange(parameters.range);
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  const auto now = std::chrono::steady_clock::now();
+  validator->setDeadline(now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                   std::chrono::duration<double>(parameters.timeLimit)));
+  const ob::PlannerTerminationCondition timed = ob::timedPlannerTerminationCondition(parameters.timeLimit);
+  const TerminationCondition& stop = parameters.stop;
+  const ob::PlannerStatus st = stop.active()
+                                   ? planner->solve(ob::plannerOrTerminationCondition(
+                                         timed, ob::PlannerTerminationCondition([&stop]() { return stop(); })))
+                                   : planner->solve(timed);
+  validator->setDeadline(std::chrono::steady_clock::time_point::max());
+  return st;
+}
+
+// The size of the search's trees (treeStates) and, when it failed, where it got stuck: the
+// start tree's state nearest the goal (a message suffix).
+std::string GuidePlanner::Impl::closestToGoal(ob::PlannerStatus st, const RootConfiguration& start,
+                                              const RootConfiguration& goal, int& treeStates) const {
+  std::string closest;
+  ob::PlannerData data(si);
+  planner->getPlannerData(data);
+  treeStates = static_cast<int>(data.numVertices());
+  if (st != ob::PlannerStatus::EXACT_SOLUTION) {
+    RootConfiguration q;
+    q.extraJoints.resize(extra);
+    double best = std::numeric_limits<double>::infinity();
+    Vec3 at = start.position;
+    for (unsigned i = 0; i < data.numVertices(); ++i) {
+      const ob::PlannerDataVertex& v = data.getVertex(i);
+      if (v.getTag() != 1) continue;  // RRTConnect tags its start tree 1, its goal tree 2
+      toRoot(v.getState(), q);
+      const double d = (q.position - goal.position).norm();
+      if (d < best) {
+        best = d;
+        at = q.position;
+      }
+    }
+    if (std::isfinite(best)) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf,
+                    "; closest root to the goal reached from the start: (%.3f, %.3f, %.3f), %.3f m away", at.x(),
+                    at.y(), at.z(), best);
+      closest = buf;
+    }
+  }
+  return closest;
+}
+
+// Path simplification (seeded), within its passes and time limit.
+void GuidePlanner::Impl::simplify(const GuideParameters& parameters, og::PathGeometric& geometric,
+                                  GuideResult& res) const {
+  Stopwatch ssw;
+  validator->setDeadline(std::chrono::steady_clock::now() +
+                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double>(parameters.simplifyTimeLimit)));
+  SeededSimplifier simplifier(si, ompl32(parameters.seed, 2));
+  for (int pass = 0; pass < parameters.simplifyPasses && ssw.seconds() < parameters.simplifyTimeLimit; ++pass) {
+    bool changed = simplifier.reduceVertices(geometric);
+    changed |= simplifier.shortcutPath(geometric);
+    changed |= simplifier.collapseCloseVertices(geometric);
+    if (!changed) break;
+  }
+  res.simplifySeconds = ssw.seconds();
+  validator->setDeadline(std::chrono::steady_clock::time_point::max());
+}
+
+namespace {
+// The path's waypoints, with the exact endpoints (the OMPL copies went through the quaternion
+// normalisation only).
+void readWaypoints(const og::PathGeometric& geometric, int extra, const RootConfiguration& start,
+                   const RootConfiguration& goal, RootPath& path) {
+  RootConfiguration q;
+  q.extraJoints.resize(extra);
+  path.waypoints.reserve(geometric.getStateCount());
+  for (std::size_t i = 0; i < geometric.getStateCount(); ++i) {
+    toRoot(geometric.getState(i), q);
+    path.waypoints.push_back(q);
+  }
+  path.waypoints.front() = start;
+  path.waypoints.back() = goal;
+}
+
+// A key configuration that fails, moved to the nearer validated resolution point of the path
+// segment holding it (a thin obstacle between checks). false when none is valid.
+bool snapKey(const GuidePlanner& planner, const RootPath& path, const GuideParameters& parameters,
+             RootConfiguration& key) {
+  const auto& w = parameters.weights;
+  for (std::size_t i = 1; i < path.waypoints.size(); ++i) {
+    const auto& a = path.waypoints[i - 1];
+    const auto& b = path.waypoints[i];
+    const double d = rootDistance(a, b, w);
+    const double da = rootDistance(a, key, w), db = rootDistance(key, b, w);
+    if (d <= 0 || std::abs(da + db - d) > 1e-9 * (1 + d)) continue;
+    const int n = static_cast<int>(std::clamp(std::ceil(d / parameters.validationResolution), 1.0, 1e9));
+    const double t = da / d;
+    const int lo = static_cast<int>(std::floor(t * n)), hi = lo + 1;
+    for (int k : {(t * n - lo < 0.5 ? lo : hi), (t * n - lo < 0.5 ? hi : lo)}) {
+      const RootConfiguration c = interpolate(a, b, static_cast<double>(std::clamp(k, 0, n)) / n);
+      if (planner.isValid(c)) {
+        key = c;
+        return true;
+      }
+    }
+  }
+  return false;
+}
+}  // namespace
+
 GuideResult GuidePlanner::plan(const RootConfiguration& start, const RootConfiguration& goal) {
   auto& m = *impl_;
   GuideResult res;
@@ -401,56 +530,9 @@ GuideResult GuidePlanner::plan(const RootConfiguration& start, const RootConfigu
   if (!withinBounds(goal)) return finish(GuideStatus::InvalidGoal, "goal root configuration outside the bounds");
   if (!isValid(goal)) return finish(GuideStatus::InvalidGoal, "goal root configuration violates the condition");
 
-  // A fresh problem and a cleared planner for every call: the same inputs give the same path.
-  auto pdef = std::make_shared<ob::ProblemDefinition>(m.si);
-  ob::ScopedState<> s(m.space), g(m.space);
-  fromRoot(start, s.get());
-  fromRoot(goal, g.get());
-  pdef->setStartAndGoalStates(s, g);
-  // A new planner per call as well: RRTConnect's own RNG and trees start from the seed again.
-  m.planner = std::make_shared<SeededRRTConnect>(m.si, ompl32(parameters_.seed, 1));
-  if (parameters_.range > 0) m.planner->setRange(parameters_.range);
-  m.planner->setProblemDefinition(pdef);
-  m.planner->setup();
-  const auto now = std::chrono::steady_clock::now();
-  m.validator->setDeadline(now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                     std::chrono::duration<double>(parameters_.timeLimit)));
-  const ob::PlannerTerminationCondition timed = ob::timedPlannerTerminationCondition(parameters_.timeLimit);
-  const TerminationCondition& stop = parameters_.stop;
-  const ob::PlannerStatus st = stop.active()
-                                   ? m.planner->solve(ob::plannerOrTerminationCondition(
-                                         timed, ob::PlannerTerminationCondition([&stop]() { return stop(); })))
-                                   : m.planner->solve(timed);
-  m.validator->setDeadline(std::chrono::steady_clock::time_point::max());
-  std::string closest;  // where the search got stuck: the start tree's state nearest the goal
-  {
-    ob::PlannerData data(m.si);
-    m.planner->getPlannerData(data);
-    res.treeStates = static_cast<int>(data.numVertices());
-    if (st != ob::PlannerStatus::EXACT_SOLUTION) {
-      RootConfiguration q;
-      q.extraJoints.resize(m.extra);
-      double best = std::numeric_limits<double>::infinity();
-      Vec3 at = start.position;
-      for (unsigned i = 0; i < data.numVertices(); ++i) {
-        const ob::PlannerDataVertex& v = data.getVertex(i);
-        if (v.getTag() != 1) continue;  // RRTConnect tags its start tree 1, its goal tree 2
-        toRoot(v.getState(), q);
-        const double d = (q.position - goal.position).norm();
-        if (d < best) {
-          best = d;
-          at = q.position;
-        }
-      }
-      if (std::isfinite(best)) {
-        char buf[160];
-        std::snprintf(buf, sizeof buf,
-                      "; closest root to the goal reached from the start: (%.3f, %.3f, %.3f), %.3f m away", at.x(),
-                      at.y(), at.z(), best);
-        closest = buf;
-      }
-    }
-  }
+  std::shared_ptr<ob::ProblemDefinition> pdef;
+  const ob::PlannerStatus st = m.search(parameters_, start, goal, pdef);
+  const std::string closest = m.closestToGoal(st, start, goal, res.treeStates);
   if (st != ob::PlannerStatus::EXACT_SOLUTION) {
     m.planner->clear();
     return finish(GuideStatus::TimeLimit, "no guide path found within " + std::to_string(parameters_.timeLimit) +
@@ -460,67 +542,21 @@ GuideResult GuidePlanner::plan(const RootConfiguration& start, const RootConfigu
   auto path = std::static_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
   og::PathGeometric geometric(*path);
   res.planningSeconds = sw.seconds();
-
-  if (parameters_.simplify) {
-    Stopwatch ssw;
-    m.validator->setDeadline(std::chrono::steady_clock::now() +
-                             std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                 std::chrono::duration<double>(parameters_.simplifyTimeLimit)));
-    SeededSimplifier simplifier(m.si, ompl32(parameters_.seed, 2));
-    for (int pass = 0; pass < parameters_.simplifyPasses && ssw.seconds() < parameters_.simplifyTimeLimit; ++pass) {
-      bool changed = simplifier.reduceVertices(geometric);
-      changed |= simplifier.shortcutPath(geometric);
-      changed |= simplifier.collapseCloseVertices(geometric);
-      if (!changed) break;
-    }
-    res.simplifySeconds = ssw.seconds();
-    m.validator->setDeadline(std::chrono::steady_clock::time_point::max());
-  }
-
-  RootConfiguration q;
-  q.extraJoints.resize(m.extra);
-  res.path.waypoints.reserve(geometric.getStateCount());
-  for (std::size_t i = 0; i < geometric.getStateCount(); ++i) {
-    toRoot(geometric.getState(i), q);
-    res.path.waypoints.push_back(q);
-  }
-  // Exact endpoints (the OMPL copies went through the quaternion normalisation only).
-  res.path.waypoints.front() = start;
-  res.path.waypoints.back() = goal;
+  if (parameters_.simplify) m.simplify(parameters_, geometric, res);
+  readWaypoints(geometric, m.extra, start, goal, res.path);
 
   // Key configurations: each must satisfy the condition. A key between two validated
   // resolution points of its segment that fails (a thin obstacle between checks) is moved to
   // the nearer validated point.
   res.keyConfigurations = res.path.discretize(parameters_.step, parameters_.weights);
-  const auto& w = parameters_.weights;
   for (auto& key : res.keyConfigurations) {
     if (isValid(key)) continue;
-    // Find the segment holding the key and snap to the nearest resolution point.
-    bool fixed = false;
-    for (std::size_t i = 1; i < res.path.waypoints.size() && !fixed; ++i) {
-      const auto& a = res.path.waypoints[i - 1];
-      const auto& b = res.path.waypoints[i];
-      const double d = rootDistance(a, b, w);
-      const double da = rootDistance(a, key, w), db = rootDistance(key, b, w);
-      if (d <= 0 || std::abs(da + db - d) > 1e-9 * (1 + d)) continue;
-      const int n = static_cast<int>(std::clamp(std::ceil(d / parameters_.validationResolution), 1.0, 1e9));
-      const double t = da / d;
-      const int lo = static_cast<int>(std::floor(t * n)), hi = lo + 1;
-      for (int k : {(t * n - lo < 0.5 ? lo : hi), (t * n - lo < 0.5 ? hi : lo)}) {
-        const RootConfiguration c = interpolate(a, b, static_cast<double>(std::clamp(k, 0, n)) / n);
-        if (isValid(c)) {
-          key = c;
-          fixed = true;
-          ++res.keyConfigurationsSnapped;
-          break;
-        }
-      }
-    }
-    if (!fixed) {
+    if (!snapKey(*this, res.path, parameters_, key)) {
       m.planner->clear();
       return finish(GuideStatus::InvalidKeyConfiguration,
                     "a key configuration of the guide path violates the condition (lower validation_resolution)");
     }
+    ++res.keyConfigurationsSnapped;
   }
   m.planner->clear();
   res.status = GuideStatus::Solved;
