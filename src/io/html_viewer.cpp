@@ -93,48 +93,57 @@ std::string findThreeJs(const HtmlViewerOptions& options) {
               "): install the Debian package libjs-three or set $ACYCLIC_THREE_JS to three.min.js");
 }
 
-std::string planToHtml(const Problem& problem, const Plan& plan, const HtmlViewerOptions& options) {
-  if (!problem.robot) throw InputError(problem.file, "robot", "the problem has no robot");
-  const RobotModel& model = problem.robot->model;
-  const RobotCollisionModel& collision = problem.robot->collision;
-  const std::string planName = plan.problem.empty() ? problem.name : plan.problem;
-  if (plan.states.empty()) throw InputError(planName, "states", "the plan has no state to show");
+namespace {
 
-  // three.js first: a missing library is reported before any work.
+// three.js, then OrbitControls when it ships with libjs-three next to the build (examples/js,
+// UMD: sets THREE.OrbitControls); without it the page still renders, with a fixed camera.
+std::string readScripts(const HtmlViewerOptions& options) {
   const std::string threePath = findThreeJs(options);
   std::string scripts = readFile(threePath);
-  // OrbitControls ships with libjs-three next to the build (examples/js, UMD: sets
-  // THREE.OrbitControls); without it the page still renders, with a fixed camera.
   const auto orbit = std::filesystem::path(threePath).parent_path() / "examples/js/controls/OrbitControls.js";
   std::error_code ec;
   if (std::filesystem::is_regular_file(orbit, ec)) scripts += "\n" + readFile(orbit.string());
+  return scripts;
+}
 
-  nlohmann::json data;
-  data["title"] = options.title.empty() ? "acyclic: " + planName + " (" + std::to_string(plan.states.size()) +
-                                              " states, " + plan.robot + ", " + toString(plan.status) + ")"
-                                        : options.title;
-  data["showCones"] = options.frictionCones;
-  data["showGuide"] = options.guide;
-  data["coneHeight"] = options.coneHeight;
+// A pose as 7 floats: position, then quaternion x, y, z, w.
+void appendPose(std::vector<float>& poses, const Iso3& X) {
+  const Quat q(X.linear());
+  const Vec3 p = X.translation();
+  for (int k = 0; k < 3; ++k) poses.push_back(static_cast<float>(p[k]));
+  for (double c : {q.x(), q.y(), q.z(), q.w()}) poses.push_back(static_cast<float>(c));
+}
 
+nlohmann::json sceneJson(const Problem& problem) {
   nlohmann::json sceneMeshes = nlohmann::json::array();
   if (problem.scene)
     for (std::size_t i = 0; i < problem.scene->size(); ++i) {
       const Obstacle& o = problem.scene->obstacle(i);
       sceneMeshes.push_back(meshJson(o.name(), o.worldMesh()));
     }
-  data["scene"] = std::move(sceneMeshes);
+  return sceneMeshes;
+}
 
-  const auto& geometries = collision.geometries();
-  nlohmann::json robotMeshes = nlohmann::json::array();
-  for (const RobotGeometry& g : geometries) robotMeshes.push_back(meshJson(g.name, g.mesh));
-  data["robot"] = std::move(robotMeshes);
+nlohmann::json contactsJson(const PlanState& s) {
+  nlohmann::json contacts = nlohmann::json::array();
+  for (const PlanContact& c : s.contacts)
+    contacts.push_back({{"limb", c.limb},
+                        {"p", jsonVec3(c.placement.translation())},
+                        {"n", jsonVec3(c.normal)},
+                        {"mu", c.friction},
+                        {"obstacle", c.obstacle}});
+  return contacts;
+}
 
+// The states (root, contacts), each robot geometry's pose in each state (into `poses`), and
+// the robot's radius about its root in the first state (at least 0.3 m).
+nlohmann::json statesJson(const Problem& problem, const Plan& plan, const std::string& planName,
+                          std::vector<float>& poses, double& robotRadius) {
+  const RobotModel& model = problem.robot->model;
+  const auto& geometries = problem.robot->collision.geometries();
   RobotData kin(model);
-  std::vector<float> poses;
   poses.reserve(plan.states.size() * geometries.size() * 7);
   nlohmann::json states = nlohmann::json::array();
-  double robotRadius = 0.3;
   for (std::size_t i = 0; i < plan.states.size(); ++i) {
     const PlanState& s = plan.states[i];
     if (s.q.size() != model.nq())
@@ -145,68 +154,50 @@ std::string planToHtml(const Problem& problem, const Plan& plan, const HtmlViewe
     const Vec3 root = s.root.position;
     for (const RobotGeometry& g : geometries) {
       const Iso3 X_WG = kin.X_WF[g.frame] * g.X_FG;
-      const Quat q(X_WG.linear());
-      const Vec3 p = X_WG.translation();
-      for (int k = 0; k < 3; ++k) poses.push_back(static_cast<float>(p[k]));
-      for (double c : {q.x(), q.y(), q.z(), q.w()}) poses.push_back(static_cast<float>(c));
+      appendPose(poses, X_WG);
       if (i == 0)
         for (const Vec3& v : g.mesh.vertices) robotRadius = std::max(robotRadius, (X_WG * v - root).norm());
     }
-    nlohmann::json contacts = nlohmann::json::array();
-    for (const PlanContact& c : s.contacts)
-      contacts.push_back({{"limb", c.limb},
-                          {"p", jsonVec3(c.placement.translation())},
-                          {"n", jsonVec3(c.normal)},
-                          {"mu", c.friction},
-                          {"obstacle", c.obstacle}});
     states.push_back({{"root", jsonVec3(root)},
                       {"broke", s.broke},
                       {"made", s.made},
                       {"robustness", std::isfinite(s.robustness) ? s.robustness : 0.0},
-                      {"contacts", std::move(contacts)}});
+                      {"contacts", contactsJson(s)}});
   }
-  // Reachable volumes: meshes once (W0 boxes in their box frame, W^k in the limb-root
-  // frame), one pose per volume and state: X_WB = X_WR * X_RB, X_WL from the volumes.
-  nlohmann::json volumes = nlohmann::json::array();
-  std::vector<float> volumePoses;
-  if (options.volumes) {
-    const ReachabilityVolumes& rv = *options.volumes;
-    const std::vector<TrunkBox> boxes = rv.trunk().scaled(problem.parameters.scale);
-    for (std::size_t b = 0; b < boxes.size(); ++b) {
-      nlohmann::json m = meshJson("W0/" + std::to_string(b), makeBoxMesh(boxes[b].size));
-      m["kind"] = "trunk";
-      volumes.push_back(std::move(m));
-    }
-    for (const LimbVolume& l : rv.limbs()) {
-      nlohmann::json m = meshJson("W/" + l.limb, l.rom.mesh);
-      m["kind"] = "limb";
-      volumes.push_back(std::move(m));
-    }
-    auto push = [&volumePoses](const Iso3& X) {
-      const Quat q(X.linear());
-      for (int k = 0; k < 3; ++k) volumePoses.push_back(static_cast<float>(X.translation()[k]));
-      for (double c : {q.x(), q.y(), q.z(), q.w()}) volumePoses.push_back(static_cast<float>(c));
-    };
-    for (const PlanState& s : plan.states) {
-      const Iso3 X_WR = s.root.placement();
-      if (s.root.extraJoints.size() != rv.extraJointCount())
-        throw InputError(planName, "states.root", "extra root joints do not match the reachability volumes");
-      for (std::size_t b = 0; b < boxes.size(); ++b) push(X_WR * rv.trunk().boxInRoot(b, s.root.extraJoints));
-      for (int k = 0; k < rv.limbCount(); ++k) {
-        push(rv.limbRootPlacement(k, s.root));
-      }
-    }
-  }
-  data["volumes"] = std::move(volumes);
-  data["volumePoses"] = viewer::base64(volumePoses);
-  data["showVolumes"] = options.showVolumes;
-  data["robotRadius"] = robotRadius;
-  data["states"] = std::move(states);
-  data["poses"] = viewer::base64(poses);
-  nlohmann::json guide = nlohmann::json::array();
-  for (const RootConfiguration& w : plan.guide.waypoints) guide.push_back(jsonVec3(w.position));
-  data["guide"] = std::move(guide);
+  return states;
+}
 
+// Reachable volumes: meshes once (W0 boxes in their box frame, W^k in the limb-root
+// frame), one pose per volume and state: X_WB = X_WR * X_RB, X_WL from the volumes.
+nlohmann::json volumesJson(const Problem& problem, const Plan& plan, const std::string& planName,
+                           const ReachabilityVolumes& rv, std::vector<float>& volumePoses) {
+  nlohmann::json volumes = nlohmann::json::array();
+  const std::vector<TrunkBox> boxes = rv.trunk().scaled(problem.parameters.scale);
+  for (std::size_t b = 0; b < boxes.size(); ++b) {
+    nlohmann::json m = meshJson("W0/" + std::to_string(b), makeBoxMesh(boxes[b].size));
+    m["kind"] = "trunk";
+    volumes.push_back(std::move(m));
+  }
+  for (const LimbVolume& l : rv.limbs()) {
+    nlohmann::json m = meshJson("W/" + l.limb, l.rom.mesh);
+    m["kind"] = "limb";
+    volumes.push_back(std::move(m));
+  }
+  for (const PlanState& s : plan.states) {
+    const Iso3 X_WR = s.root.placement();
+    if (s.root.extraJoints.size() != rv.extraJointCount())
+      throw InputError(planName, "states.root", "extra root joints do not match the reachability volumes");
+    for (std::size_t b = 0; b < boxes.size(); ++b)
+      appendPose(volumePoses, X_WR * rv.trunk().boxInRoot(b, s.root.extraJoints));
+    for (int k = 0; k < rv.limbCount(); ++k) {
+      appendPose(volumePoses, rv.limbRootPlacement(k, s.root));
+    }
+  }
+  return volumes;
+}
+
+// The page: the template around the title, the scripts and the data.
+std::string page(const nlohmann::json& data, const std::string& scripts) {
   const auto& t = viewer::pageTemplate();
   std::string html = t.parts[0];
   html += escapeHtml(data["title"].get<std::string>());
@@ -216,6 +207,48 @@ std::string planToHtml(const Problem& problem, const Plan& plan, const HtmlViewe
   html += escapeScript(data.dump());
   html += t.parts[3];
   return html;
+}
+
+}  // namespace
+
+std::string planToHtml(const Problem& problem, const Plan& plan, const HtmlViewerOptions& options) {
+  if (!problem.robot) throw InputError(problem.file, "robot", "the problem has no robot");
+  const RobotCollisionModel& collision = problem.robot->collision;
+  const std::string planName = plan.problem.empty() ? problem.name : plan.problem;
+  if (plan.states.empty()) throw InputError(planName, "states", "the plan has no state to show");
+
+  // three.js first: a missing library is reported before any work.
+  const std::string scripts = readScripts(options);
+
+  nlohmann::json data;
+  data["title"] = options.title.empty() ? "acyclic: " + planName + " (" + std::to_string(plan.states.size()) +
+                                              " states, " + plan.robot + ", " + toString(plan.status) + ")"
+                                        : options.title;
+  data["showCones"] = options.frictionCones;
+  data["showGuide"] = options.guide;
+  data["coneHeight"] = options.coneHeight;
+  data["scene"] = sceneJson(problem);
+
+  nlohmann::json robotMeshes = nlohmann::json::array();
+  for (const RobotGeometry& g : collision.geometries()) robotMeshes.push_back(meshJson(g.name, g.mesh));
+  data["robot"] = std::move(robotMeshes);
+
+  std::vector<float> poses;
+  double robotRadius = 0.3;
+  nlohmann::json states = statesJson(problem, plan, planName, poses, robotRadius);
+  nlohmann::json volumes = nlohmann::json::array();
+  std::vector<float> volumePoses;
+  if (options.volumes) volumes = volumesJson(problem, plan, planName, *options.volumes, volumePoses);
+  data["volumes"] = std::move(volumes);
+  data["volumePoses"] = viewer::base64(volumePoses);
+  data["showVolumes"] = options.showVolumes;
+  data["robotRadius"] = robotRadius;
+  data["states"] = std::move(states);
+  data["poses"] = viewer::base64(poses);
+  nlohmann::json guide = nlohmann::json::array();
+  for (const RootConfiguration& w : plan.guide.waypoints) guide.push_back(jsonVec3(w.position));
+  data["guide"] = std::move(guide);
+  return page(data, scripts);
 }
 
 void writePlanHtml(const Problem& problem, const Plan& plan, const std::string& path,
