@@ -240,12 +240,9 @@ VecX readPosture(const RobotModel& model, const YamlReader& r, const std::string
 
 namespace {
 
-RobotDescription parse(const YamlReader& y, const std::string& path) {
-  y.expectMap();
-  y.checkKeys({"name", "urdf", "srdf", "package_dirs", "floating_base", "extra_root_joints", "joint_limits", "limbs",
-               "trunk_volume", "reference_postures", "default_posture"});
-  RobotDescription d;
-  d.file = path;
+// `package_dirs`, `urdf`, `srdf`, `floating_base`: the kinematic model, with a positive mass;
+// `name` (default the URDF's).
+void readModel(const YamlReader& y, const std::string& path, RobotDescription& d) {
   if (y.has("package_dirs")) {
     for (const auto& p : y["package_dirs"].sequence()) d.packageDirs.push_back(resolveRelativeTo(path, p.asString()));
   }
@@ -261,6 +258,11 @@ RobotDescription parse(const YamlReader& y, const std::string& path) {
     y["urdf"].fail("the robot's total mass is " + formatNumber(d.model.totalMass()) + " kg (URDF " + d.urdfPath +
                    "): expected > 0, from the links' <inertial><mass>");
   d.name = y.getString("name", d.model.name());
+}
+
+// `joint_limits`: {JOINT: [lo, hi]} over the URDF's; a warning for a joint whose limits span
+// more than a turn.
+void readJointLimits(const YamlReader& y, const std::string& path, RobotDescription& d) {
   if (y.has("joint_limits")) {
     const YamlReader jl = y["joint_limits"];
     jl.expectMap();
@@ -283,10 +285,10 @@ RobotDescription parse(const YamlReader& y, const std::string& path) {
       ACYCLIC_WARN(path << ": joint '" << J.name << "' has limits spanning " << (J.upper - J.lower)
                         << " rad (more than a turn); narrow them with joint_limits: {" << J.name << ": [lo, hi]}");
   }
-  CollisionModelOptions co;
-  co.srdfPath = d.srdfPath;
-  d.collision = RobotCollisionModel::build(d.model, co);
+}
 
+// `extra_root_joints`: [JOINT...], moving joints.
+void readExtraRootJoints(const YamlReader& y, RobotDescription& d) {
   if (y.has("extra_root_joints")) {
     for (const auto& r : y["extra_root_joints"].sequence()) {
       const int id = jointOf(d.model, r);
@@ -294,7 +296,10 @@ RobotDescription parse(const YamlReader& y, const std::string& path) {
       d.extraRootJoints.push_back(id);
     }
   }
+}
 
+// `limbs`: at least one, with distinct names.
+void readLimbs(const YamlReader& y, const std::string& path, RobotDescription& d) {
   const auto limbs = y["limbs"].sequence();
   if (limbs.empty()) y["limbs"].fail("expected at least one limb");
   for (const auto& r : limbs) {
@@ -303,7 +308,10 @@ RobotDescription parse(const YamlReader& y, const std::string& path) {
       if (other.name == l.name) r["name"].fail("duplicate limb name '" + l.name + "'");
     d.limbs.push_back(std::move(l));
   }
+}
 
+// `reference_postures`: {NAME: POSTURE}, at least one; `default_posture`: one of them.
+void readPostures(const YamlReader& y, RobotDescription& d) {
   const YamlReader postures = y["reference_postures"];
   postures.expectMap();
   for (const auto& key : postures.keys()) d.postures.push_back({key, readPosture(d.model, postures[key], d.srdfPath)});
@@ -315,7 +323,49 @@ RobotDescription parse(const YamlReader& y, const std::string& path) {
       if (d.postures[i].name == name) d.defaultPosture = static_cast<int>(i);
     if (d.defaultPosture < 0) y["default_posture"].fail("unknown posture '" + name + "'");
   }
+}
 
+// trunk_volume `links`: the bounding box of each link's collision geometry (in the posture of
+// `data`).
+void readTrunkLinks(const YamlReader& links, const RobotData& data, RobotDescription& d) {
+  for (const auto& r : links.sequence()) {
+    const int f = frameOf(d.model, r);
+    const auto ids = d.collision.geometriesOfFrame(f);
+    if (ids.empty()) r.fail("link '" + d.model.frame(f).name + "' has no collision geometry");
+    Eigen::AlignedBox3d box;
+    for (int g : ids) {
+      const auto& geom = d.collision.geometry(g);
+      const Iso3 X = data.X_WJ[geom.joint] * geom.X_JG;
+      for (const auto& v : geom.mesh.vertices) box.extend(X * v);
+    }
+    TrunkBox tb;
+    tb.X_RB = makeIso(box.center());
+    tb.size = box.sizes();
+    tb.joint = d.model.frame(f).joint;
+    tb.source = "link " + d.model.frame(f).name;
+    d.trunkVolume.push_back(tb);
+  }
+}
+
+// trunk_volume `boxes`: [{frame, center, size}...].
+void readTrunkBoxes(const YamlReader& boxes, const RobotData& data, RobotDescription& d) {
+  for (const auto& r : boxes.sequence()) {
+    r.expectMap();
+    r.checkKeys({"frame", "center", "size"});
+    const int f = r.has("frame") ? frameOf(d.model, r["frame"]) : 0;
+    const Vec3 size = r.getVec3("size");
+    if (!(size.minCoeff() > 0)) r["size"].fail("expected three positive sizes");
+    TrunkBox tb;
+    tb.X_RB = data.X_WF[f] * makeIso(r.getVec3("center", Vec3::Zero()));
+    tb.size = size;
+    tb.joint = d.model.frame(f).joint;
+    tb.source = "box " + d.model.frame(f).name;
+    d.trunkVolume.push_back(tb);
+  }
+}
+
+// `trunk_volume`: {links, boxes}.
+void readTrunkVolume(const YamlReader& y, RobotDescription& d) {
   if (y.has("trunk_volume")) {
     const YamlReader tv = y["trunk_volume"];
     tv.expectMap();
@@ -325,41 +375,26 @@ RobotDescription parse(const YamlReader& y, const std::string& path) {
     setRootPlacement(d.model, q, Iso3::Identity());
     RobotData data(d.model);
     forwardKinematics(d.model, data, q);
-    if (tv.has("links")) {
-      for (const auto& r : tv["links"].sequence()) {
-        const int f = frameOf(d.model, r);
-        const auto ids = d.collision.geometriesOfFrame(f);
-        if (ids.empty()) r.fail("link '" + d.model.frame(f).name + "' has no collision geometry");
-        Eigen::AlignedBox3d box;
-        for (int g : ids) {
-          const auto& geom = d.collision.geometry(g);
-          const Iso3 X = data.X_WJ[geom.joint] * geom.X_JG;
-          for (const auto& v : geom.mesh.vertices) box.extend(X * v);
-        }
-        TrunkBox tb;
-        tb.X_RB = makeIso(box.center());
-        tb.size = box.sizes();
-        tb.joint = d.model.frame(f).joint;
-        tb.source = "link " + d.model.frame(f).name;
-        d.trunkVolume.push_back(tb);
-      }
-    }
-    if (tv.has("boxes")) {
-      for (const auto& r : tv["boxes"].sequence()) {
-        r.expectMap();
-        r.checkKeys({"frame", "center", "size"});
-        const int f = r.has("frame") ? frameOf(d.model, r["frame"]) : 0;
-        const Vec3 size = r.getVec3("size");
-        if (!(size.minCoeff() > 0)) r["size"].fail("expected three positive sizes");
-        TrunkBox tb;
-        tb.X_RB = data.X_WF[f] * makeIso(r.getVec3("center", Vec3::Zero()));
-        tb.size = size;
-        tb.joint = d.model.frame(f).joint;
-        tb.source = "box " + d.model.frame(f).name;
-        d.trunkVolume.push_back(tb);
-      }
-    }
+    if (tv.has("links")) readTrunkLinks(tv["links"], data, d);
+    if (tv.has("boxes")) readTrunkBoxes(tv["boxes"], data, d);
   }
+}
+
+RobotDescription parse(const YamlReader& y, const std::string& path) {
+  y.expectMap();
+  y.checkKeys({"name", "urdf", "srdf", "package_dirs", "floating_base", "extra_root_joints", "joint_limits", "limbs",
+               "trunk_volume", "reference_postures", "default_posture"});
+  RobotDescription d;
+  d.file = path;
+  readModel(y, path, d);
+  readJointLimits(y, path, d);
+  CollisionModelOptions co;
+  co.srdfPath = d.srdfPath;
+  d.collision = RobotCollisionModel::build(d.model, co);
+  readExtraRootJoints(y, d);
+  readLimbs(y, path, d);
+  readPostures(y, d);
+  readTrunkVolume(y, d);
   return d;
 }
 
