@@ -53,6 +53,10 @@ struct ContactSequencePlanner::Scratch {
   std::unordered_map<std::string, ContactResult> generated;
   std::string key;                // the request's bytes (reused buffer)
   ContactOutcomeCounts replayed;  // outcomes of the answers given again
+
+  void findStance(const RobotDescription& d, const Scene& scene, const SequencePlannerParameters& parameters,
+                  const VecX& q, std::vector<LimbContact>& stance, std::string& gaps);
+  struct Transition;  // one genFullBody or intermediateContactState
 };
 
 ContactSequencePlanner::ContactSequencePlanner(const RobotDescription& d, const Scene& scene,
@@ -265,6 +269,56 @@ std::string names(const RobotDescription& d, std::initializer_list<int> limbs) {
 }
 }  // namespace
 
+// Stance: the planned limbs whose contact frame (in q, whose kinematics `data` holds) lies
+// within startProjection of a usable surface, projected onto it and supported. `gaps`: per
+// limb without a stance contact, how far the nearest surface is.
+void ContactSequencePlanner::Scratch::findStance(const RobotDescription& d, const Scene& scene,
+                                                 const SequencePlannerParameters& parameters, const VecX& q,
+                                                 std::vector<LimbContact>& stance, std::string& gaps) {
+  NearestPointRequest nreq;
+  nreq.filter.contactOnly = true;
+  NearestPointResult nres;
+  for (int k : parameters.limbs) {
+    const auto L = static_cast<std::size_t>(k);
+    const Limb& limb = d.limbs[L];
+    LimbChain& chain = chains[L];
+    chain.setBase(data.X_WJ[static_cast<std::size_t>(chain.parentJoint())]);
+    LimbVector ql;
+    chain.get(q, ql);
+    chain.update(ql);
+    const Iso3 X_WC = chain.X_WC();
+    nreq.surface.up = X_WC.linear().col(2);
+    nreq.surface.maxAngle = limb.contactType == ContactType::Surface ? parameters.contacts.supportAngle : 3.2;
+    nreq.maxDistance = parameters.startProjection;
+    if (!nearestSurfacePoint(scene, X_WC.translation(), nreq, nres, sq)) {
+      nreq.maxDistance = std::numeric_limits<double>::infinity();
+      const bool any = nearestSurfacePoint(scene, X_WC.translation(), nreq, nres, sq);
+      gaps += (gaps.empty() ? "" : ", ") + limb.name + " " +
+              (any ? std::to_string(static_cast<int>(std::lround(nres.distance * 1000))) + " mm"
+                   : std::string("no surface")) +
+              " from a surface";
+      continue;
+    }
+    LimbContact c;
+    c.limb = k;
+    c.type = limb.contactType;
+    c.halfSize = 0.5 * limb.soleSize;
+    c.X_WC = Iso3::Identity();
+    c.X_WC.linear() = alignContactRotation(X_WC.linear(), nres.normal);
+    c.X_WC.translation() = nres.point;
+    const auto& f = scene.obstacle(static_cast<std::size_t>(nres.obstacle)).friction();
+    c.mu = f ? *f : parameters.contacts.defaultFriction;
+    c.obstacle = nres.obstacle;
+    c.triangle = nres.triangle;
+    if (acceptance.supported(c, why)) {
+      stance.push_back(c);
+    } else {
+      gaps +=
+          (gaps.empty() ? "" : ", ") + limb.name + " sole not supported (corner " + std::to_string(why.corner) + ")";
+    }
+  }
+}
+
 bool ContactSequencePlanner::initialState(const RootConfiguration& root, const VecX* start, State& state) {
   Scratch& s = *s_;
   const RobotModel& model = description_.model;
@@ -280,48 +334,7 @@ bool ContactSequencePlanner::initialState(const RootConfiguration& root, const V
   // surface (projected onto it below).
   std::vector<LimbContact> stance;
   std::string gaps;  // per limb without a stance contact: how far the nearest surface is
-  NearestPointRequest nreq;
-  nreq.filter.contactOnly = true;
-  NearestPointResult nres;
-  for (int k : parameters_.limbs) {
-    const auto L = static_cast<std::size_t>(k);
-    const Limb& limb = description_.limbs[L];
-    LimbChain& chain = s.chains[L];
-    chain.setBase(s.data.X_WJ[static_cast<std::size_t>(chain.parentJoint())]);
-    LimbVector ql;
-    chain.get(state.q, ql);
-    chain.update(ql);
-    const Iso3 X_WC = chain.X_WC();
-    nreq.surface.up = X_WC.linear().col(2);
-    nreq.surface.maxAngle = limb.contactType == ContactType::Surface ? parameters_.contacts.supportAngle : 3.2;
-    nreq.maxDistance = parameters_.startProjection;
-    if (!nearestSurfacePoint(scene_, X_WC.translation(), nreq, nres, s.sq)) {
-      nreq.maxDistance = std::numeric_limits<double>::infinity();
-      const bool any = nearestSurfacePoint(scene_, X_WC.translation(), nreq, nres, s.sq);
-      gaps += (gaps.empty() ? "" : ", ") + limb.name + " " +
-              (any ? std::to_string(static_cast<int>(std::lround(nres.distance * 1000))) + " mm"
-                   : std::string("no surface")) +
-              " from a surface";
-      continue;
-    }
-    LimbContact c;
-    c.limb = k;
-    c.type = limb.contactType;
-    c.halfSize = 0.5 * limb.soleSize;
-    c.X_WC = Iso3::Identity();
-    c.X_WC.linear() = alignContactRotation(X_WC.linear(), nres.normal);
-    c.X_WC.translation() = nres.point;
-    const auto& f = scene_.obstacle(static_cast<std::size_t>(nres.obstacle)).friction();
-    c.mu = f ? *f : parameters_.contacts.defaultFriction;
-    c.obstacle = nres.obstacle;
-    c.triangle = nres.triangle;
-    if (s.acceptance.supported(c, s.why)) {
-      stance.push_back(c);
-    } else {
-      gaps +=
-          (gaps.empty() ? "" : ", ") + limb.name + " sole not supported (corner " + std::to_string(s.why.corner) + ")";
-    }
-  }
+  s.findStance(description_, scene_, parameters_, state.q, stance, gaps);
   // Keep the stance exactly (IK onto the surface points), with every stance contact.
   for (const LimbContact& c : stance) {
     VecX q = state.q;
@@ -358,144 +371,167 @@ bool ContactSequencePlanner::initialState(const RootConfiguration& root, const V
   return true;
 }
 
-bool ContactSequencePlanner::genFullBody(const State& previous, const RootConfiguration& root, State& next, int key) {
-  Scratch& s = *s_;
-  next = previous;
-  next.broke = next.made = -1;
-  next.root = root;
-  setRoot(description_, root, next.q);
-  // MaintainContact, oldest contact first; at most one contact may break.
-  int broken = -1;
-  std::string brokenWhy;
-  for (int k : previous.contactLimbs) {
-    const LimbContact c = *next.contact(k);
-    if (maintainContact(c, next.q) == ContactStatus::Success) continue;
-    if (broken >= 0) {
-      fail(key, k,
-           "contacts of " + names(description_, {broken, k}) + " cannot both be maintained (" + brokenWhy + "; " +
-               describe(description_, scene_, s.why) + ")");
-      return false;
-    }
-    broken = k;
-    brokenWhy = describe(description_, scene_, s.why);
-    next.breakContact(k);
-    next.broke = k;
-  }
-  if (broken >= 0) freeLimbFree(broken, next.q);
-  // GenerateContact for the free limbs, longest free first, until one contact is made.
-  std::string why;
-  for (int k : std::deque<int>(next.freeLimbs)) {
+// One step of Algorithm 2 from `previous` into `next`. GenFullBody, at a new root: maintain all
+// the contacts (at most one breaks), make one contact, or else reposition one at the new root.
+// IntermediateContactState, at the same root: make one contact, or reposition or break one.
+struct ContactSequencePlanner::Scratch::Transition {
+  ContactSequencePlanner& planner;
+  Scratch& s;
+  const State& previous;
+  State& next;
+  const int key;
+  int broken = -1;        // the limb whose contact broke
+  std::string brokenWhy;  // why it broke
+  std::string why;        // the last contact attempt's failure
+
+  Transition(ContactSequencePlanner& p, const State& from, State& to, int keyIndex)
+      : planner(p), s(*p.s_), previous(from), next(to), key(keyIndex) {}
+
+  const std::string& limbName(int k) const { return planner.description_.limbs[static_cast<std::size_t>(k)].name; }
+
+  // GenerateContact for limb k from state `from` (into s.cres).
+  ContactStatus generate(const State& from, int k) {
     ContactRequest req;
-    req.configuration = &next.q;
+    req.configuration = &from.q;
     req.limb = k;
-    req.contacts = &next.contacts;
+    req.contacts = &from.contacts;
     req.hasPreviousRoot = true;
     req.previousRoot = previous.root.position;
-    generateContact(req, s.cres);
-    if (s.cres.status != ContactStatus::Success) {
-      why = description_.limbs[static_cast<std::size_t>(k)].name + ": " + describe(description_, scene_, s.cres.why);
-      continue;
-    }
-    State candidate = next;
-    candidate.q = s.cres.configuration;
-    candidate.makeContact(s.cres.contact);
-    candidate.made = k;
-    if (k == broken) {
-      // The broken limb found (nearly) the contact it had: typically MaintainContact's IK, warm
-      // started from the previous posture, missed a placement that the generator reaches from
-      // a sample. Keep the old contact exactly from the new posture (the contact is then
-      // maintained, nothing broken or made), or drop a candidate too close to count as a move.
-      const LimbContact& old = *previous.contact(k);
-      const LimbContact& c = s.cres.contact;
-      if ((c.position() - old.position()).norm() <= parameters_.minReposition &&
-          c.normal().dot(old.normal()) >= std::cos(parameters_.contacts.supportAngle)) {
-        candidate.breakContact(k);
-        if (maintainContact(old, candidate.q) != ContactStatus::Success) continue;
-        candidate.makeContact(old);
-        candidate.contactLimbs = previous.contactLimbs;  // the queue as if it had been maintained
-        candidate.freeLimbs = previous.freeLimbs;
-        candidate.broke = candidate.made = -1;
-      }
-    }
-    bool ok = true;
-    for (int f : std::deque<int>(candidate.freeLimbs)) ok = ok && freeLimbFree(f, candidate.q);
-    if (ok && validState(candidate)) {
-      next = std::move(candidate);
-      return true;
-    }
-    why = description_.limbs[static_cast<std::size_t>(k)].name + ": " + diagnostics_.reason;
+    return planner.generateContact(req, s.cres);
   }
-  bool ok = true;
-  for (int f : std::deque<int>(next.freeLimbs)) ok = ok && freeLimbFree(f, next.q);
-  if (ok && validState(next)) return true;
-  const std::string plainWhy = ok ? diagnostics_.reason : std::string("no collision-free free-limb configuration");
-  if (broken < 0 && parameters_.repositionAtNewRoot) {
-    // Every contact maintained but the state is not valid (typically the COM has left the
-    // support): the oldest contact that can be is repositioned at the new root instead (one
-    // contact broken and made by the same limb, the rule of the transition).
+
+  // A new contact too close to the old one to count as a move.
+  bool nearlySame(const LimbContact& c, const LimbContact& old) const {
+    return (c.position() - old.position()).norm() <= planner.parameters_.minReposition &&
+           c.normal().dot(old.normal()) >= std::cos(planner.parameters_.contacts.supportAngle);
+  }
+
+  // Every free limb of the candidate collision-free (stops at the first that cannot be).
+  bool freeLimbsFree(State& candidate) {
+    bool ok = true;
+    for (int f : std::deque<int>(candidate.freeLimbs)) ok = ok && planner.freeLimbFree(f, candidate.q);
+    return ok;
+  }
+
+  // MaintainContact, oldest contact first; at most one contact may break.
+  bool maintainAll() {
+    for (int k : previous.contactLimbs) {
+      const LimbContact c = *next.contact(k);
+      if (planner.maintainContact(c, next.q) == ContactStatus::Success) continue;
+      if (broken >= 0) {
+        planner.fail(key, k,
+                     "contacts of " + names(planner.description_, {broken, k}) + " cannot both be maintained (" +
+                         brokenWhy + "; " + describe(planner.description_, planner.scene_, s.why) + ")");
+        return false;
+      }
+      broken = k;
+      brokenWhy = describe(planner.description_, planner.scene_, s.why);
+      next.breakContact(k);
+      next.broke = k;
+    }
+    return true;
+  }
+
+  // The broken limb found (nearly) the contact it had: typically MaintainContact's IK, warm
+  // started from the previous posture, missed a placement that the generator reaches from
+  // a sample. Keep the old contact exactly from the new posture (the contact is then
+  // maintained, nothing broken or made), or drop a candidate too close to count as a move
+  // (false).
+  bool keepOldContact(State& candidate, int k) {
+    const LimbContact& old = *previous.contact(k);
+    const LimbContact& c = s.cres.contact;
+    if (nearlySame(c, old)) {
+      candidate.breakContact(k);
+      if (planner.maintainContact(old, candidate.q) != ContactStatus::Success) return false;
+      candidate.makeContact(old);
+      candidate.contactLimbs = previous.contactLimbs;  // the queue as if it had been maintained
+      candidate.freeLimbs = previous.freeLimbs;
+      candidate.broke = candidate.made = -1;
+    }
+    return true;
+  }
+
+  // GenerateContact for the free limbs, longest free first, until one contact is made.
+  bool makeOne() {
+    for (int k : std::deque<int>(next.freeLimbs)) {
+      if (generate(next, k) != ContactStatus::Success) {
+        why = limbName(k) + ": " + describe(planner.description_, planner.scene_, s.cres.why);
+        continue;
+      }
+      State candidate = next;
+      candidate.q = s.cres.configuration;
+      candidate.makeContact(s.cres.contact);
+      candidate.made = k;
+      if (k == broken && !keepOldContact(candidate, k)) continue;
+      if (freeLimbsFree(candidate) && planner.validState(candidate)) {
+        next = std::move(candidate);
+        return true;
+      }
+      why = limbName(k) + ": " + planner.diagnostics_.reason;
+    }
+    return false;
+  }
+
+  // Every contact maintained but the state is not valid (typically the COM has left the
+  // support): the oldest contact that can be is repositioned at the new root instead (one
+  // contact broken and made by the same limb, the rule of the transition).
+  bool reposition() {
     for (int k : std::deque<int>(next.contactLimbs)) {
       const LimbContact old = *next.contact(k);
       State base = next;
       base.breakContact(k);
-      ContactRequest req;
-      req.configuration = &base.q;
-      req.limb = k;
-      req.contacts = &base.contacts;
-      req.hasPreviousRoot = true;
-      req.previousRoot = previous.root.position;
-      generateContact(req, s.cres);
-      if (s.cres.status != ContactStatus::Success) continue;
+      if (generate(base, k) != ContactStatus::Success) continue;
       const LimbContact& c = s.cres.contact;
-      if ((c.position() - old.position()).norm() <= parameters_.minReposition &&
-          c.normal().dot(old.normal()) >= std::cos(parameters_.contacts.supportAngle))
-        continue;
+      if (nearlySame(c, old)) continue;
       State candidate = base;
       candidate.q = s.cres.configuration;
       candidate.makeContact(c);
       candidate.broke = candidate.made = k;
-      bool fine = true;
-      for (int f : std::deque<int>(candidate.freeLimbs)) fine = fine && freeLimbFree(f, candidate.q);
-      if (fine && validState(candidate)) {
+      if (freeLimbsFree(candidate) && planner.validState(candidate)) {
         next = std::move(candidate);
         return true;
       }
     }
+    return false;
   }
-  diagnostics_.reason = plainWhy;
-  fail(key, broken,
-       (broken >= 0 ? "contact of " + names(description_, {broken}) + " broken (" + brokenWhy + "), " : std::string()) +
-           plainWhy + (why.empty() ? std::string() : " (last contact attempt " + why + ")"));
-  return false;
-}
 
-bool ContactSequencePlanner::intermediateContactState(const State& previous, State& next, int key,
-                                                      const RootConfiguration* target) {
-  Scratch& s = *s_;
-  auto finish = [&](State& candidate) {
-    bool ok = true;
-    for (int f : std::deque<int>(candidate.freeLimbs)) ok = ok && freeLimbFree(f, candidate.q);
-    return ok && validState(candidate);
-  };
-  // A contact for a free limb, longest free first.
-  for (int k : previous.freeLimbs) {
-    ContactRequest req;
-    req.configuration = &previous.q;
-    req.limb = k;
-    req.contacts = &previous.contacts;
-    generateContact(req, s.cres);
-    if (s.cres.status != ContactStatus::Success) continue;
-    State candidate = previous;
-    candidate.broke = -1;
-    candidate.made = k;
-    candidate.q = s.cres.configuration;
-    candidate.makeContact(s.cres.contact);
-    if (finish(candidate)) {
-      next = std::move(candidate);
-      return true;
-    }
+  // IntermediateContactState's steps.
+
+  // The candidate, its free limbs made collision-free, when it is valid: into `next`.
+  bool accepted(State& candidate) {
+    if (!(freeLimbsFree(candidate) && planner.validState(candidate))) return false;
+    next = std::move(candidate);
+    return true;
   }
-  // Else reposition the oldest contact (the next oldest when it cannot), or only break it.
-  for (int k : previous.contactLimbs) {
+
+  // A contact for a free limb, longest free first.
+  bool contactForFreeLimb() {
+    for (int k : previous.freeLimbs) {
+      ContactRequest req;
+      req.configuration = &previous.q;
+      req.limb = k;
+      req.contacts = &previous.contacts;
+      planner.generateContact(req, s.cres);
+      if (s.cres.status != ContactStatus::Success) continue;
+      State candidate = previous;
+      candidate.broke = -1;
+      candidate.made = k;
+      candidate.q = s.cres.configuration;
+      candidate.makeContact(s.cres.contact);
+      if (accepted(candidate)) return true;
+    }
+    return false;
+  }
+
+  // A new contact far enough from the old one to count as a move.
+  bool moved(const LimbContact& c, const LimbContact& old) const {
+    return (c.position() - old.position()).norm() > planner.parameters_.minReposition ||
+           c.normal().dot(old.normal()) < std::cos(planner.parameters_.contacts.supportAngle);
+  }
+
+  // Limb k's contact repositioned (first where the limb will need it, toward the target), or
+  // only broken.
+  bool repositionOrBreak(int k, const RootConfiguration* target) {
     const LimbContact old = *previous.contact(k);
     State base = previous;
     base.breakContact(k);
@@ -504,54 +540,72 @@ bool ContactSequencePlanner::intermediateContactState(const State& previous, Sta
     ContactRequest req;
     req.limb = k;
     req.contacts = &base.contacts;
-    if (target && parameters_.repositionTowardTarget) {
+    if (target && planner.parameters_.repositionTowardTarget) {
       // Where the limb will need its contact: generated with the root at the target, then kept
       // at the current root.
       VecX ahead = base.q;
-      setRoot(description_, *target, ahead);
+      setRoot(planner.description_, *target, ahead);
       req.configuration = &ahead;
       req.hasPreviousRoot = true;
       req.previousRoot = previous.root.position;
-      generateContact(req, s.cres);
+      planner.generateContact(req, s.cres);
       if (s.cres.status == ContactStatus::Success) {
         const LimbContact c = s.cres.contact;
-        const bool moved = (c.position() - old.position()).norm() > parameters_.minReposition ||
-                           c.normal().dot(old.normal()) < std::cos(parameters_.contacts.supportAngle);
         State candidate = base;
-        if (moved && maintainContact(c, candidate.q) == ContactStatus::Success) {
+        if (moved(c, old) && planner.maintainContact(c, candidate.q) == ContactStatus::Success) {
           candidate.makeContact(c);
           candidate.made = k;
-          if (finish(candidate)) {
-            next = std::move(candidate);
-            return true;
-          }
+          if (accepted(candidate)) return true;
         }
       }
       req.hasPreviousRoot = false;
     }
     req.configuration = &base.q;
-    generateContact(req, s.cres);
+    planner.generateContact(req, s.cres);
     if (s.cres.status == ContactStatus::Success) {
       const LimbContact& c = s.cres.contact;
-      const bool moved = (c.position() - old.position()).norm() > parameters_.minReposition ||
-                         c.normal().dot(old.normal()) < std::cos(parameters_.contacts.supportAngle);
-      if (moved) {
+      if (moved(c, old)) {
         State candidate = base;
         candidate.q = s.cres.configuration;
         candidate.makeContact(c);
         candidate.made = k;
-        if (finish(candidate)) {
-          next = std::move(candidate);
-          return true;
-        }
+        if (accepted(candidate)) return true;
       }
     }
     State candidate = base;
-    if (finish(candidate)) {
-      next = std::move(candidate);
-      return true;
-    }
+    return accepted(candidate);
   }
+};
+
+bool ContactSequencePlanner::genFullBody(const State& previous, const RootConfiguration& root, State& next, int key) {
+  next = previous;
+  next.broke = next.made = -1;
+  next.root = root;
+  setRoot(description_, root, next.q);
+  Scratch::Transition t(*this, previous, next, key);
+  if (!t.maintainAll()) return false;
+  if (t.broken >= 0) freeLimbFree(t.broken, next.q);
+  if (t.makeOne()) return true;
+  const bool ok = t.freeLimbsFree(next);
+  if (ok && validState(next)) return true;
+  const std::string plainWhy = ok ? diagnostics_.reason : std::string("no collision-free free-limb configuration");
+  if (t.broken < 0 && parameters_.repositionAtNewRoot && t.reposition()) return true;
+  diagnostics_.reason = plainWhy;
+  fail(key, t.broken,
+       (t.broken >= 0 ? "contact of " + names(description_, {t.broken}) + " broken (" + t.brokenWhy + "), "
+                      : std::string()) +
+           plainWhy + (t.why.empty() ? std::string() : " (last contact attempt " + t.why + ")"));
+  return false;
+}
+
+bool ContactSequencePlanner::intermediateContactState(const State& previous, State& next, int key,
+                                                      const RootConfiguration* target) {
+  Scratch::Transition t(*this, previous, next, key);
+  // A contact for a free limb, longest free first.
+  if (t.contactForFreeLimb()) return true;
+  // Else reposition the oldest contact (the next oldest when it cannot), or only break it.
+  for (int k : previous.contactLimbs)
+    if (t.repositionOrBreak(k, target)) return true;
   fail(key, previous.contactLimbs.empty() ? -1 : previous.contactLimbs.front(),
        "no intermediate contact state (" + diagnostics_.reason + ")");
   return false;
