@@ -223,110 +223,140 @@ const octomap::OcTree& LimbSampleDatabase::octree() const {
   return *octree_;
 }
 
+namespace {
+using IndexNode = LimbSampleDatabase::IndexNode;
+
+// The voxel table: the Morton code of each occupied voxel (the samples in voxel order) and
+// where its samples start, followed by the sample count; the bounds of the positions.
+void voxelTable(const LimbSampleDatabase& db, const octomap::OcTree& tree, const std::string& limbName,
+                Eigen::AlignedBox3d& bounds, std::vector<std::uint64_t>& keys, std::vector<int>& starts) {
+  const int n = db.size();
+  for (int i = 0; i < n; ++i) {
+    const Vec3 x = db.position(i);
+    bounds.extend(x);
+    octomap::OcTreeKey k;
+    if (!tree.coordToKeyChecked(x.x(), x.y(), x.z(), k))
+      throw Error("limb '" + limbName + "': sample outside the octree's range");
+    const std::uint64_t m = mortonCode(k);
+    if (!keys.empty() && m < keys.back()) throw Error("limb '" + limbName + "': samples are not stored in voxel order");
+    if (keys.empty() || keys.back() != m) {
+      keys.push_back(m);
+      starts.push_back(i);
+    }
+  }
+  starts.push_back(n);
+}
+
+// Float copies of the n positions, padded with `padding` zeros.
+void floatCopies(const std::vector<double>& pos, int n, std::size_t padding, std::vector<float>& xs,
+                 std::vector<float>& ys, std::vector<float>& zs) {
+  const std::size_t padded = static_cast<std::size_t>(n) + padding;
+  xs.assign(padded, 0.0f);
+  ys.assign(padded, 0.0f);
+  zs.assign(padded, 0.0f);
+  for (int i = 0; i < n; ++i) {
+    const double* x = &pos[3 * static_cast<std::size_t>(i)];
+    xs[static_cast<std::size_t>(i)] = static_cast<float>(x[0]);
+    ys[static_cast<std::size_t>(i)] = static_cast<float>(x[1]);
+    zs[static_cast<std::size_t>(i)] = static_cast<float>(x[2]);
+  }
+}
+
+// Level 0 of the linear octree: one node per voxel, bounding its samples exactly.
+std::vector<IndexNode> voxelLevel(const std::vector<double>& pos, const std::vector<int>& starts, std::size_t voxels) {
+  std::vector<IndexNode> level;
+  level.reserve(voxels);
+  for (std::size_t v = 0; v < voxels; ++v) {
+    IndexNode node{{HUGE_VAL, HUGE_VAL, HUGE_VAL}, {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}, starts[v], starts[v + 1], 0, 0};
+    for (int i = node.first; i < node.last; ++i)
+      for (int a = 0; a < 3; ++a) {
+        const double x = pos[3 * static_cast<std::size_t>(i) + static_cast<std::size_t>(a)];
+        node.lo[a] = std::min(node.lo[a], x);
+        node.hi[a] = std::max(node.hi[a], x);
+      }
+    level.push_back(node);
+  }
+  return level;
+}
+
+// The level above `below` (whose node codes are `codes`): its nodes group those that share
+// their code above it; their codes into parentCodes.
+std::vector<IndexNode> parentLevel(const std::vector<IndexNode>& below, const std::vector<std::uint64_t>& codes,
+                                   std::vector<std::uint64_t>& parentCodes) {
+  std::vector<IndexNode> above;
+  parentCodes.clear();
+  for (std::size_t c = 0; c < below.size(); ++c) {
+    const std::uint64_t code = codes[c] >> 3;
+    const IndexNode& child = below[c];
+    if (parentCodes.empty() || parentCodes.back() != code) {
+      parentCodes.push_back(code);
+      above.push_back({{child.lo[0], child.lo[1], child.lo[2]},
+                       {child.hi[0], child.hi[1], child.hi[2]},
+                       child.first,
+                       child.last,
+                       static_cast<int>(c),
+                       static_cast<int>(c) + 1});
+      continue;
+    }
+    IndexNode& node = above.back();
+    for (int a = 0; a < 3; ++a) {
+      node.lo[a] = std::min(node.lo[a], child.lo[a]);
+      node.hi[a] = std::max(node.hi[a], child.hi[a]);
+    }
+    node.last = child.last;
+    node.childEnd = static_cast<int>(c) + 1;
+  }
+  above.shrink_to_fit();
+  return above;
+}
+
+// One level's boxes as floats, rounded outwards.
+void floatBoxes(const std::vector<IndexNode>& nodes, LimbSampleDatabase::IndexBoxes& f) {
+  const std::size_t count = nodes.size();
+  for (int a = 0; a < 3; ++a) {
+    f.c[a].assign(count + 8, 0.0f);
+    f.h[a].assign(count + 8, -1.0f);  // padding: never overlaps anything
+  }
+  for (std::size_t i = 0; i < count; ++i)
+    for (int a = 0; a < 3; ++a) {
+      const IndexNode& node = nodes[i];
+      const double c = 0.5 * (node.lo[a] + node.hi[a]);
+      const float cf = static_cast<float>(c);
+      // Half size rounded up, plus the centre's rounding error (and some): [cf - hf, cf + hf]
+      // contains [lo, hi].
+      const double need = std::max(node.hi[a] - static_cast<double>(cf), static_cast<double>(cf) - node.lo[a]);
+      float hf = static_cast<float>(need);
+      while (static_cast<double>(hf) < need) hf = std::nextafter(hf, HUGE_VALF);
+      f.c[a][i] = cf;
+      f.h[a][i] = hf;
+    }
+}
+}  // namespace
+
 void LimbSampleDatabase::index() {
   const int n = size();
   octree_ = std::make_unique<octomap::OcTree>(resolution_);
   bounds_.setEmpty();
   voxelKeys_.clear();
   voxelStart_.clear();
-  for (int i = 0; i < n; ++i) {
-    const Vec3 x = position(i);
-    bounds_.extend(x);
-    octomap::OcTreeKey k;
-    if (!octree_->coordToKeyChecked(x.x(), x.y(), x.z(), k))
-      throw Error("limb '" + limbName_ + "': sample outside the octree's range");
-    const std::uint64_t m = mortonCode(k);
-    if (!voxelKeys_.empty() && m < voxelKeys_.back())
-      throw Error("limb '" + limbName_ + "': samples are not stored in voxel order");
-    if (voxelKeys_.empty() || voxelKeys_.back() != m) {
-      voxelKeys_.push_back(m);
-      voxelStart_.push_back(i);
-    }
-  }
-  voxelStart_.push_back(n);
+  voxelTable(*this, *octree_, limbName_, bounds_, voxelKeys_, voxelStart_);
   octreeFilled_ = false;
   voxelKeys_.shrink_to_fit();
   voxelStart_.shrink_to_fit();
   // Float copies of the positions, for candidate retrieval.
-  const std::size_t padded = static_cast<std::size_t>(n) + kFloatPadding;
-  xs_.assign(padded, 0.0f);
-  ys_.assign(padded, 0.0f);
-  zs_.assign(padded, 0.0f);
-  for (int i = 0; i < n; ++i) {
-    const double* x = &pos_[3 * static_cast<std::size_t>(i)];
-    xs_[static_cast<std::size_t>(i)] = static_cast<float>(x[0]);
-    ys_[static_cast<std::size_t>(i)] = static_cast<float>(x[1]);
-    zs_[static_cast<std::size_t>(i)] = static_cast<float>(x[2]);
-  }
+  floatCopies(pos_, n, kFloatPadding, xs_, ys_, zs_);
   // The linear octree: level 0 from the voxel table, then each level groups the nodes of the
   // level below that share their code above it.
   index_.clear();
   std::vector<std::uint64_t> codes(voxelKeys_), parentCodes;
-  std::vector<IndexNode> level;
-  level.reserve(voxelKeys_.size());
-  for (std::size_t v = 0; v < voxelKeys_.size(); ++v) {
-    IndexNode node{
-        {HUGE_VAL, HUGE_VAL, HUGE_VAL}, {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}, voxelStart_[v], voxelStart_[v + 1], 0, 0};
-    for (int i = node.first; i < node.last; ++i)
-      for (int a = 0; a < 3; ++a) {
-        const double x = pos_[3 * static_cast<std::size_t>(i) + static_cast<std::size_t>(a)];
-        node.lo[a] = std::min(node.lo[a], x);
-        node.hi[a] = std::max(node.hi[a], x);
-      }
-    level.push_back(node);
-  }
-  index_.push_back(std::move(level));
+  index_.push_back(voxelLevel(pos_, voxelStart_, voxelKeys_.size()));
   while (index_.back().size() > 1 && index_.size() < 17) {
-    const std::vector<IndexNode>& below = index_.back();
-    std::vector<IndexNode> above;
-    parentCodes.clear();
-    for (std::size_t c = 0; c < below.size(); ++c) {
-      const std::uint64_t code = codes[c] >> 3;
-      const IndexNode& child = below[c];
-      if (parentCodes.empty() || parentCodes.back() != code) {
-        parentCodes.push_back(code);
-        above.push_back({{child.lo[0], child.lo[1], child.lo[2]},
-                         {child.hi[0], child.hi[1], child.hi[2]},
-                         child.first,
-                         child.last,
-                         static_cast<int>(c),
-                         static_cast<int>(c) + 1});
-        continue;
-      }
-      IndexNode& node = above.back();
-      for (int a = 0; a < 3; ++a) {
-        node.lo[a] = std::min(node.lo[a], child.lo[a]);
-        node.hi[a] = std::max(node.hi[a], child.hi[a]);
-      }
-      node.last = child.last;
-      node.childEnd = static_cast<int>(c) + 1;
-    }
+    std::vector<IndexNode> above = parentLevel(index_.back(), codes, parentCodes);
     codes.swap(parentCodes);
-    above.shrink_to_fit();
     index_.push_back(std::move(above));
   }
   indexBoxes_.assign(index_.size(), IndexBoxes());
-  for (std::size_t l = 0; l < index_.size(); ++l) {
-    IndexBoxes& f = indexBoxes_[l];
-    const std::size_t count = index_[l].size();
-    for (int a = 0; a < 3; ++a) {
-      f.c[a].assign(count + 8, 0.0f);
-      f.h[a].assign(count + 8, -1.0f);  // padding: never overlaps anything
-    }
-    for (std::size_t i = 0; i < count; ++i)
-      for (int a = 0; a < 3; ++a) {
-        const IndexNode& node = index_[l][i];
-        const double c = 0.5 * (node.lo[a] + node.hi[a]);
-        const float cf = static_cast<float>(c);
-        // Half size rounded up, plus the centre's rounding error (and some): [cf - hf, cf + hf]
-        // contains [lo, hi].
-        const double need = std::max(node.hi[a] - static_cast<double>(cf), static_cast<double>(cf) - node.lo[a]);
-        float hf = static_cast<float>(need);
-        while (static_cast<double>(hf) < need) hf = std::nextafter(hf, HUGE_VALF);
-        f.c[a][i] = cf;
-        f.h[a][i] = hf;
-      }
-  }
+  for (std::size_t l = 0; l < index_.size(); ++l) floatBoxes(index_[l], indexBoxes_[l]);
 }
 
 int LimbSampleDatabase::voxelSamples(const octomap::OcTreeKey& k, int* begin) const {
