@@ -62,15 +62,12 @@ int limbOf(const RobotDescription& d, const std::string& name) {
   return -1;
 }
 
-// State k of the plan as a P2 state in the scene as it is now. @return "" or why it cannot be.
-std::string rebuildState(const Problem& problem, const Plan& plan, int k, State& st) {
+void drop(std::deque<int>& q, int l) { q.erase(std::remove(q.begin(), q.end(), l), q.end()); }
+
+// The FIFO queues of state k, replayed as State::breakContact / makeContact would have changed
+// them: the initial state's contacts in limb order, then every broke / made of the prefix.
+void replayQueues(const Problem& problem, const Plan& plan, int k, std::deque<int>& freeQ, std::deque<int>& contactQ) {
   const RobotDescription& d = *problem.robot;
-  const Scene& scene = *problem.scene;
-  const PlanState& ps = plan.states[static_cast<std::size_t>(k)];
-  // The FIFO queues, replayed as State::breakContact / makeContact would have changed them: the
-  // initial state's contacts in limb order, then every broke / made of the prefix.
-  std::deque<int> freeQ, contactQ;
-  auto drop = [](std::deque<int>& q, int l) { q.erase(std::remove(q.begin(), q.end(), l), q.end()); };
   for (int l : problem.limbs) {
     bool inContact = false;
     for (const PlanContact& c : plan.states.front().contacts) inContact |= limbOf(d, c.limb) == l;
@@ -89,41 +86,40 @@ std::string rebuildState(const Problem& problem, const Plan& plan, int k, State&
       contactQ.push_back(l);
     }
   }
-  st = State();
-  st.root = ps.root;
-  st.q = ps.q;
-  st.com = ps.com;
-  st.b0 = ps.b0;
-  st.robustness = ps.robustness;
-  std::vector<LimbContact> contacts;
-  for (const PlanContact& pc : ps.contacts) {
-    const int l = limbOf(d, pc.limb);
-    if (l < 0) return "state " + std::to_string(k) + ": unknown limb '" + pc.limb + "'";
-    const Limb& limb = d.limbs[static_cast<std::size_t>(l)];
-    LimbContact c;
-    c.limb = l;
-    c.type = limb.contactType;
-    c.X_WC = pc.placement;
-    c.halfSize =
-        limb.contactType == ContactType::Surface ? Eigen::Vector2d(0.5 * limb.soleSize) : Eigen::Vector2d::Zero();
-    c.mu = pc.friction;
-    c.obstacle = scene.find(pc.obstacle);
-    if (c.obstacle < 0)
-      return "state " + std::to_string(k) + ": the " + pc.limb + " contact is on obstacle '" + pc.obstacle +
-             "', which the scene no longer has";
-    NearestPointRequest req;
-    req.maxDistance = 2e-3;
-    req.filter.mask.assign(scene.size(), false);
-    req.filter.mask[static_cast<std::size_t>(c.obstacle)] = true;
-    NearestPointResult res;
-    SceneQueryData sq;
-    if (!nearestSurfacePoint(scene, c.position(), req, res, sq))
-      return "state " + std::to_string(k) + ": the " + pc.limb + " contact is no longer on obstacle '" + pc.obstacle +
-             "' (moved)";
-    c.triangle = res.triangle;
-    contacts.push_back(c);
-  }
-  // Queues consistent with the state's contacts (a plan edited by hand may disagree).
+}
+
+// A contact of state k as a P2 contact, on its obstacle as the scene is now. @return "" or why
+// it cannot be.
+std::string rebuildContact(const RobotDescription& d, const Scene& scene, const PlanContact& pc, int k,
+                           LimbContact& c) {
+  const int l = limbOf(d, pc.limb);
+  if (l < 0) return "state " + std::to_string(k) + ": unknown limb '" + pc.limb + "'";
+  const Limb& limb = d.limbs[static_cast<std::size_t>(l)];
+  c.limb = l;
+  c.type = limb.contactType;
+  c.X_WC = pc.placement;
+  c.halfSize =
+      limb.contactType == ContactType::Surface ? Eigen::Vector2d(0.5 * limb.soleSize) : Eigen::Vector2d::Zero();
+  c.mu = pc.friction;
+  c.obstacle = scene.find(pc.obstacle);
+  if (c.obstacle < 0)
+    return "state " + std::to_string(k) + ": the " + pc.limb + " contact is on obstacle '" + pc.obstacle +
+           "', which the scene no longer has";
+  NearestPointRequest req;
+  req.maxDistance = 2e-3;
+  req.filter.mask.assign(scene.size(), false);
+  req.filter.mask[static_cast<std::size_t>(c.obstacle)] = true;
+  NearestPointResult res;
+  SceneQueryData sq;
+  if (!nearestSurfacePoint(scene, c.position(), req, res, sq))
+    return "state " + std::to_string(k) + ": the " + pc.limb + " contact is no longer on obstacle '" + pc.obstacle +
+           "' (moved)";
+  c.triangle = res.triangle;
+  return "";
+}
+
+// Queues consistent with the state's contacts (a plan edited by hand may disagree).
+void reconcileQueues(const std::vector<LimbContact>& contacts, std::deque<int>& freeQ, std::deque<int>& contactQ) {
   for (const LimbContact& c : contacts)
     if (std::find(contactQ.begin(), contactQ.end(), c.limb) == contactQ.end()) {
       drop(freeQ, c.limb);
@@ -137,12 +133,87 @@ std::string rebuildState(const Problem& problem, const Plan& plan, int k, State&
       freeQ.push_back(l);
     }
   }
+}
+
+// State k of the plan as a P2 state in the scene as it is now. @return "" or why it cannot be.
+std::string rebuildState(const Problem& problem, const Plan& plan, int k, State& st) {
+  const RobotDescription& d = *problem.robot;
+  const Scene& scene = *problem.scene;
+  const PlanState& ps = plan.states[static_cast<std::size_t>(k)];
+  std::deque<int> freeQ, contactQ;
+  replayQueues(problem, plan, k, freeQ, contactQ);
+  st = State();
+  st.root = ps.root;
+  st.q = ps.q;
+  st.com = ps.com;
+  st.b0 = ps.b0;
+  st.robustness = ps.robustness;
+  std::vector<LimbContact> contacts;
+  for (const PlanContact& pc : ps.contacts) {
+    LimbContact c;
+    if (std::string why = rebuildContact(d, scene, pc, k, c); !why.empty()) return why;
+    contacts.push_back(c);
+  }
+  reconcileQueues(contacts, freeQ, contactQ);
   st.freeLimbs = freeQ;
   for (int l : contactQ)
     for (const LimbContact& c : contacts)
       if (c.limb == l) st.makeContact(c);  // contacts sorted by limb, queue order kept
   st.broke = st.made = -1;
   return "";
+}
+
+// The old guide up to state k's root (rootK), and its key configurations before it.
+void guidePrefix(const Plan& current, const RootConfiguration& rootK, RootPath& prefix,
+                 std::vector<RootConfiguration>& prefixKeys) {
+  if (current.guide.empty()) return;
+  const SampledPath sampled(current.guide);
+  const double arcK = sampled.nearestArc(rootK);
+  const auto& w = current.guide.waypoints;
+  prefix.waypoints.push_back(w.front());
+  double acc = 0;
+  for (std::size_t i = 1; i < w.size(); ++i) {
+    acc += rootDistance(w[i - 1], w[i]);
+    if (acc >= arcK - 1e-9) break;
+    prefix.waypoints.push_back(w[i]);
+  }
+  for (const RootConfiguration& key : current.keyConfigurations)
+    if (sampled.nearestArc(key) < arcK - 1e-9) prefixKeys.push_back(key);
+}
+
+// The outcome of a replan from state k into the result and its plan: status, message,
+// diagnostics, timings and counters.
+void recordReplan(PlanResult& result, const detail::AttemptTotals& totals, const Stopwatch& total, int k,
+                  PlanStatus status, std::string message) {
+  Plan& plan = result.plan;
+  result.status = status;
+  result.message = std::move(message);
+  plan.status = status;
+  detail::recordDiagnostics(plan, result);
+  result.diagnostics.outcomes = totals.p2.outcomes;
+  plan.timings["setup"] = 0;  // done once by the Replanner (setupSeconds())
+  plan.timings["guide"] = totals.guideSeconds;
+  plan.timings["contacts"] = totals.contactSeconds;
+  plan.timings["total"] = total.seconds();
+  int changes = 0;
+  for (std::size_t i = static_cast<std::size_t>(k) + 1; i < plan.states.size(); ++i)
+    changes += !plan.states[i].broke.empty() + !plan.states[i].made.empty();
+  plan.counters["replanned_from_state"] = k;
+  plan.counters["guides"] = result.diagnostics.guides;
+  plan.counters["states"] = static_cast<double>(plan.states.size());
+  plan.counters["contact_changes"] = changes;  // of the new part
+  plan.counters["key_configurations"] = static_cast<double>(plan.keyConfigurations.size());
+  detail::recordP2(plan, totals.p2);
+}
+
+void checkReplan(const Plan& current, int k, const RobotDescription& robot) {
+  if (!current.robot.empty() && current.robot != robot.model.name())
+    throw InputError(current.problemFile, "robot",
+                     "plan is for robot '" + current.robot + "', not " + robot.model.name());
+  if (k < 0 || k >= static_cast<int>(current.states.size()))
+    throw InputError("", "state",
+                     "state " + std::to_string(k) + " is not a state of the plan (it has " +
+                         std::to_string(current.states.size()) + ")");
 }
 
 }  // namespace
@@ -170,13 +241,7 @@ PlanResult Replanner::replan(const Plan& current, int k) const {
   const RobotDescription& robot = *problem.robot;
   const Scene& scene = *problem.scene;
   const ProblemParameters& pp = problem.parameters;
-  if (!current.robot.empty() && current.robot != robot.model.name())
-    throw InputError(current.problemFile, "robot",
-                     "plan is for robot '" + current.robot + "', not " + robot.model.name());
-  if (k < 0 || k >= static_cast<int>(current.states.size()))
-    throw InputError("", "state",
-                     "state " + std::to_string(k) + " is not a state of the plan (it has " +
-                         std::to_string(current.states.size()) + ")");
+  checkReplan(current, k, robot);
   PlanResult result;
   Plan& plan = result.plan;
   plan.problem = problem.name;
@@ -187,43 +252,12 @@ PlanResult Replanner::replan(const Plan& current, int k) const {
   // The old guide up to state k, and its key configurations before it.
   RootPath prefix;
   std::vector<RootConfiguration> prefixKeys;
-  const RootConfiguration& rootK = current.states[static_cast<std::size_t>(k)].root;
-  if (!current.guide.empty()) {
-    const SampledPath sampled(current.guide);
-    const double arcK = sampled.nearestArc(rootK);
-    const auto& w = current.guide.waypoints;
-    prefix.waypoints.push_back(w.front());
-    double acc = 0;
-    for (std::size_t i = 1; i < w.size(); ++i) {
-      acc += rootDistance(w[i - 1], w[i]);
-      if (acc >= arcK - 1e-9) break;
-      prefix.waypoints.push_back(w[i]);
-    }
-    for (const RootConfiguration& key : current.keyConfigurations)
-      if (sampled.nearestArc(key) < arcK - 1e-9) prefixKeys.push_back(key);
-  }
+  guidePrefix(current, current.states[static_cast<std::size_t>(k)].root, prefix, prefixKeys);
   plan.guide = prefix;
   plan.keyConfigurations = prefixKeys;
   detail::AttemptTotals totals;
   auto finish = [&](PlanStatus status, std::string message) {
-    result.status = status;
-    result.message = std::move(message);
-    plan.status = status;
-    detail::recordDiagnostics(plan, result);
-    result.diagnostics.outcomes = totals.p2.outcomes;
-    plan.timings["setup"] = 0;  // done once by the Replanner (setupSeconds())
-    plan.timings["guide"] = totals.guideSeconds;
-    plan.timings["contacts"] = totals.contactSeconds;
-    plan.timings["total"] = total.seconds();
-    int changes = 0;
-    for (std::size_t i = static_cast<std::size_t>(k) + 1; i < plan.states.size(); ++i)
-      changes += !plan.states[i].broke.empty() + !plan.states[i].made.empty();
-    plan.counters["replanned_from_state"] = k;
-    plan.counters["guides"] = result.diagnostics.guides;
-    plan.counters["states"] = static_cast<double>(plan.states.size());
-    plan.counters["contact_changes"] = changes;  // of the new part
-    plan.counters["key_configurations"] = static_cast<double>(plan.keyConfigurations.size());
-    detail::recordP2(plan, totals.p2);
+    recordReplan(result, totals, total, k, status, std::move(message));
     return result;
   };
 
