@@ -208,14 +208,10 @@ void writePlan(const Plan& plan, const RobotModel& model, const std::string& pat
   writeFileAtomic(path, planToJson(plan, model));
 }
 
-Plan readPlanFromString(const std::string& text, const std::string& name, const RobotModel& model) {
-  Json j;
-  try {
-    j = Json::parse(text);
-  } catch (const Json::exception& e) {  // parse_error, and out_of_range for a number such as 1e400
-    throw InputError(name, "", std::string("malformed JSON: ") + e.what());
-  }
-  const Reader r(j, name, "");
+namespace {
+
+// `format` and `version`: an acyclic plan, format version 1.
+void checkFormat(const Json& j, const Reader& r) {
   if (!j.is_object()) r.fail("expected a plan object");
   if (!r.has("format") || r["format"].string() != "acyclic-plan") r.fail("not an acyclic plan (format field)");
   // Version 1 is the only format there is: a plan of another version is not read as one.
@@ -224,7 +220,10 @@ Plan readPlanFromString(const std::string& text, const std::string& name, const 
     if (!v.is_number_integer() || v.get<long long>() != 1)
       r["version"].fail("unsupported plan format version " + quoteCapped(v.dump(), 40) + ", expected 1");
   }
-  Plan p;
+}
+
+// `problem`, `problem_file`, `robot` (the model's), `seed`, `status`.
+void readHeader(const Reader& r, const RobotModel& model, Plan& p) {
   p.problem = r["problem"].string();
   p.problemFile = r.has("problem_file") ? r["problem_file"].string() : "";
   p.robot = r["robot"].string();
@@ -238,63 +237,84 @@ Plan readPlanFromString(const std::string& text, const std::string& name, const 
   const std::string status = r["status"].string();
   if (!parse(status, p.status))
     r["status"].fail("unknown plan status '" + quoteCapped(status, 40) + "', expected one of: " + planStatusNames());
+}
+
+// effectors_in_contact repeats the keys of contact_patches: a plan where they disagree
+// (a limb listed without a patch, or twice) is not a plan acyclic wrote.
+void checkEffectorsInContact(const Reader& s, const PlanState& st) {
+  const Reader list = s["effectors_in_contact"];
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < list.arraySize(); ++k) {
+    const std::string name = list.at(k).string();
+    for (const std::string& seen : names)
+      if (seen == name) list.at(k).fail("limb '" + quoteCapped(name, 100) + "' listed twice");
+    bool patch = false;
+    for (const PlanContact& c : st.contacts) patch |= c.limb == name;
+    if (!patch) list.at(k).fail("limb '" + quoteCapped(name, 100) + "' has no entry in contact_patches");
+    names.push_back(name);
+  }
+  if (names.size() != st.contacts.size())
+    list.fail("lists " + std::to_string(names.size()) + " limbs, contact_patches has " +
+              std::to_string(st.contacts.size()));
+}
+
+// One entry of `states`.
+PlanState readState(const Reader& s, const RobotModel& model) {
+  PlanState st;
+  st.root = readRoot(s["root"]);
+  st.q = readConfiguration(s["q"], model);
+  st.com = s["com"].vec3();
+  st.b0 = s.has("b0") ? s["b0"].number() : std::numeric_limits<double>::infinity();
+  st.robustness = s.has("robustness") ? s["robustness"].number() : std::numeric_limits<double>::infinity();
+  s["contact_patches"].eachKey([&](const std::string& limb, const Reader& c) {
+    PlanContact pc;
+    pc.limb = limb;
+    pc.placement = makeIso(c["placement"]["xyz"].vec3(), c["placement"]["quaternion"].quat());
+    pc.normal = c["normal"].vec3();
+    if (pc.normal.norm() < 1e-9) c["normal"].fail("expected a non-zero normal");
+    pc.normal.normalize();
+    pc.friction = c["friction"].number();
+    pc.obstacle = c.has("obstacle") ? c["obstacle"].string() : "";
+    st.contacts.push_back(pc);
+  });
+  if (s.has("effectors_in_contact")) checkEffectorsInContact(s, st);
+  st.broke = s.has("broke") ? s["broke"].string() : "";
+  st.made = s.has("made") ? s["made"].string() : "";
+  return st;
+}
+
+// `guide`: {waypoints, key_configurations}.
+void readGuide(const Reader& g, Plan& p) {
+  const Reader w = g["waypoints"];
+  const Reader k = g["key_configurations"];
+  for (const Reader* list : {&w, &k})
+    if (list->arraySize() > static_cast<std::size_t>(limits::kMaxKeyConfigurations))
+      list->fail("more than " + std::to_string(limits::kMaxKeyConfigurations) +
+                 " entries (resource policy, docs/reliability.md)");
+  for (std::size_t i = 0; i < w.arraySize(); ++i) p.guide.waypoints.push_back(readRoot(w.at(i)));
+  for (std::size_t i = 0; i < k.arraySize(); ++i) p.keyConfigurations.push_back(readRoot(k.at(i)));
+}
+
+}  // namespace
+
+Plan readPlanFromString(const std::string& text, const std::string& name, const RobotModel& model) {
+  Json j;
+  try {
+    j = Json::parse(text);
+  } catch (const Json::exception& e) {  // parse_error, and out_of_range for a number such as 1e400
+    throw InputError(name, "", std::string("malformed JSON: ") + e.what());
+  }
+  const Reader r(j, name, "");
+  checkFormat(j, r);
+  Plan p;
+  readHeader(r, model, p);
   const Reader states = r["states"];
   if (!states.isArray()) states.fail("expected an array of states");
   if (states.arraySize() > static_cast<std::size_t>(limits::kMaxPlanStates))
     states.fail("more than " + std::to_string(limits::kMaxPlanStates) +
                 " states (resource policy, docs/reliability.md)");
-  for (std::size_t i = 0; i < states.arraySize(); ++i) {
-    const Reader s = states.at(i);
-    PlanState st;
-    st.root = readRoot(s["root"]);
-    st.q = readConfiguration(s["q"], model);
-    st.com = s["com"].vec3();
-    st.b0 = s.has("b0") ? s["b0"].number() : std::numeric_limits<double>::infinity();
-    st.robustness = s.has("robustness") ? s["robustness"].number() : std::numeric_limits<double>::infinity();
-    s["contact_patches"].eachKey([&](const std::string& limb, const Reader& c) {
-      PlanContact pc;
-      pc.limb = limb;
-      pc.placement = makeIso(c["placement"]["xyz"].vec3(), c["placement"]["quaternion"].quat());
-      pc.normal = c["normal"].vec3();
-      if (pc.normal.norm() < 1e-9) c["normal"].fail("expected a non-zero normal");
-      pc.normal.normalize();
-      pc.friction = c["friction"].number();
-      pc.obstacle = c.has("obstacle") ? c["obstacle"].string() : "";
-      st.contacts.push_back(pc);
-    });
-    // effectors_in_contact repeats the keys of contact_patches: a plan where they disagree
-    // (a limb listed without a patch, or twice) is not a plan acyclic wrote.
-    if (s.has("effectors_in_contact")) {
-      const Reader list = s["effectors_in_contact"];
-      std::vector<std::string> names;
-      for (std::size_t k = 0; k < list.arraySize(); ++k) {
-        const std::string name = list.at(k).string();
-        for (const std::string& seen : names)
-          if (seen == name) list.at(k).fail("limb '" + quoteCapped(name, 100) + "' listed twice");
-        bool patch = false;
-        for (const PlanContact& c : st.contacts) patch |= c.limb == name;
-        if (!patch) list.at(k).fail("limb '" + quoteCapped(name, 100) + "' has no entry in contact_patches");
-        names.push_back(name);
-      }
-      if (names.size() != st.contacts.size())
-        list.fail("lists " + std::to_string(names.size()) + " limbs, contact_patches has " +
-                  std::to_string(st.contacts.size()));
-    }
-    st.broke = s.has("broke") ? s["broke"].string() : "";
-    st.made = s.has("made") ? s["made"].string() : "";
-    p.states.push_back(std::move(st));
-  }
-  if (r.has("guide")) {
-    const Reader g = r["guide"];
-    const Reader w = g["waypoints"];
-    const Reader k = g["key_configurations"];
-    for (const Reader* list : {&w, &k})
-      if (list->arraySize() > static_cast<std::size_t>(limits::kMaxKeyConfigurations))
-        list->fail("more than " + std::to_string(limits::kMaxKeyConfigurations) +
-                   " entries (resource policy, docs/reliability.md)");
-    for (std::size_t i = 0; i < w.arraySize(); ++i) p.guide.waypoints.push_back(readRoot(w.at(i)));
-    for (std::size_t i = 0; i < k.arraySize(); ++i) p.keyConfigurations.push_back(readRoot(k.at(i)));
-  }
+  for (std::size_t i = 0; i < states.arraySize(); ++i) p.states.push_back(readState(states.at(i), model));
+  if (r.has("guide")) readGuide(r["guide"], p);
   if (r.has("counters"))
     r["counters"].eachKey([&](const std::string& k, const Reader& v) { p.counters[k] = v.number(); });
   if (r.has("diagnostics"))
