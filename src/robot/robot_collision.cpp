@@ -60,42 +60,43 @@ std::vector<std::pair<std::string, std::string>> readSrdf(const std::string& pat
   return out;
 }
 
-}  // namespace
-
-RobotCollisionModel RobotCollisionModel::build(const RobotModel& model, const CollisionModelOptions& options) {
-  RobotCollisionModel cm;
-  for (const auto& e : model.collisionElements()) {
-    RobotGeometry g;
-    const Frame& f = model.frame(e.frame);
-    g.name = e.name;
-    g.frame = e.frame;
-    g.joint = f.joint;
-    g.X_FG = e.X_FG;
-    g.X_JG = f.X_JF * e.X_FG;
-    g.shape = e.shape;
-    g.size = e.size;
-    switch (e.shape) {
-      case GeometryShape::Box:
-        g.geometry = std::make_shared<fcl::Boxd>(e.size);
-        g.mesh = makeBoxMesh(e.size);
-        break;
-      case GeometryShape::Cylinder:
-        g.geometry = std::make_shared<fcl::Cylinderd>(e.size.x(), e.size.y());
-        g.mesh = makeCylinderMesh(e.size.x(), e.size.y(), options.cylinderSegments);
-        break;
-      case GeometryShape::Sphere:
-        g.geometry = std::make_shared<fcl::Sphered>(e.size.x());
-        g.mesh = makeSphereMesh(e.size.x(), options.sphereSegments);
-        break;
-      case GeometryShape::Mesh:
-        g.meshPath = e.meshPath;
-        break;  // loaded below, each file once
-    }
-    if (g.geometry) g.geometry->computeLocalAABB();
-    cm.geometries_.push_back(std::move(g));
+// A collision element as a geometry: a primitive with its FCL shape and its mesh, a mesh
+// with its path only (loaded by loadMeshes).
+RobotGeometry elementGeometry(const RobotModel& model, const CollisionElement& e,
+                              const CollisionModelOptions& options) {
+  RobotGeometry g;
+  const Frame& f = model.frame(e.frame);
+  g.name = e.name;
+  g.frame = e.frame;
+  g.joint = f.joint;
+  g.X_FG = e.X_FG;
+  g.X_JG = f.X_JF * e.X_FG;
+  g.shape = e.shape;
+  g.size = e.size;
+  switch (e.shape) {
+    case GeometryShape::Box:
+      g.geometry = std::make_shared<fcl::Boxd>(e.size);
+      g.mesh = makeBoxMesh(e.size);
+      break;
+    case GeometryShape::Cylinder:
+      g.geometry = std::make_shared<fcl::Cylinderd>(e.size.x(), e.size.y());
+      g.mesh = makeCylinderMesh(e.size.x(), e.size.y(), options.cylinderSegments);
+      break;
+    case GeometryShape::Sphere:
+      g.geometry = std::make_shared<fcl::Sphered>(e.size.x());
+      g.mesh = makeSphereMesh(e.size.x(), options.sphereSegments);
+      break;
+    case GeometryShape::Mesh:
+      g.meshPath = e.meshPath;
+      break;  // loaded below, each file once
   }
-  // Mesh geometries: each (file, scale) loaded and its BVH built once, shared by the geometries
-  // that use it (HyQ's 17 collision meshes are 4 files), the files on two threads.
+  if (g.geometry) g.geometry->computeLocalAABB();
+  return g;
+}
+
+// Mesh geometries: each (file, scale) loaded and its BVH built once, shared by the geometries
+// that use it (HyQ's 17 collision meshes are 4 files), the files on two threads.
+void loadMeshes(const RobotModel& model, std::vector<RobotGeometry>& geometries) {
   const auto& elements = model.collisionElements();
   std::vector<int> first(elements.size(), -1);  // per geometry: the geometry whose mesh it shares
   std::vector<int> unique;
@@ -115,7 +116,7 @@ RobotCollisionModel RobotCollisionModel::build(const RobotModel& model, const Co
   parallelFor(static_cast<int>(unique.size()), 2, [&](int k) {
     const auto i = static_cast<std::size_t>(unique[static_cast<std::size_t>(k)]);
     const auto& e = elements[i];
-    RobotGeometry& g = cm.geometries_[i];
+    RobotGeometry& g = geometries[i];
     try {
       MeshLoadOptions lo;
       lo.scale = e.scale;
@@ -129,29 +130,42 @@ RobotCollisionModel RobotCollisionModel::build(const RobotModel& model, const Co
   });
   for (std::size_t i = 0; i < elements.size(); ++i)
     if (first[i] >= 0 && first[i] != static_cast<int>(i)) {
-      const RobotGeometry& src = cm.geometries_[static_cast<std::size_t>(first[i])];
-      cm.geometries_[i].mesh = src.mesh;
-      cm.geometries_[i].geometry = src.geometry;
+      const RobotGeometry& src = geometries[static_cast<std::size_t>(first[i])];
+      geometries[i].mesh = src.mesh;
+      geometries[i].geometry = src.geometry;
     }
+}
+
+// The self-collision pairs: geometries on distinct bodies that are not parent and child, and
+// whose links the SRDF does not disable.
+void findSelfCollisionPairs(const RobotModel& model, const std::vector<RobotGeometry>& geometries,
+                            const std::vector<std::pair<std::string, std::string>>& disabledLinks,
+                            std::vector<std::pair<int, int>>& pairs) {
   std::set<std::pair<std::string, std::string>> disabled;
-  if (!options.srdfPath.empty()) {
-    cm.disabled_ = readSrdf(options.srdfPath, model);
-    for (const auto& [a, b] : cm.disabled_) {
-      disabled.emplace(a, b);
-      disabled.emplace(b, a);
-    }
+  for (const auto& [a, b] : disabledLinks) {
+    disabled.emplace(a, b);
+    disabled.emplace(b, a);
   }
-  const int n = cm.ngeometries();
+  const int n = static_cast<int>(geometries.size());
   for (int i = 0; i < n; ++i) {
     for (int j = i + 1; j < n; ++j) {
-      const int bi = cm.geometries_[i].joint, bj = cm.geometries_[j].joint;
+      const int bi = geometries[i].joint, bj = geometries[j].joint;
       if (bi == bj) continue;
       if (model.joint(bi).parent == bj || model.joint(bj).parent == bi) continue;
-      if (disabled.count({model.frame(cm.geometries_[i].frame).name, model.frame(cm.geometries_[j].frame).name}))
-        continue;
-      cm.pairs_.emplace_back(i, j);
+      if (disabled.count({model.frame(geometries[i].frame).name, model.frame(geometries[j].frame).name})) continue;
+      pairs.emplace_back(i, j);
     }
   }
+}
+
+}  // namespace
+
+RobotCollisionModel RobotCollisionModel::build(const RobotModel& model, const CollisionModelOptions& options) {
+  RobotCollisionModel cm;
+  for (const auto& e : model.collisionElements()) cm.geometries_.push_back(elementGeometry(model, e, options));
+  loadMeshes(model, cm.geometries_);
+  if (!options.srdfPath.empty()) cm.disabled_ = readSrdf(options.srdfPath, model);
+  findSelfCollisionPairs(model, cm.geometries_, cm.disabled_, cm.pairs_);
   return cm;
 }
 
