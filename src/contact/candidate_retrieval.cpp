@@ -290,32 +290,21 @@ struct Traversal {
     return w;
   }
 
-  // The nodes [first, last) (at most 8) of `level`, each with the triangles of
-  // data.active[begin, end) that it may be within eps of; data.active[end, ...) is free
-  // scratch. `same`: a single node holding the same samples as its parent, hence the same
-  // box: no new test.
-  void visit(int level, int first, int last, std::size_t begin, std::size_t end, bool same) {
-    const int k = last - first;
-    if (!same && data.nodeElements > 0) {
-      const std::size_t w = refine(level, first, k, begin, end);
-      if (w > 0) {
-        begin = end;
-        end = w;
-      }
-    }
-    const std::size_t n = end - begin;
-    list(end, static_cast<std::size_t>(k) * n);  // room for the children's lists
-    if (!same) {
-      const LimbSampleDatabase::IndexBoxes& f = db.indexBoxes(level);
-      if (data.keep.size() < 8 * n) data.keep.resize(8 * n);
-      const std::size_t o = static_cast<std::size_t>(first);
-      childTests(level <= blockLevel + 1, f.c[0].data() + o, f.c[1].data() + o, f.c[2].data() + o, f.h[0].data() + o,
-                 f.h[1].data() + o, f.h[2].data() + o, data.bounds.data(), data.active.data() + begin,
-                 static_cast<int>(n), reach, data.keep.data());
-      result.triangleTests += static_cast<int>(n) * k;
-    }
-    // Children lists at end + j n; the keep flags are consumed before the descent overwrites them.
-    std::size_t counts[8];
+  // The box tests of data.active[begin, begin + n) against the k nodes from `first` of `level`:
+  // data.keep[8 i + j] says whether triangle i may be within eps of node j.
+  void testChildren(int level, int first, int k, std::size_t begin, std::size_t n) {
+    const LimbSampleDatabase::IndexBoxes& f = db.indexBoxes(level);
+    if (data.keep.size() < 8 * n) data.keep.resize(8 * n);
+    const std::size_t o = static_cast<std::size_t>(first);
+    childTests(level <= blockLevel + 1, f.c[0].data() + o, f.c[1].data() + o, f.c[2].data() + o, f.h[0].data() + o,
+               f.h[1].data() + o, f.h[2].data() + o, data.bounds.data(), data.active.data() + begin,
+               static_cast<int>(n), reach, data.keep.data());
+    result.triangleTests += static_cast<int>(n) * k;
+  }
+
+  // Children lists at end + j n (j < k), their sizes in counts; the keep flags are consumed
+  // before the descent overwrites them.
+  void childLists(int k, bool same, std::size_t begin, std::size_t end, std::size_t n, std::size_t (&counts)[8]) {
     for (int j = 0; j < k; ++j) {
       int* out = data.active.data() + end + static_cast<std::size_t>(j) * n;
       const int* in = data.active.data() + begin;
@@ -332,6 +321,49 @@ struct Traversal {
       }
       counts[j] = c;
     }
+  }
+
+  // A node of the block level with its triangles data.active[b, b + count): one block.
+  void addBlock(const LimbSampleDatabase::IndexNode& node, std::size_t b, std::size_t count) {
+    const std::size_t base = static_cast<std::size_t>(data.blockTriangleCount);
+    if (data.blockTriangles.size() < base + count)
+      data.blockTriangles.resize(std::max(2 * data.blockTriangles.size(), base + count));
+    bool hasNodes = false;
+    for (std::size_t i = b; i < b + count; ++i) {
+      const int t = data.active[i];
+      data.blockTriangles[base + (i - b)] = t;
+      hasNodes = hasNodes || data.triangles[static_cast<std::size_t>(t)].node >= 0;
+    }
+    // Triangles from refined nodes come in tree order: the exact scan reads a block's
+    // triangles in scene order (its result depends on the order only among equally near ones).
+    if (!hasNodes && data.nodeElements > 0)
+      std::sort(data.blockTriangles.begin() + static_cast<std::ptrdiff_t>(base),
+                data.blockTriangles.begin() + static_cast<std::ptrdiff_t>(base + count), [&](int u, int v) {
+                  return keyOf(data.triangles[static_cast<std::size_t>(u)]) <
+                         keyOf(data.triangles[static_cast<std::size_t>(v)]);
+                });
+    data.blockTriangleCount += static_cast<int>(count);
+    data.blocks.push_back({node.first, node.last, static_cast<int>(base), static_cast<int>(base + count), hasNodes});
+  }
+
+  // The nodes [first, last) (at most 8) of `level`, each with the triangles of
+  // data.active[begin, end) that it may be within eps of; data.active[end, ...) is free
+  // scratch. `same`: a single node holding the same samples as its parent, hence the same
+  // box: no new test.
+  void visit(int level, int first, int last, std::size_t begin, std::size_t end, bool same) {
+    const int k = last - first;
+    if (!same && data.nodeElements > 0) {
+      const std::size_t w = refine(level, first, k, begin, end);
+      if (w > 0) {
+        begin = end;
+        end = w;
+      }
+    }
+    const std::size_t n = end - begin;
+    list(end, static_cast<std::size_t>(k) * n);  // room for the children's lists
+    if (!same) testChildren(level, first, k, begin, n);
+    std::size_t counts[8];
+    childLists(k, same, begin, end, n, counts);
     const std::vector<LimbSampleDatabase::IndexNode>& nodes = db.indexLevel(level);
     for (int j = 0; j < k; ++j) {
       if (counts[j] == 0) continue;
@@ -339,26 +371,7 @@ struct Traversal {
       const std::size_t b = end + static_cast<std::size_t>(j) * n, e = b + counts[j];
       const LimbSampleDatabase::IndexNode& node = nodes[static_cast<std::size_t>(first + j)];
       if (level == blockLevel) {
-        const std::size_t base = static_cast<std::size_t>(data.blockTriangleCount);
-        if (data.blockTriangles.size() < base + counts[j])
-          data.blockTriangles.resize(std::max(2 * data.blockTriangles.size(), base + counts[j]));
-        bool hasNodes = false;
-        for (std::size_t i = b; i < e; ++i) {
-          const int t = data.active[i];
-          data.blockTriangles[base + (i - b)] = t;
-          hasNodes = hasNodes || data.triangles[static_cast<std::size_t>(t)].node >= 0;
-        }
-        // Triangles from refined nodes come in tree order: the exact scan reads a block's
-        // triangles in scene order (its result depends on the order only among equally near ones).
-        if (!hasNodes && data.nodeElements > 0)
-          std::sort(data.blockTriangles.begin() + static_cast<std::ptrdiff_t>(base),
-                    data.blockTriangles.begin() + static_cast<std::ptrdiff_t>(base + counts[j]), [&](int u, int v) {
-                      return keyOf(data.triangles[static_cast<std::size_t>(u)]) <
-                             keyOf(data.triangles[static_cast<std::size_t>(v)]);
-                    });
-        data.blockTriangleCount += static_cast<int>(counts[j]);
-        data.blocks.push_back(
-            {node.first, node.last, static_cast<int>(base), static_cast<int>(base + counts[j]), hasNodes});
+        addBlock(node, b, counts[j]);
         continue;
       }
       // A later sibling's list lies after this one: the descent's scratch starts past all k.
@@ -431,6 +444,60 @@ void trianglesNear(const Obstacle& ob, const Eigen::AlignedBox3d& boxW, std::vec
   std::sort(out.begin(), out.end());
 }
 
+// The query of a database at X_WL: its bounds inflated by eps, in L and as a world AABB, and
+// the request's surface and facing filters.
+void setUpQuery(const LimbSampleDatabase& db, const Iso3& X_WL, const CandidateRequest& request, double eps,
+                CandidateQueryData::Query& q) {
+  q.boxL = db.bounds();
+  q.boxL.min().array() -= eps;
+  q.boxL.max().array() += eps;
+  q.boxW.setEmpty();
+  for (int i = 0; i < 8; ++i) q.boxW.extend(X_WL * q.boxL.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)));
+  q.X_LW = X_WL.inverse();
+  q.limbRootW = X_WL.translation();
+  q.cone = request.surface.restricts();
+  q.minDot = std::cos(request.surface.maxAngle);
+  q.up = request.surface.up.normalized();
+  q.facing = request.facingLimbRoot;
+}
+
+// A large obstacle enters as its BVH's root node, refined during the descent only where the
+// octree's boxes are near (multi-resolution: the cost follows the samples near the scene, not
+// the triangle density). Every vertex lies in the obstacle's bounds: the norm of their farthest
+// corner in L, returned, bounds the offsets of any triangle the refinement may add.
+double addObstacleRoot(const Scene& scene, const Obstacle& ob, std::size_t o, CandidateQueryData& data) {
+  const CandidateQueryData::Query& q = data.query;
+  if (data.frames.size() < scene.size()) data.frames.resize(scene.size());
+  CandidateQueryData::Frame& F = data.frames[o];
+  F.R = q.X_LW.linear() * ob.pose().linear();
+  F.p = q.X_LW * ob.pose().translation();
+  double offsets = 0;
+  for (int i = 0; i < 8; ++i)
+    offsets = std::max(offsets, (q.X_LW * ob.bounds().corner(static_cast<Eigen::AlignedBox3d::CornerType>(i))).norm());
+  Vec3 c, h;
+  detail::withBvh(ob, [&](const auto& bvh) {
+    nodeBox(bvh.axis(0), bvh.centre(0), bvh.extent(0), F, c, h);
+    return 0;
+  });
+  if (boxGap(c, h, q.boxL.center(), 0.5 * q.boxL.sizes()) <= 0) addNode(data, static_cast<int>(o), 0, c, h);
+  return offsets;
+}
+
+// A smaller obstacle enters triangle by triangle (its triangles near the query box), which
+// costs less for it. @return the largest plane / edge offset of the triangles kept.
+double addObstacleTriangles(const Obstacle& ob, std::size_t o, CandidateQueryData& data) {
+  double offsets = 0;
+  trianglesNear(ob, data.query.boxW, data.nearTriangles, data.bvhStack);
+  for (const int ti : data.nearTriangles) {
+    CandidateQueryData::Triangle T;
+    CandidateQueryData::Plane P;
+    if (!prepareTriangle(data.query, ob, static_cast<int>(o), static_cast<std::size_t>(ti), T, P)) continue;
+    addTriangle(data, T, P);
+    offsets = std::max({offsets, std::abs(P.na), std::abs(P.ka), std::abs(P.kb), std::abs(P.kc)});
+  }
+  return offsets;
+}
+
 }  // namespace
 
 void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, const Iso3& X_WL,
@@ -445,54 +512,14 @@ void collectCandidateBlocks(const LimbSampleDatabase& db, const Scene& scene, co
   data.nodeElements = 0;
   if (db.size() == 0 || scene.empty()) return;
   const double eps = std::max(0.0, request.epsilon);
-  // The database's bounds inflated by eps, in L and as a world AABB.
   CandidateQueryData::Query& q = data.query;
-  q.boxL = db.bounds();
-  q.boxL.min().array() -= eps;
-  q.boxL.max().array() += eps;
-  q.boxW.setEmpty();
-  for (int i = 0; i < 8; ++i) q.boxW.extend(X_WL * q.boxL.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)));
-  const Iso3 X_LW = X_WL.inverse();
-  q.X_LW = X_LW;
-  q.limbRootW = X_WL.translation();
-  q.cone = request.surface.restricts();
-  q.minDot = std::cos(request.surface.maxAngle);
-  q.up = request.surface.up.normalized();
-  q.facing = request.facingLimbRoot;
+  setUpQuery(db, X_WL, request, eps, q);
   double offsets = 0;  // largest plane / edge offset of the kept triangles
   for (std::size_t o = 0; o < scene.size(); ++o) {
     const Obstacle& ob = scene.obstacle(o);
     if (!request.filter.accepts(ob) || !ob.bounds().intersects(q.boxW)) continue;
-    // Large obstacles enter as their BVH's root node, refined during the descent only where the
-    // octree's boxes are near (multi-resolution: the cost follows the samples near the scene,
-    // not the triangle density); smaller ones triangle by triangle, which costs less for them.
-    if (ob.triangleCount() > request.nodeTriangles) {
-      // The root node stands for the obstacle; the descent refines it near the samples. Every
-      // vertex lies in the obstacle's bounds: the norm of their farthest corner in L bounds the
-      // offsets of any triangle the refinement may add.
-      if (data.frames.size() < scene.size()) data.frames.resize(scene.size());
-      CandidateQueryData::Frame& F = data.frames[o];
-      F.R = X_LW.linear() * ob.pose().linear();
-      F.p = X_LW * ob.pose().translation();
-      for (int i = 0; i < 8; ++i)
-        offsets =
-            std::max(offsets, (X_LW * ob.bounds().corner(static_cast<Eigen::AlignedBox3d::CornerType>(i))).norm());
-      Vec3 c, h;
-      detail::withBvh(ob, [&](const auto& bvh) {
-        nodeBox(bvh.axis(0), bvh.centre(0), bvh.extent(0), F, c, h);
-        return 0;
-      });
-      if (boxGap(c, h, q.boxL.center(), 0.5 * q.boxL.sizes()) <= 0) addNode(data, static_cast<int>(o), 0, c, h);
-      continue;
-    }
-    trianglesNear(ob, q.boxW, data.nearTriangles, data.bvhStack);
-    for (const int ti : data.nearTriangles) {
-      CandidateQueryData::Triangle T;
-      CandidateQueryData::Plane P;
-      if (!prepareTriangle(q, ob, static_cast<int>(o), static_cast<std::size_t>(ti), T, P)) continue;
-      addTriangle(data, T, P);
-      offsets = std::max({offsets, std::abs(P.na), std::abs(P.ka), std::abs(P.kb), std::abs(P.kc)});
-    }
+    offsets = std::max(offsets, ob.triangleCount() > request.nodeTriangles ? addObstacleRoot(scene, ob, o, data)
+                                                                           : addObstacleTriangles(ob, o, data));
   }
   if (data.triangles.empty()) return;
   // The block filter's float distances n.p - k (|n| = 1) err by less than about 8 float
@@ -766,24 +793,104 @@ ACYCLIC_VECTOR_CLONES void blockFilter(const float* __restrict x, const float* _
 
 }  // namespace
 
+namespace {
+
+// The block filter's thresholds for a query of radius eps whose float bounds err by less than
+// `margin` (docs/contact-generation.md); they carry one margin more. `lead` bounds
+// (sqrt(best) + 4 margin)^2 - best for best <= reject (no square root per sample); below
+// `accept` a sample is within eps for certain.
+struct FilterThresholds {
+  double eps2 = 0;
+  float reject = 0, insideMin = 0, lead = 0, accept = 0;
+};
+
+FilterThresholds filterThresholds(double eps, double margin) {
+  FilterThresholds f;
+  f.eps2 = eps * eps;
+  f.reject = static_cast<float>((eps + 2 * margin) * (eps + 2 * margin));
+  f.insideMin = static_cast<float>(3 * margin);
+  const double leadMargin = 5 * margin;
+  f.lead = static_cast<float>(2 * leadMargin * (eps + 2 * margin) + leadMargin * leadMargin);
+  const double acceptDistance = std::max(0.0, eps - 3 * margin);
+  f.accept = static_cast<float>(acceptDistance * acceptDistance);
+  return f;
+}
+
+// A block with triangles found under BVH nodes: an exact test per sample; the triangles found
+// join the elements.
+void exactBlock(const LimbSampleDatabase& db, const Scene& scene, const CandidateQueryData::Block& B, double eps2,
+                CandidateResult& result, CandidateQueryData& data) {
+  for (int i = B.first; i < B.last; ++i) {
+    Nearest r;
+    r.best = eps2;
+    nearestInBlock(scene, data, B, db.position(i), r);
+    if (!r.found) continue;
+    result.candidates.push_back({i, r.element >= 0 ? r.element : addTriangle(data, r.T, r.P)});
+  }
+}
+
+// The float filter of a block's samples against its triangles, then per sample: rejected,
+// accepted, decided by the exact plane distance, or by the exact scan.
+void filteredBlock(const LimbSampleDatabase& db, const CandidateQueryData::Block& B, const FilterThresholds& f,
+                   CandidateResult& result, CandidateQueryData& data) {
+  const int nt = B.triEnd - B.triBegin;
+  const int n = B.last - B.first;
+  const int* tris = data.blockTriangles.data() + B.triBegin;
+  const int n8 = (n + 7) & ~7;  // the float arrays are padded past the last sample
+  if (static_cast<int>(data.best.size()) < n8) {
+    data.best.resize(static_cast<std::size_t>(n8));
+    data.second.resize(static_cast<std::size_t>(n8));
+    data.bestInside.resize(static_cast<std::size_t>(n8));
+    data.bestTriangle.resize(static_cast<std::size_t>(n8));
+  }
+  if (result.candidates.capacity() < result.candidates.size() + static_cast<std::size_t>(n))
+    result.candidates.reserve(2 * (result.candidates.size() + static_cast<std::size_t>(n)));
+  if (data.blockPlanes.size() < static_cast<std::size_t>(nt)) data.blockPlanes.resize(static_cast<std::size_t>(nt));
+  for (int t = 0; t < nt; ++t)
+    data.blockPlanes[static_cast<std::size_t>(t)] = &data.floatPlanes[static_cast<std::size_t>(tris[t])];
+  blockFilter(db.xs() + B.first, db.ys() + B.first, db.zs() + B.first, n8, data.blockPlanes.data(), nt,
+              data.best.data(), data.second.data(), data.bestInside.data(), data.bestTriangle.data());
+  const double* pos = db.positions();
+  for (int j = 0; j < n; ++j) {
+    const std::size_t sj = static_cast<std::size_t>(j);
+    const float lb = data.best[sj];
+    // Farther than eps from every triangle, float rounding included.
+    if (lb > f.reject) continue;
+    const int i = B.first + j;
+    // The point projects inside its best triangle and every other one is farther by more
+    // than the float error: that triangle is the nearest, at its plane distance.
+    const bool nearest = (data.bestInside[sj] >= f.insideMin) && (data.second[sj] > lb + f.lead);
+    if (nearest && lb <= f.accept) {  // and within eps by more than the float error
+      result.candidates.push_back({i, tris[static_cast<int>(data.bestTriangle[sj])]});
+      continue;
+    }
+    const Vec3 p(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]);
+    if (nearest) {  // near eps: the exact plane distance decides
+      const int ti = tris[static_cast<int>(data.bestTriangle[sj])];
+      const CandidateQueryData::Plane& P = data.planes[static_cast<std::size_t>(ti)];
+      const double dp = dot3(P.n, p) - P.na;
+      if (dp * dp > f.eps2) continue;
+      const Vec3 x = pointOnTriangle(data, ti, p, dp, 0.0);
+      if ((x - p).squaredNorm() > f.eps2) continue;
+      result.candidates.push_back({i, ti});
+      continue;
+    }
+    double best = f.eps2;
+    int bestT = -1;
+    Vec3 bestPoint;
+    if (!nearestTriangle(data, tris, nt, p, best, bestT, bestPoint)) continue;  // the exact scan
+    result.candidates.push_back({i, bestT});
+  }
+}
+
+}  // namespace
+
 void findCandidates(const LimbSampleDatabase& db, const Scene& scene, const Iso3& X_WL, const CandidateRequest& request,
                     CandidateResult& result, CandidateQueryData& data) {
   collectCandidateBlocks(db, scene, X_WL, request, result, data);
   // Children are visited 0..7 and samples are stored in that (Morton) order: blocks, hence
   // the candidates, come out sorted by sample index.
-  const double eps = std::max(0.0, request.epsilon);
-  const double eps2 = eps * eps;
-  const double margin = data.floatMargin;
-  const float reject = static_cast<float>((eps + 2 * margin) * (eps + 2 * margin));
-  // The float bounds err by less than a margin (docs/contact-generation.md); the thresholds
-  // below carry one more. `lead` bounds (sqrt(best) + 4 margin)^2 - best for best <= reject
-  // (no square root per sample); below `accept` a sample is within eps for certain.
-  const float insideMin = static_cast<float>(3 * margin);
-  const double leadMargin = 5 * margin;
-  const float lead = static_cast<float>(2 * leadMargin * (eps + 2 * margin) + leadMargin * leadMargin);
-  const double acceptDistance = std::max(0.0, eps - 3 * margin);
-  const float accept = static_cast<float>(acceptDistance * acceptDistance);
-  const double* pos = db.positions();
+  const FilterThresholds f = filterThresholds(std::max(0.0, request.epsilon), data.floatMargin);
   for (std::size_t b = 0; b < data.blocks.size(); ++b) {
     const CandidateQueryData::Block& B = data.blocks[b];
     const int nt = B.triEnd - B.triBegin;
@@ -791,61 +898,10 @@ void findCandidates(const LimbSampleDatabase& db, const Scene& scene, const Iso3
     result.samplesTested += n;
     result.triangleTests += n * nt;
     result.exactTests += n * nt;
-    if (B.nodes) {  // exact test per sample, triangles found under a node join the elements
-      for (int i = B.first; i < B.last; ++i) {
-        Nearest r;
-        r.best = eps2;
-        nearestInBlock(scene, data, B, db.position(i), r);
-        if (!r.found) continue;
-        result.candidates.push_back({i, r.element >= 0 ? r.element : addTriangle(data, r.T, r.P)});
-      }
-      continue;
-    }
-    const int* tris = data.blockTriangles.data() + B.triBegin;
-    const int n8 = (n + 7) & ~7;  // the float arrays are padded past the last sample
-    if (static_cast<int>(data.best.size()) < n8) {
-      data.best.resize(static_cast<std::size_t>(n8));
-      data.second.resize(static_cast<std::size_t>(n8));
-      data.bestInside.resize(static_cast<std::size_t>(n8));
-      data.bestTriangle.resize(static_cast<std::size_t>(n8));
-    }
-    if (result.candidates.capacity() < result.candidates.size() + static_cast<std::size_t>(n))
-      result.candidates.reserve(2 * (result.candidates.size() + static_cast<std::size_t>(n)));
-    if (data.blockPlanes.size() < static_cast<std::size_t>(nt)) data.blockPlanes.resize(static_cast<std::size_t>(nt));
-    for (int t = 0; t < nt; ++t)
-      data.blockPlanes[static_cast<std::size_t>(t)] = &data.floatPlanes[static_cast<std::size_t>(tris[t])];
-    blockFilter(db.xs() + B.first, db.ys() + B.first, db.zs() + B.first, n8, data.blockPlanes.data(), nt,
-                data.best.data(), data.second.data(), data.bestInside.data(), data.bestTriangle.data());
-    for (int j = 0; j < n; ++j) {
-      const std::size_t sj = static_cast<std::size_t>(j);
-      const float lb = data.best[sj];
-      // Farther than eps from every triangle, float rounding included.
-      if (lb > reject) continue;
-      const int i = B.first + j;
-      // The point projects inside its best triangle and every other one is farther by more
-      // than the float error: that triangle is the nearest, at its plane distance.
-      const bool nearest = (data.bestInside[sj] >= insideMin) && (data.second[sj] > lb + lead);
-      if (nearest && lb <= accept) {  // and within eps by more than the float error
-        result.candidates.push_back({i, tris[static_cast<int>(data.bestTriangle[sj])]});
-        continue;
-      }
-      const Vec3 p(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]);
-      if (nearest) {  // near eps: the exact plane distance decides
-        const int ti = tris[static_cast<int>(data.bestTriangle[sj])];
-        const CandidateQueryData::Plane& P = data.planes[static_cast<std::size_t>(ti)];
-        const double dp = dot3(P.n, p) - P.na;
-        if (dp * dp > eps2) continue;
-        const Vec3 x = pointOnTriangle(data, ti, p, dp, 0.0);
-        if ((x - p).squaredNorm() > eps2) continue;
-        result.candidates.push_back({i, ti});
-        continue;
-      }
-      double best = eps2;
-      int bestT = -1;
-      Vec3 bestPoint;
-      if (!nearestTriangle(data, tris, nt, p, best, bestT, bestPoint)) continue;  // the exact scan
-      result.candidates.push_back({i, bestT});
-    }
+    if (B.nodes)
+      exactBlock(db, scene, B, f.eps2, result, data);
+    else
+      filteredBlock(db, B, f, result, data);
   }
 }
 
