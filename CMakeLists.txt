@@ -14,6 +14,9 @@ option(ACYCLIC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ACYCLIC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(ACYCLIC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ACYCLIC_FUZZ "Build the libFuzzer targets of fuzz/ (clang; implies ACYCLIC_SANITIZE)" OFF)
+option(ACYCLIC_WARNINGS_AS_ERRORS
+       "Compile acyclic's own code (libraries, CLI, tests, benchmarks, fuzzers, Python module) with -Werror; scripts/run-tests.sh turns it on for gcc and clang"
+       OFF)
 option(ACYCLIC_PYTHON "Build the Python module acyclic (pybind11, numpy; python/, docs/python.md)" OFF)
 set(ACYCLIC_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
     "Folder with the shared reference data (equilibrium cases); tests needing it are skipped when absent")
@@ -43,8 +46,19 @@ if(ACYCLIC_SANITIZE)
   target_link_options(acyclic_sanitizer_defaults INTERFACE -Wl,--export-dynamic-symbol=__lsan_default_suppressions
                       -Wl,--export-dynamic-symbol=__lsan_default_options)
 endif()
+# The warnings of acyclic's own code (its libraries, src/CMakeLists.txt; every executable through
+# acyclic_executable_defaults; the Python module), errors with ACYCLIC_WARNINGS_AS_ERRORS.
+# Third-party headers are system includes, so only acyclic's code is checked.
+set(ACYCLIC_WARNING_OPTIONS -Wall -Wextra -Wshadow -Wunused-parameter)
+if(ACYCLIC_WARNINGS_AS_ERRORS)
+  list(APPEND ACYCLIC_WARNING_OPTIONS -Werror)
+endif()
+function(acyclic_warnings target)
+  target_compile_options(${target} PRIVATE ${ACYCLIC_WARNING_OPTIONS})
+endfunction()
 # Executables (CLI, tests, benchmarks, fuzzers) call this.
 function(acyclic_executable_defaults target)
+  acyclic_warnings(${target})
   if(TARGET acyclic_sanitizer_defaults)
     target_link_libraries(${target} PRIVATE acyclic_sanitizer_defaults)
   endif()

@@ -17,6 +17,7 @@ set_target_properties(acyclic_python PROPERTIES OUTPUT_NAME acyclic LIBRARY_OUTP
                       ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(acyclic_python PRIVATE acyclic)
 target_compile_definitions(acyclic_python PRIVATE ACYCLIC_VERSION="${PROJECT_VERSION}")
+acyclic_warnings(acyclic_python)
 
 # Debian's python searches PREFIX/lib/python3.X/dist-packages (e.g. /usr/local/...), others site-packages.
 set(_acyclic_site site-packages)

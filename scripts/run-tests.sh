@@ -8,7 +8,9 @@
 #     and their code paths are covered by shorter tests; list below), then a short run of every
 #     fuzz target (label `fuzz`, ACYCLIC_FUZZ_SECONDS each, default 30).
 # Both are Ninja unity builds (CMAKE_UNITY_BUILD, 8 sources per translation unit) for a short
-# cold build; a folder configured before keeps its generator. Idempotent.
+# cold build; a folder configured before keeps its generator. Both compile acyclic's own code
+# (libraries, CLI, tests, benchmarks, fuzzers, Python module) with -Wall -Wextra -Wshadow
+# -Wunused-parameter -Werror (ACYCLIC_WARNINGS_AS_ERRORS): gcc 12, then clang 14. Idempotent.
 # ACYCLIC_BUILD_DIR / ACYCLIC_SANITIZE_BUILD_DIR choose the build folders; ACYCLIC_SKIP_SANITIZE=1
 # skips 2. Each step prints "run-tests: <step> <seconds> s".
 set -euo pipefail
@@ -22,7 +24,8 @@ generator() { if [[ -f "$1/CMakeCache.txt" ]]; then :; else echo "-GNinja"; fi; 
 
 build="${ACYCLIC_BUILD_DIR:-build}"
 SECONDS=0
-cmake -S . -B "$build" $(generator "$build") -DCMAKE_BUILD_TYPE=Release -DCMAKE_UNITY_BUILD=ON -DACYCLIC_PYTHON=ON
+cmake -S . -B "$build" $(generator "$build") -DCMAKE_BUILD_TYPE=Release -DCMAKE_UNITY_BUILD=ON -DACYCLIC_PYTHON=ON \
+  -DACYCLIC_WARNINGS_AS_ERRORS=ON
 cmake --build "$build" -j"$jobs"
 step "release build"
 ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 900
@@ -35,7 +38,7 @@ if [[ "${ACYCLIC_SKIP_SANITIZE:-0}" != "1" ]]; then
   san="${ACYCLIC_SANITIZE_BUILD_DIR:-build-sanitize}"
   cmake -S . -B "$san" $(generator "$san") -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" -DACYCLIC_FUZZ=ON -DACYCLIC_BUILD_BENCHMARKS=OFF \
-    -DACYCLIC_FUZZ_SECONDS="${ACYCLIC_FUZZ_SECONDS:-30}" -DCMAKE_UNITY_BUILD=ON
+    -DACYCLIC_FUZZ_SECONDS="${ACYCLIC_FUZZ_SECONDS:-30}" -DCMAKE_UNITY_BUILD=ON -DACYCLIC_WARNINGS_AS_ERRORS=ON
   cmake --build "$san" -j"$jobs"
   step "sanitizer build"
   # Left out under the sanitizers (minutes each there; they run in 1): the campaign and story

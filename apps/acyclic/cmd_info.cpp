@@ -33,7 +33,7 @@ std::string limit(double lo, double hi) {
 
 nlohmann::json jvec(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
-int robotInfo(const std::string& file, bool json) {
+int robotInfo(const std::string& file, bool asJson) {
   const RobotDescription d = loadRobotDescription(file);
   const RobotModel& m = d.model;
   RobotData data(m);
@@ -54,7 +54,7 @@ int robotInfo(const std::string& file, bool json) {
   const double rootZ = m.hasFloatingBase() ? rootPlacement(m, d.defaultConfiguration()).translation().z() : 0.0;
   const double groundRootZ = rootZ - lowest;
 
-  if (json) {
+  if (asJson) {
     nlohmann::json j;
     j["kind"] = "robot";
     j["name"] = d.name;
@@ -134,10 +134,10 @@ int robotInfo(const std::string& file, bool json) {
   return 0;
 }
 
-int sceneInfo(const std::string& file, bool json) {
+int sceneInfo(const std::string& file, bool asJson) {
   const Scene scene = loadScene(file);
   const auto b = scene.bounds();
-  if (json) {
+  if (asJson) {
     nlohmann::json j;
     j["kind"] = "scene";
     j["file"] = file;
@@ -170,16 +170,16 @@ int sceneInfo(const std::string& file, bool json) {
 void registerInfo(CLI::App& app, Runner& run) {
   auto* sub = app.add_subcommand("info", "Print a summary of a robot description or a scene file (YAML)");
   static std::string file;
-  static bool json = false;
+  static bool asJson = false;
   sub->add_option("FILE", file, "robot description (e.g. data/robots/hrp2/hrp2.yaml) or scene (data/scenes/*.yaml)")
       ->required();
-  sub->add_flag("--json", json, "Print the summary as JSON");
+  sub->add_flag("--json", asJson, "Print the summary as JSON");
   sub->callback([&run]() {
     run = []() {
       const YamlReader top = YamlReader::fromFile(file);
       if (!top.isMap()) top.fail("expected a robot description (with 'urdf') or a scene (with 'obstacles')");
-      if (top.has("urdf")) return robotInfo(file, json);
-      if (top.has("obstacles")) return sceneInfo(file, json);
+      if (top.has("urdf")) return robotInfo(file, asJson);
+      if (top.has("obstacles")) return sceneInfo(file, asJson);
       throw InputError(file, "", "not a robot description (no 'urdf' key) nor a scene (no 'obstacles' key)");
     };
   });

@@ -117,7 +117,8 @@ std::string describe(const RobotDescription& robot, const Scene& scene, const Re
   return out;
 }
 
-namespace {
+// Named, not anonymous: ContactAcceptance::Scratch (external linkage) holds them.
+namespace detail {
 // The contact zones that apply to one geometry: those of its limbs in contact (a point is
 // acceptable when inside any of them).
 struct ZoneRegion final : ContactRegion {
@@ -181,7 +182,7 @@ struct HullPrefilter final : SelfCollisionPrefilter {
   }
   const std::vector<std::pair<int, int>>* pairs = nullptr;  // the model's self-collision pairs
 };
-}  // namespace
+}  // namespace detail
 
 struct ContactAcceptance::Scratch {
   Scratch(const RobotDescription& d, int generators) : data(d.model), cdata(d.collision), cs(generators) {}
@@ -197,14 +198,14 @@ struct ContactAcceptance::Scratch {
   RobotSceneRequest plainReq,
       nonContactReq;  // nonContactReq: mask of the non-contact obstacles, empty if none
   ContactOutsideRequest zoneReq;
-  ZoneRegion region;
+  detail::ZoneRegion region;
   SceneHit zoneHit;
   RobotSceneResult res;
   NearestPointRequest npreq;
   NearestPointResult npres;
   SelfCollisionRequest sreq;
   SelfCollisionResult sres;
-  HullPrefilter prefilter;
+  detail::HullPrefilter prefilter;
 };
 
 ContactAcceptance::ContactAcceptance(const RobotDescription& d, const Scene& scene, const AcceptanceParameters& p)
@@ -235,7 +236,7 @@ ContactAcceptance::ContactAcceptance(const RobotDescription& d, const Scene& sce
   if (any) s.nonContactReq.collision.filter.mask = std::move(nonContact);
   s.plain.reserve(s.geomLimbs.size());
   if (const SamplingHullCache* hulls = hullsFor(p.hulls, d)) {
-    HullPrefilter& f = s.prefilter;
+    detail::HullPrefilter& f = s.prefilter;
     f.hulls = hulls;
     f.pairs = &d.collision.selfCollisionPairs();
     f.supports.assign(static_cast<std::size_t>(d.collision.ngeometries()), nullptr);

@@ -77,9 +77,9 @@ struct ContactGenerator::Scratch {
                                      Candidate& out, ContactResult& result);
   const Candidate* nextCandidate(bool lazy, const LimbSampleDatabase& db, const Scene& scene, const Iso3& X_WL,
                                  double epsilon, std::size_t& next, Candidate& out, ContactResult& result);
-  bool reachCandidate(const LimbSampleDatabase& db, LimbChain& chain, const Limb& limb, const Candidate& cand,
+  bool reachCandidate(const LimbSampleDatabase& db, LimbChain& chain, const Limb& limb, const Candidate& candidate,
                       const ContactGeneratorParameters& parameters, IkResult& ik, Rejection& why);
-  void placeContact(LimbChain& chain, const Candidate& cand, const Scene& scene, double defaultFriction,
+  void placeContact(LimbChain& chain, const Candidate& candidate, const Scene& scene, double defaultFriction,
                     LimbContact& contact);
 };
 
@@ -297,18 +297,18 @@ const Candidate* ContactGenerator::Scratch::nextCandidate(bool lazy, const LimbS
 // the surface normal, then the IK onto the point (and the normal: surface contacts) within the
 // joint limits. false with the kinematic rejection in `why` (its status already Kinematic).
 bool ContactGenerator::Scratch::reachCandidate(const LimbSampleDatabase& db, LimbChain& chain, const Limb& limb,
-                                               const Candidate& cand, const ContactGeneratorParameters& parameters,
+                                               const Candidate& candidate, const ContactGeneratorParameters& parameters,
                                                IkResult& ik, Rejection& why) {
-  db.joints(cand.sample, ql);
+  db.joints(candidate.sample, ql);
   chain.update(ql);
   IkTarget target;
-  target.position = cand.point;
+  target.position = candidate.point;
   if (limb.contactType == ContactType::Surface) {
     target.kind = IkTarget::Kind::Pose;
-    target.rotation = alignContactRotation(chain.X_WC().linear(), cand.normal);
+    target.rotation = alignContactRotation(chain.X_WC().linear(), candidate.normal);
   }
   const double alignment =
-      limb.contactType == ContactType::Surface ? chain.X_WC().linear().col(2).dot(cand.normal) : 1.0;
+      limb.contactType == ContactType::Surface ? chain.X_WC().linear().col(2).dot(candidate.normal) : 1.0;
   const bool aligned = alignment >= std::cos(parameters.maxNormalDeviation);
   if (!aligned) {
     why.normalDeviation = std::acos(std::clamp(alignment, -1.0, 1.0));
@@ -322,20 +322,20 @@ bool ContactGenerator::Scratch::reachCandidate(const LimbSampleDatabase& db, Lim
 }
 
 // The reached posture into q, and the contact it makes.
-void ContactGenerator::Scratch::placeContact(LimbChain& chain, const Candidate& cand, const Scene& scene,
+void ContactGenerator::Scratch::placeContact(LimbChain& chain, const Candidate& candidate, const Scene& scene,
                                              double defaultFriction, LimbContact& contact) {
   chain.set(ql, q);
   chain.update(ql);
   // The contact frame: on the surface point, z = the surface normal (the IK reached both
   // within tolerance; the exact values are what the equilibrium and the plan use).
-  const Mat3 R = alignContactRotation(chain.X_WC().linear(), cand.normal);
+  const Mat3 R = alignContactRotation(chain.X_WC().linear(), candidate.normal);
   contact.X_WC = Iso3::Identity();
   contact.X_WC.linear() = R;
-  contact.X_WC.translation() = cand.point;
-  const auto& f = scene.obstacle(static_cast<std::size_t>(cand.obstacle)).friction();
+  contact.X_WC.translation() = candidate.point;
+  const auto& f = scene.obstacle(static_cast<std::size_t>(candidate.obstacle)).friction();
   contact.mu = f ? *f : defaultFriction;
-  contact.obstacle = cand.obstacle;
-  contact.triangle = cand.triangle;
+  contact.obstacle = candidate.obstacle;
+  contact.triangle = candidate.triangle;
 }
 
 void ContactGenerator::generate(const ContactRequest& req, ContactResult& result) {

@@ -1,5 +1,6 @@
 #include "acyclic/contact/heuristic.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "acyclic/core/error.hpp"
@@ -38,8 +39,15 @@ std::unique_ptr<Heuristic> makeHeuristic(const std::string& name, const LimbVect
   if (name == "manipulability") return std::make_unique<ManipulabilityHeuristic>();
   if (name == "efort") return std::make_unique<EfortHeuristic>();
   if (name == "reference") return std::make_unique<ReferencePostureHeuristic>(reference);
+  checkHeuristicName(name, file, field);  // throws: not one of the three
+  return nullptr;
+}
+
+void checkHeuristicName(const std::string& name, const std::string& file, const std::string& field) {
+  const std::vector<std::string>& names = heuristicNames();
+  if (std::find(names.begin(), names.end(), name) != names.end()) return;
   std::string allowed;
-  for (const auto& n : heuristicNames()) allowed += (allowed.empty() ? "" : ", ") + n;
+  for (const auto& n : names) allowed += (allowed.empty() ? "" : ", ") + n;
   throw InputError(file, field, "unknown heuristic '" + name + "', expected one of: " + allowed);
 }
 

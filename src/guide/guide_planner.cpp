@@ -154,6 +154,11 @@ class RootSampler : public ob::StateSampler {
   RootConfiguration q_;
 };
 
+}  // namespace
+
+// Named, not anonymous: GuidePlanner::Impl (external linkage) holds them.
+namespace detail {
+
 // Motion validation by discretisation: the states every `resolution` of weighted distance
 // along the interpolated segment, and its end, must be valid (the start is known valid).
 class ResolutionMotionValidator : public ob::MotionValidator {
@@ -230,6 +235,10 @@ class SeededRRTConnect : public og::RRTConnect {
   }
 };
 
+}  // namespace detail
+
+namespace {
+
 class SeededSimplifier : public og::PathSimplifier {
  public:
   SeededSimplifier(const ob::SpaceInformationPtr& si, std::uint32_t seed) : og::PathSimplifier(si) {
@@ -249,8 +258,8 @@ struct GuidePlanner::Impl {
   int extra = 0;
   std::shared_ptr<ob::CompoundStateSpace> space;
   ob::SpaceInformationPtr si;
-  std::shared_ptr<SeededRRTConnect> planner;
-  std::shared_ptr<ResolutionMotionValidator> validator;
+  std::shared_ptr<detail::SeededRRTConnect> planner;
+  std::shared_ptr<detail::ResolutionMotionValidator> validator;
   mutable RootConfiguration scratch;
   mutable long checks = 0;
 
@@ -343,7 +352,7 @@ GuidePlanner::GuidePlanner(RootValidityFn validity, const GuideParameters& param
     toRoot(s, impl->scratch);
     return self->isValid(impl->scratch);
   });
-  m.validator = std::make_shared<ResolutionMotionValidator>(m.si.get(), parameters_.validationResolution);
+  m.validator = std::make_shared<detail::ResolutionMotionValidator>(m.si.get(), parameters_.validationResolution);
   m.si->setMotionValidator(m.validator);
   m.si->setup();
 }
@@ -399,7 +408,7 @@ ob::PlannerStatus GuidePlanner::Impl::search(const GuideParameters& parameters, 
   fromRoot(goal, g.get());
   pdef->setStartAndGoalStates(s, g);
   // A new planner per call as well: RRTConnect's own RNG and trees start from the seed again.
-  planner = std::make_shared<SeededRRTConnect>(si, ompl32(parameters.seed, 1));
+  planner = std::make_shared<detail::SeededRRTConnect>(si, ompl32(parameters.seed, 1));
   if (parameters.range > 0) planner->setRange(parameters.range);
   planner->setProblemDefinition(pdef);
   planner->setup();

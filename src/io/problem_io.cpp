@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "acyclic/contact/heuristic.hpp"
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/files.hpp"
 #include "acyclic/core/limits.hpp"
@@ -295,14 +296,20 @@ void readLimbs(const YamlReader& top, const RobotDescription& robot, Problem& p)
 
 // `heuristics`: {LIMB: NAME}, over the robot description's.
 void readHeuristics(const YamlReader& top, const RobotDescription& robot, Problem& p) {
-  for (const Limb& limb : robot.limbs) p.heuristics.push_back(limb.heuristic);
+  for (std::size_t k = 0; k < robot.limbs.size(); ++k) {
+    p.heuristics.push_back(robot.limbs[k].heuristic);
+    checkHeuristicName(p.heuristics.back(), robot.file, "limbs[" + std::to_string(k) + "].heuristic");
+  }
   if (auto h = top.child("heuristics")) {
     for (const std::string& name : h->keys()) {
       const YamlReader v = (*h)[name];
       const int k = limbOrFail(v, robot, name);
       const std::string value = v.asString();
-      if (value != "manipulability" && value != "efort" && value != "reference")
-        v.fail("unknown heuristic '" + value + "' (expected one of: manipulability, efort, reference)");
+      try {
+        checkHeuristicName(value);
+      } catch (const InputError& e) {
+        v.fail(e.message());
+      }
       p.heuristics[static_cast<std::size_t>(k)] = value;
     }
   }

@@ -11,6 +11,7 @@
 
 #include "acyclic/contact/contact_generator.hpp"
 #include "acyclic/contact/contact_sequence_planner.hpp"
+#include "acyclic/contact/heuristic.hpp"
 #include "acyclic/guide/guide_planner.hpp"
 #include "acyclic/guide/terrain_orientation.hpp"
 #include "acyclic/reachability/reachability_checker.hpp"
@@ -47,6 +48,13 @@ void validate(const Problem& p) {
   if (!p.heuristics.empty() && p.heuristics.size() != robot.limbs.size())
     fail("heuristics",
          "expected one entry per robot limb (" + std::to_string(L) + "), got " + std::to_string(p.heuristics.size()));
+  for (const int k : p.limbs) {  // the heuristic each planned limb uses (empty: the description's)
+    const std::size_t l = static_cast<std::size_t>(k);
+    if (l < p.heuristics.size() && !p.heuristics[l].empty())
+      checkHeuristicName(p.heuristics[l], p.file, "heuristics");
+    else
+      checkHeuristicName(robot.limbs[l].heuristic, robot.file, "limbs[" + std::to_string(k) + "].heuristic");
+  }
   const Eigen::AlignedBox3d& b = p.positionBounds;
   if (b.isEmpty() || !b.min().allFinite() || !b.max().allFinite())
     fail("bounds.position", "expected finite bounds with min <= max, got " + vec(b.min()) + " .. " + vec(b.max()));
@@ -90,10 +98,10 @@ void validate(const Problem& p) {
 ReachabilityRequest Problem::reachabilityRequest() const {
   ReachabilityRequest r;
   r.scale = parameters.scale;
-  for (const auto& name : requiredLimbs) r.requiredLimbs.push_back(robot->limbIndex(name));
+  for (const auto& limb : requiredLimbs) r.requiredLimbs.push_back(robot->limbIndex(limb));
   r.filters.assign(robot->limbs.size(), SurfaceFilter{});
-  for (const auto& [name, filter] : surfaceFilters)
-    r.filters[static_cast<std::size_t>(robot->limbIndex(name))] = filter;
+  for (const auto& [limb, filter] : surfaceFilters)
+    r.filters[static_cast<std::size_t>(robot->limbIndex(limb))] = filter;
   return r;
 }
 

@@ -200,7 +200,7 @@ RobotCollisionData::RobotCollisionData(const RobotCollisionModel& collisionModel
   result.clear();
 }
 
-void RobotCollisionData::update(const RobotModel& model, const RobotCollisionModel& collisionModel,
+void RobotCollisionData::update(const RobotModel& /*model*/, const RobotCollisionModel& collisionModel,
                                 const RobotData& kinematics) {
   const auto& geoms = collisionModel.geometries();
   const std::size_t n = geoms.size();
@@ -211,7 +211,7 @@ void RobotCollisionData::update(const RobotModel& model, const RobotCollisionMod
   }
 }
 
-void selfCollision(const RobotModel& model, const RobotCollisionModel& collisionModel,
+void selfCollision(const RobotModel& /*model*/, const RobotCollisionModel& collisionModel,
                    RobotCollisionData& collisionData, const SelfCollisionRequest& request,
                    SelfCollisionResult& result) {
   result = SelfCollisionResult();

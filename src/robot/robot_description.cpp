@@ -104,9 +104,9 @@ Limb readLimb(const RobotModel& model, const YamlReader& r, const std::string& f
   } else {
     r["contact_type"].fail("expected 'point' or 'surface', got '" + type + "'");
   }
+  // A name of the contact layer's heuristics (contact/heuristic.hpp), which checks it when a
+  // problem uses the robot (loadProblem, validate).
   limb.heuristic = r.getString("heuristic", "manipulability");
-  if (limb.heuristic != "manipulability" && limb.heuristic != "efort" && limb.heuristic != "reference")
-    r["heuristic"].fail("expected one of manipulability, efort, reference; got '" + limb.heuristic + "'");
   if (r.has("rom")) limb.romPath = resolveExisting(r["rom"], file);
   if (r.has("contact_zone")) {
     const YamlReader z = r["contact_zone"];

@@ -84,6 +84,9 @@ std::set<std::string> entries(const fs::path& dir) {
   return out;
 }
 
+}  // namespace
+
+// Not in the anonymous namespace: the TEST_F classes (external linkage) derive from it.
 class AtomicWrites : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -126,8 +129,6 @@ class AtomicWrites : public ::testing::Test {
 
 const std::string kStairsProblem = std::string(ACYCLIC_DATA_DIR) + "/problems/hrp2_stairs.yaml";
 const std::string kHyqFlat = std::string(ACYCLIC_TEST_DATA_DIR) + "/planner/hyq_flat.yaml";
-
-}  // namespace
 
 TEST_F(AtomicWrites, Plan) { expectIntact({"plan", kStairsProblem, "-o", (out / "plan.json").string()}, "plan.json"); }
 

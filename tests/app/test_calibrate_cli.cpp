@@ -31,12 +31,14 @@ TEST(CalibrateCli, TableAndJson) {
   ASSERT_EQ(j["rows"].size(), 2u);
   for (const auto& row : j["rows"]) {
     EXPECT_EQ(row["in_reach"].get<long>() + row["out_of_reach"].get<long>(), 150);
-    const long in = row["in_reach"], gen = row["generated_in_reach"];
-    if (in > 0) EXPECT_DOUBLE_EQ(row["sensitivity"].get<double>(), static_cast<double>(gen) / in);
+    const long inReach = row["in_reach"], gen = row["generated_in_reach"];
+    if (inReach > 0) {
+      EXPECT_DOUBLE_EQ(row["sensitivity"].get<double>(), static_cast<double>(gen) / inReach);
+    }
     // The misses inside C_reach, by reason, add up.
     long missed = 0;
     for (const auto& [reason, n] : row["missed_in_reach"].items()) missed += n.get<long>();
-    EXPECT_EQ(missed, in - gen) << row.dump();
+    EXPECT_EQ(missed, inReach - gen) << row.dump();
   }
   EXPECT_NE(r.out.find("| in C_reach but none generated: trunk hits / no candidates"), std::string::npos) << r.out;
   // Same seed, same numbers.

@@ -35,7 +35,9 @@ TEST(ReplanningCli, WholeStoryWritesAndVerifiesEveryPlan) {
   for (int i = 0; i < 4; ++i) {
     const CliRun v = runCli("verify " + kStory + " " + files[i]);
     EXPECT_EQ(v.code, 0) << files[i] << "\n" << v.out;
-    if (i > 0) EXPECT_NE(v.out.find("scene with edits 1.." + std::to_string(i)), std::string::npos) << v.out;
+    if (i > 0) {
+      EXPECT_NE(v.out.find("scene with edits 1.." + std::to_string(i)), std::string::npos) << v.out;
+    }
   }
   for (int i = 1; i < 4; ++i) {
     const nlohmann::json before = readJson(files[i - 1]), after = readJson(files[i]);

@@ -24,17 +24,7 @@
 #include "acyclic/scene/robot_scene.hpp"
 #include "acyclic/scene/scene_query.hpp"
 
-namespace {
-std::atomic<long long> gAllocations{0};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  gAllocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "support/counting_new.hpp"
 
 using namespace acyclic;
 
@@ -90,10 +80,10 @@ std::vector<Iso3> poses(double offsetLo, double offsetHi, std::uint64_t seed) {
 }
 
 struct AllocCounter {
-  long long start = gAllocations.load();
+  long long start = acyclic::test::heapAllocations();
   void report(benchmark::State& state) const {
-    state.counters["allocs"] =
-        benchmark::Counter(static_cast<double>(gAllocations.load() - start), benchmark::Counter::kAvgIterations);
+    state.counters["allocs"] = benchmark::Counter(static_cast<double>(acyclic::test::heapAllocations() - start),
+                                                  benchmark::Counter::kAvgIterations);
   }
 };
 
@@ -182,30 +172,30 @@ std::vector<fcl::CollisionObjectd> humanoidBoxes(const Iso3& X) {
 
 const RobotFixture& robotFixture() {
   static const RobotFixture f = [] {
-    RobotFixture f;
+    RobotFixture built;
     const std::vector<Iso3> X = poses(-0.03, 0.1, 3);
     const std::string path = std::string(ACYCLIC_DATA_DIR) + "/robots/hrp2/hrp2.yaml";
     try {
-      if (std::filesystem::exists(path)) f.robot.emplace(loadRobotDescription(path));
+      if (std::filesystem::exists(path)) built.robot.emplace(loadRobotDescription(path));
     } catch (const std::exception& e) {
       std::fprintf(stderr, "bench_scene: HRP-2 not usable (%s), using 30 boxes\n", e.what());
-      f.robot.reset();
+      built.robot.reset();
     }
-    if (f.robot) {
-      const RobotModel& model = f.robot->model;
+    if (built.robot) {
+      const RobotModel& model = built.robot->model;
       RobotData kin(model);
-      VecX q = f.robot->defaultConfiguration();
+      VecX q = built.robot->defaultConfiguration();
       const Iso3 X0 = rootPlacement(model, q);  // half-sitting: soles on z = 0
       for (const Iso3& Xk : X) {
         setRootPlacement(model, q, Xk * X0);
         forwardKinematics(model, kin, q);
-        f.placed.emplace_back(f.robot->collision);
-        f.placed.back().update(model, f.robot->collision, kin);
+        built.placed.emplace_back(built.robot->collision);
+        built.placed.back().update(model, built.robot->collision, kin);
       }
     } else {
-      for (const Iso3& Xk : X) f.boxSets.push_back(humanoidBoxes(Xk));
+      for (const Iso3& Xk : X) built.boxSets.push_back(humanoidBoxes(Xk));
     }
-    return f;
+    return built;
   }();
   return f;
 }

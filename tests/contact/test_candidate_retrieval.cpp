@@ -107,8 +107,9 @@ void expectSameSets(const std::vector<Candidate>& a, const std::vector<Candidate
     EXPECT_NEAR(a[k].distance, b[k].distance, 1e-9);
     EXPECT_LT((a[k].point - b[k].point).norm(), 1e-9);
     // On a shared edge both triangles are nearest; the normals then differ, the point does not.
-    if (a[k].triangle == b[k].triangle && a[k].obstacle == b[k].obstacle)
+    if (a[k].triangle == b[k].triangle && a[k].obstacle == b[k].obstacle) {
       EXPECT_LT((a[k].normal - b[k].normal).norm(), 1e-12);
+    }
   }
 }
 
@@ -327,11 +328,11 @@ TEST(CandidateRetrieval, OctreeQueryEqualsBruteForceOnALargeTerrain) {
       // them) give the same candidates, to the bit.
       const std::vector<Candidate> lazy = lazyCandidates(db, scene, X_WL, req);
       ASSERT_EQ(lazy.size(), all.size());
-      for (std::size_t k = 0; k < all.size(); ++k) {
-        EXPECT_EQ(lazy[k].sample, all[k].sample);
-        EXPECT_EQ(lazy[k].triangle, all[k].triangle);
-        EXPECT_EQ(lazy[k].point, all[k].point);
-        EXPECT_EQ(lazy[k].distance, all[k].distance);
+      for (std::size_t c = 0; c < all.size(); ++c) {
+        EXPECT_EQ(lazy[c].sample, all[c].sample);
+        EXPECT_EQ(lazy[c].triangle, all[c].triangle);
+        EXPECT_EQ(lazy[c].point, all[c].point);
+        EXPECT_EQ(lazy[c].distance, all[c].distance);
       }
       nonEmpty += r.candidates.size() > 50 ? 1 : 0;
     }

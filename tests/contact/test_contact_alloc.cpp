@@ -11,24 +11,7 @@
 #include "acyclic/robot/kinematics.hpp"
 #include "contact/contact_test_utils.hpp"
 
-namespace {
-std::atomic<long long> gNews{0};
-}
-
-void* operator new(std::size_t n) {
-  gNews.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-// The nothrow form too (std::stable_sort's temporary buffer uses it): every new of this binary
-// must come from malloc, since the deletes below free (AddressSanitizer reports a mismatch).
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  gNews.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(n ? n : 1);
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+#include "support/counting_new.hpp"
 
 using namespace acyclic;
 
@@ -47,7 +30,7 @@ TEST(ContactAllocations, IkSolveAllocatesNothing) {
   target.rotation = chain.X_WC().linear();
   IkParameters p;
   IkResult r;
-  const long long before = gNews.load();
+  const long long before = acyclic::test::heapAllocations();
   int converged = 0;
   for (int k = 0; k < 50; ++k) {
     q = q0;
@@ -56,7 +39,7 @@ TEST(ContactAllocations, IkSolveAllocatesNothing) {
     converged += solveIk(chain, target, p, q, r) ? 1 : 0;
     target.kind = IkTarget::Kind::Pose;
   }
-  EXPECT_EQ(gNews.load() - before, 0);
+  EXPECT_EQ(acyclic::test::heapAllocations() - before, 0);
   EXPECT_EQ(converged, 100);
 }
 
@@ -74,9 +57,9 @@ TEST(ContactAllocations, RetrievalAllocatesNothingOnceWarm) {
   CandidateQueryData qd;
   findCandidates(db, scene, chain.X_WL(), req, r, qd);  // warm the buffers
   const std::size_t n = r.candidates.size();
-  const long long before = gNews.load();
+  const long long before = acyclic::test::heapAllocations();
   for (int k = 0; k < 20; ++k) findCandidates(db, scene, chain.X_WL(), req, r, qd);
-  EXPECT_EQ(gNews.load() - before, 0);
+  EXPECT_EQ(acyclic::test::heapAllocations() - before, 0);
   EXPECT_EQ(r.candidates.size(), n);
   EXPECT_GT(n, 0u);
 }

@@ -73,7 +73,9 @@ TEST(ContactGenerator, Hrp2FootOnAStair) {
   // Only the limb's joints moved.
   for (int i = 0; i < d.model.nq(); ++i) {
     const auto& qi = d.limbs[static_cast<std::size_t>(rleg)].qIndices;
-    if (std::find(qi.begin(), qi.end(), i) == qi.end()) EXPECT_EQ(r.configuration[i], q[i]) << d.model.qName(i);
+    if (std::find(qi.begin(), qi.end(), i) == qi.end()) {
+      EXPECT_EQ(r.configuration[i], q[i]) << d.model.qName(i);
+    }
   }
 }
 
@@ -280,7 +282,9 @@ TEST(ContactGenerator, LazyRankingEqualsEagerRanking) {
     EXPECT_EQ(a.rejected.unsupported, b.rejected.unsupported);
     EXPECT_EQ(a.rejected.collision, b.rejected.collision);
     EXPECT_EQ(a.rejected.equilibrium, b.rejected.equilibrium);
-    if (a.status == ContactStatus::Success) EXPECT_EQ(a.configuration, b.configuration);
+    if (a.status == ContactStatus::Success) {
+      EXPECT_EQ(a.configuration, b.configuration);
+    }
     EXPECT_LE(a.candidates, b.candidates);
   }
 }

@@ -91,7 +91,9 @@ double ikSuccessRate(const RobotDescription& d, const std::string& limbName, int
     if (converged) {
       chain.update(q);
       EXPECT_LE((chain.X_WC().translation() - target.position).norm(), 1e-4);
-      if (pose) EXPECT_LE(logSO3(target.rotation * chain.X_WC().linear().transpose()).norm(), 1e-3);
+      if (pose) {
+        EXPECT_LE(logSO3(target.rotation * chain.X_WC().linear().transpose()).norm(), 1e-3);
+      }
       ++ok;
     }
   }

@@ -255,7 +255,9 @@ TEST(SampleCache, AnInterruptedBuildLeavesNothingInTheCache) {
   p.stop = TerminationCondition([&polls]() { return ++polls > 50; });
   EXPECT_THROW(loadOrBuildSampleDatabase(test::hyq(), 0, p, dir), Interrupted);
   std::error_code ec;
-  if (fs::exists(dir, ec)) EXPECT_TRUE(fs::is_empty(dir, ec));
+  if (fs::exists(dir, ec)) {
+    EXPECT_TRUE(fs::is_empty(dir, ec));
+  }
   // The next run (no condition) builds and caches it whole.
   p.stop = TerminationCondition();
   SampleCacheStatus st;

@@ -17,7 +17,10 @@ class Recorder : public LogHandler {
   std::vector<std::pair<LogLevel, std::string>> messages;
 };
 
-/// Restores the log level and the default handler after each test.
+}  // namespace
+
+/// Restores the log level and the default handler after each test. Not in the anonymous
+/// namespace: the TEST_F classes (external linkage) derive from it.
 class LogHandlerTest : public ::testing::Test {
  protected:
   void SetUp() override { level_ = logLevel(); }
@@ -27,7 +30,6 @@ class LogHandlerTest : public ::testing::Test {
   }
   LogLevel level_ = LogLevel::Quiet;
 };
-}  // namespace
 
 TEST_F(LogHandlerTest, InstalledHandlerReceivesMessagesOfEnabledLevels) {
   auto rec = std::make_shared<Recorder>();

@@ -8,17 +8,7 @@
 
 #include "equilibrium/equilibrium_cases.hpp"
 
-namespace {
-std::atomic<long> gAllocations{0};
-}
-
-void* operator new(std::size_t n) {
-  ++gAllocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "support/counting_new.hpp"
 
 using namespace acyclic;
 
@@ -34,7 +24,7 @@ TEST(NoAllocation, RepeatedDenseQueriesAllocateNothing) {
     req.wantPrimal = true;
     eq.solve(req, result);  // first call sizes result.beta
     Rng comRng(5);
-    const long before = gAllocations.load();
+    const long before = acyclic::test::heapAllocations();
     int optimal = 0;
     for (int i = 0; i < 200; ++i) {
       req.com = c.com + Vec3(comRng.uniform(-0.1, 0.1), comRng.uniform(-0.1, 0.1), 0);
@@ -42,10 +32,12 @@ TEST(NoAllocation, RepeatedDenseQueriesAllocateNothing) {
       optimal += result.status == EquilibriumStatus::Optimal;
       (void)eq.checkStaticEquilibrium(req);
     }
-    EXPECT_EQ(gAllocations.load() - before, 0) << group;
+    EXPECT_EQ(acyclic::test::heapAllocations() - before, 0) << group;
     // One or two point contacts cannot hold a COM off their line: those groups have no optimal
     // answer to expect, only the allocation count above; every other group must solve some.
-    if (group != "point1" && group != "point2") EXPECT_GT(optimal, 0) << group;
+    if (group != "point1" && group != "point2") {
+      EXPECT_GT(optimal, 0) << group;
+    }
   }
 }
 

@@ -58,12 +58,14 @@ TEST(RandomCases, BackendsAgreeAndCertificatesHold) {
       } else {
         ASSERT_EQ(res.status, ref.status) << what << " vs dense " << ref.b0;
         EXPECT_EQ(res.equilibrium, ref.equilibrium) << what;
-        if (res.status == EquilibriumStatus::Optimal)
+        if (res.status == EquilibriumStatus::Optimal) {
           EXPECT_NEAR(res.b0, ref.b0, 1e-6 * std::abs(ref.b0) + 1e-6) << what;
+        }
       }
       if (res.status == EquilibriumStatus::Optimal && res.b0 > 0) certify(eq, req, res, what);
-      if (res.status == EquilibriumStatus::Optimal && i % 5 == 0 && std::abs(res.b0) > 1e-6 * c.mass * 9.81)
+      if (res.status == EquilibriumStatus::Optimal && i % 5 == 0 && std::abs(res.b0) > 1e-6 * c.mass * 9.81) {
         EXPECT_EQ(eq.checkStaticEquilibrium(req), res.equilibrium) << what;
+      }
     }
   }
   // Both verdicts occur in every group, so the comparison above means something.

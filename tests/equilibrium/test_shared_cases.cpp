@@ -71,6 +71,6 @@ TEST_P(SharedCases, StaticFeasibilityLp9AgreesWithTheSignOfB0) {
 INSTANTIATE_TEST_SUITE_P(Backends, SharedCases,
                          ::testing::Values(EquilibriumBackend::Dense, EquilibriumBackend::Clp,
                                            EquilibriumBackend::ClpDual),
-                         [](const auto& info) { return std::string(toString(info.param)); });
+                         [](const auto& test) { return std::string(toString(test.param)); });
 
 }  // namespace

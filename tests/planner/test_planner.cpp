@@ -101,6 +101,19 @@ TEST(Planner, ProblemsBuiltInCodeAreValidated) {
   p = hyqFlat(0.8, 0);
   p.heuristics.pop_back();
   EXPECT_EQ(error(p), "heuristics: expected one entry per robot limb (4), got 3");
+  // Heuristic names are the contact layer's (contact/heuristic.hpp): a problem's choice, or the
+  // description's default when the problem leaves it empty.
+  p = hyqFlat(0.8, 0);
+  p.heuristics[1] = "fastest";
+  EXPECT_EQ(error(p), "heuristics: unknown heuristic 'fastest', expected one of: manipulability, efort, reference");
+  p = hyqFlat(0.8, 0);
+  p.heuristics[1] = "";
+  auto robot = std::make_shared<RobotDescription>(*p.robot);
+  robot->limbs[1].heuristic = "fastest";
+  p.robot = robot;
+  EXPECT_EQ(error(p), robot->file +
+                          ": limbs[1].heuristic: unknown heuristic 'fastest', expected one of: "
+                          "manipulability, efort, reference");
   p = hyqFlat(0.8, 0);
   p.goal.position.x() = NAN;
   EXPECT_EQ(error(p), "goal: the root configuration is not finite");
@@ -349,9 +362,12 @@ TEST(PlannerSetup, TimeLimitHoldsDuringSetUp) {
     for (const auto& e : std::filesystem::directory_iterator(dir + sub)) {
       const std::string name = e.path().filename().string();
       EXPECT_EQ(name.find(".tmp"), std::string::npos) << name;
-      if (e.path().extension() == ".obj") EXPECT_NO_THROW(loadRomMesh(e.path().string())) << name;
-      if (e.path().extension() == ".samples")
+      if (e.path().extension() == ".obj") {
+        EXPECT_NO_THROW(loadRomMesh(e.path().string())) << name;
+      }
+      if (e.path().extension() == ".samples") {
         EXPECT_NO_THROW(LimbSampleDatabase::deserialize(readFile(e.path().string()), 0, name)) << name;
+      }
     }
   }
   std::filesystem::remove_all(dir);
@@ -439,9 +455,11 @@ TEST(PlannerEmbedding, StopDuringSetUpCachesNothing) {
   EXPECT_NE(r.message.find("during set-up"), std::string::npos) << r.message;
   EXPECT_TRUE(r.plan.states.empty());
   std::error_code ec;
-  for (const char* sub : {"/roms", "/samples"})
-    if (std::filesystem::exists(dir + sub, ec))
-      for (const auto& e : std::filesystem::directory_iterator(dir + sub))
-        EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+  for (const char* sub : {"/roms", "/samples"}) {
+    if (!std::filesystem::exists(dir + sub, ec)) continue;
+    for (const auto& e : std::filesystem::directory_iterator(dir + sub)) {
+      EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+    }
+  }
   std::filesystem::remove_all(dir);
 }

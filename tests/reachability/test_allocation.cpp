@@ -11,17 +11,7 @@
 #include "acyclic/reachability/reachability_checker.hpp"
 #include "acyclic/reachability/rom_builder.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "support/counting_new.hpp"
 
 using namespace acyclic;
 
@@ -53,10 +43,10 @@ TEST(ReachabilityAllocation, CheckAllocatesNothingOnceWarm) {
   exhaustive.exhaustive = true;
   // Warm-up: the filtered surfaces of each filter are built on first use, stacks grow.
   for (const auto& q : qs) checker.check(q, exhaustive, result);
-  const long before = g_allocations.load();
+  const long before = acyclic::test::heapAllocations();
   int valid = 0;
   for (const auto& q : qs) valid += checker.check(q, request, result);
   for (const auto& q : qs) checker.check(q, exhaustive, result);
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(acyclic::test::heapAllocations() - before, 0);
   EXPECT_GT(valid, 0);
 }

@@ -317,9 +317,9 @@ TEST(ReachabilityChecker, AgreesWithFclSceneQueries) {
     }
     bool fclHit = false;
     const std::vector<TrunkBox> scaled = r.v.trunk().scaled(1.2);
-    for (std::size_t i = 0; i < scaled.size(); ++i) {
-      fcl::CollisionObjectd o(std::make_shared<fcl::Boxd>(scaled[i].size));
-      o.setTransform(fcl::Transform3d((q.placement() * r.v.trunk().boxInRoot(i, q.extraJoints)).matrix()));
+    for (std::size_t b = 0; b < scaled.size(); ++b) {
+      fcl::CollisionObjectd o(std::make_shared<fcl::Boxd>(scaled[b].size));
+      o.setTransform(fcl::Transform3d((q.placement() * r.v.trunk().boxInRoot(b, q.extraJoints)).matrix()));
       o.computeAABB();
       res.clear();
       fclHit |= collide(scene, o, CollisionRequest{}, res, data);

@@ -229,8 +229,9 @@ TEST(RomBuilder, AStoppedBuildThrowsInterruptedAndCachesNothing) {
   }
   // Nothing in the cache folder: no mesh, no description, no temporary file.
   std::error_code ec;
-  if (std::filesystem::exists(dir, ec))
+  if (std::filesystem::exists(dir, ec)) {
     EXPECT_TRUE(std::filesystem::is_empty(dir, ec)) << std::filesystem::directory_iterator(dir)->path();
+  }
   // A deadline in the past stops at once; without the condition the same build completes.
   p.samples = 2000;
   p.stop = TerminationCondition::after(0.0);

@@ -185,7 +185,7 @@ TEST_P(JacobianFd, FrameAndComJacobiansMatchFiniteDifferences) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, JacobianFd, ::testing::Values("hrp2/hrp2.urdf", "hyq/hyq.urdf"),
-                         [](const auto& info) { return info.param.substr(0, info.param.find('/')); });
+                         [](const auto& test) { return test.param.substr(0, test.param.find('/')); });
 
 TEST(Kinematics, PrismaticAndFixedBaseJacobiansMatchFiniteDifferences) {
   UrdfOptions o;

@@ -207,8 +207,9 @@ TEST(RobotDescription, UnknownYamlKey) {
 
 TEST(RobotDescription, BadEnumsAndMissingFiles) {
   const std::string p1 = variant("hyq", "heuristic: manipulability", "heuristic: fastest");
-  EXPECT_EQ(noLine(errorOf([&] { loadRobotDescription(p1); })),
-            p1 + ": limbs[0].heuristic: expected one of manipulability, efort, reference; got 'fastest'");
+  // The heuristic is a name of the contact layer, which checks it (loadProblem, validate:
+  // tests/io/test_problem_io.cpp, tests/planner/test_planner.cpp); the description keeps it.
+  EXPECT_EQ(loadRobotDescription(p1).limbs[0].heuristic, "fastest");
   const std::string p2 = variant("hyq", "contact_type: point", "contact_type: line");
   EXPECT_EQ(noLine(errorOf([&] { loadRobotDescription(p2); })),
             p2 + ": limbs[0].contact_type: expected 'point' or 'surface', got 'line'");

@@ -11,17 +11,7 @@
 #include "acyclic/core/se3.hpp"
 #include "acyclic/scene/scene_query.hpp"
 
-namespace {
-std::atomic<long long> gNews{0};
-}
-
-void* operator new(std::size_t n) {
-  gNews.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "support/counting_new.hpp"
 
 using namespace acyclic;
 
@@ -37,11 +27,11 @@ TEST(SceneAllocations, NearestPointAndSetPoseAllocateNothingOnceWarm) {
   NearestPointResult r;
   NearestPointRequest request;
   for (const Vec3& p : points) nearestSurfacePoint(s, p, request, r, data);  // warm the scratch
-  const long long before = gNews.load();
+  const long long before = acyclic::test::heapAllocations();
   int found = 0;
   for (const Vec3& p : points) found += nearestSurfacePoint(s, p, request, r, data) ? 1 : 0;
   for (int k = 0; k < 50; ++k) s.setPose("pole", makeIso(Vec3(rng.uniform(-1, 1), 0.4, 0.5)));
-  EXPECT_EQ(gNews.load() - before, 0);
+  EXPECT_EQ(acyclic::test::heapAllocations() - before, 0);
   EXPECT_EQ(found, 200);
 }
 
@@ -58,12 +48,12 @@ TEST(SceneAllocations, CollisionAllocatesOnlyInsideFcl) {
   CollisionRequest request;
   request.maxContacts = 4;
   collide(s, box, request, r, data);
-  const long long before = gNews.load();
+  const long long before = acyclic::test::heapAllocations();
   for (int k = 0; k < 100; ++k) ASSERT_TRUE(collide(s, box, request, r, data));
-  EXPECT_LE(gNews.load() - before, 100 * 8);
+  EXPECT_LE(acyclic::test::heapAllocations() - before, 100 * 8);
   DistanceResult d;
   distance(s, box, DistanceRequest{}, d, data);
-  const long long beforeDistance = gNews.load();
+  const long long beforeDistance = acyclic::test::heapAllocations();
   for (int k = 0; k < 100; ++k) distance(s, box, DistanceRequest{}, d, data);
-  EXPECT_LE(gNews.load() - beforeDistance, 100 * 8);
+  EXPECT_LE(acyclic::test::heapAllocations() - beforeDistance, 100 * 8);
 }

@@ -136,10 +136,11 @@ TEST(SceneQuery, BoxThroughPlaneCollidesWithTheTopFace) {
     ASSERT_GE(cr.triangle, 0);
     ASSERT_LT(cr.triangle, 12);
     EXPECT_NEAR(s.obstacle(0).worldNormals()[cr.triangle].z(), 1.0, 1e-9) << "hit a face other than the top";
-    if (mesh)
+    if (mesh) {
       EXPECT_GE(cr.hits[0].objectPrimitive, 0);
-    else
+    } else {
       EXPECT_EQ(cr.hits[0].objectPrimitive, -1);
+    }
 
     // More hits when asked: the top face is two triangles, both crossed by a box at the centre.
     CollisionRequest many;
@@ -485,7 +486,9 @@ TEST(SceneQuery, MeshContactsOutsideAZoneMatchBruteForce) {
     double outside = 0;
     const bool ours = firstContactOutside(s, o, req, zone, hit, outside, data);
     EXPECT_EQ(ours, brute) << "trial " << trial;
-    if (ours) EXPECT_NEAR(zone.outside(hit.point), outside, 1e-12);
+    if (ours) {
+      EXPECT_NEAR(zone.outside(hit.point), outside, 1e-12);
+    }
     (ours ? outsideCount : insideCount)++;
   }
   EXPECT_GT(outsideCount, 40);
@@ -531,7 +534,9 @@ void expectZoneVerdictsAgreeWithFcl(const Scene& s, Rng& rng, int trials, const 
     double outside = 0;
     const bool ours = firstContactOutside(s, o, req, zone, hit, outside, data);
     EXPECT_EQ(ours, theirs) << "trial " << trial;
-    if (ours) EXPECT_NEAR(zone.outside(hit.point), outside, 1e-12);
+    if (ours) {
+      EXPECT_NEAR(zone.outside(hit.point), outside, 1e-12);
+    }
     (ours ? outsideCount : insideCount)++;
   }
 }

@@ -72,5 +72,9 @@ const std::vector<std::string>& heuristicNames();
 /// efort, reference").
 std::unique_ptr<Heuristic> makeHeuristic(const std::string& name, const LimbVector& referenceLimbJoints,
                                          const std::string& file = "", const std::string& field = "heuristic");
+/// Whether `name` is one of heuristicNames(), for the loaders (a robot description's limb
+/// `heuristic` and a problem's `heuristics` are names the contact layer chooses from).
+/// @throws InputError(file, field, ...) with makeHeuristic's message otherwise.
+void checkHeuristicName(const std::string& name, const std::string& file = "", const std::string& field = "heuristic");
 
 }  // namespace acyclic

@@ -31,7 +31,10 @@ struct Limb {
   Vec3 contactNormal = Vec3::UnitZ();
   ContactType contactType = ContactType::Point;
   Eigen::Vector2d soleSize = Eigen::Vector2d::Zero();  ///< full size (x, y) in the effector frame, surface contacts
-  std::string heuristic = "manipulability";            ///< manipulability | efort | reference
+  /// The description's default contact heuristic, a name of the contact layer
+  /// (contact/heuristic.hpp: manipulability | efort | reference), checked there; a problem may
+  /// choose another per limb (Problem::heuristics).
+  std::string heuristic = "manipulability";
   std::string romPath;  ///< optional user-supplied reachable-volume mesh (limb-root frame), resolved path
   /// Contact zone (docs/contact-generation.md, "Contact acceptance"): while the limb is in
   /// contact, its geometries may touch contact surfaces only at points inside the zone: the sole
