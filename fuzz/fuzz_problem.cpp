@@ -2,6 +2,7 @@
 // input stands for a file in tests/data/bad/, so the corpus's relative robot, scene and mesh
 // paths resolve (the seeds of data/problems/ are rewritten accordingly by fuzz/CMakeLists.txt).
 // A loaded problem's key configurations along the straight start-goal guide are made too.
+#include "acyclic/guide/guide_planner.hpp"
 #include "acyclic/guide/root_path.hpp"
 #include "acyclic/io/problem_io.hpp"
 #include "fuzz_common.hpp"

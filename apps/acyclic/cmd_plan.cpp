@@ -121,17 +121,7 @@ void registerPlan(CLI::App& app, Runner& run) {
           "%.1f, state collision %.1f, state equilibrium %.1f)\n",
           t("total"), t("load"), t("setup"), t("guide"), t("contacts"), t("generate"), t("maintain"), t("collision"),
           t("equilibrium"));
-      const ContactOutcomeCounts& o = r.diagnostics.outcomes;
-      std::printf(
-          "  contact outcomes: %ld success, %ld kinematic, %ld collision, %ld equilibrium, %ld unsupported, %ld "
-          "no candidates\n",
-          o.success, o.kinematic, o.collision, o.equilibrium, o.unsupported, o.noCandidates);
-      if (!r.solved()) {
-        std::printf("  %s\n", r.message.c_str());
-        if (r.diagnostics.keyConfiguration >= 0)
-          std::printf("  failed at key configuration %d%s%s\n", r.diagnostics.keyConfiguration,
-                      r.diagnostics.limb.empty() ? "" : ", limb ", r.diagnostics.limb.c_str());
-      }
+      printOutcomes(r, "");
       if (!plan.states.empty()) {
         writePlan(plan, problem.robot->model, out);
         std::printf("  plan written to %s\n", out.c_str());

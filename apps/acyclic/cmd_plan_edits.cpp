@@ -20,6 +20,19 @@ std::string editPlanPath(const std::string& planPath, int n) {
   return stem + ".edit" + std::to_string(n) + ".json";
 }
 
+void printOutcomes(const PlanResult& r, const char* guide) {
+  const ContactOutcomeCounts& o = r.diagnostics.outcomes;
+  std::printf(
+      "  contact outcomes: %ld success, %ld kinematic, %ld collision, %ld equilibrium, %ld unsupported, %ld no "
+      "candidates\n",
+      o.success, o.kinematic, o.collision, o.equilibrium, o.unsupported, o.noCandidates);
+  if (r.solved()) return;
+  std::printf("  %s\n", r.message.c_str());
+  if (r.diagnostics.keyConfiguration >= 0)
+    std::printf("  failed at key configuration %d%s%s%s\n", r.diagnostics.keyConfiguration, guide,
+                r.diagnostics.limb.empty() ? "" : ", limb ", r.diagnostics.limb.c_str());
+}
+
 int runEdits(Problem& problem, const PlanResult& first, const std::string& planPath, const std::string& html,
              std::shared_ptr<const PlannerSetup> setup) {
   const Replanner replanner(problem, std::move(setup));
@@ -55,17 +68,7 @@ int runEdits(Problem& problem, const PlanResult& first, const std::string& planP
     };
     std::printf("  time [ms]: total %.1f = guide %.1f + contacts %.1f (the first plan's set-up reused)\n", t("total"),
                 t("guide"), t("contacts"));
-    const ContactOutcomeCounts& o = r.diagnostics.outcomes;
-    std::printf(
-        "  contact outcomes: %ld success, %ld kinematic, %ld collision, %ld equilibrium, %ld unsupported, %ld no "
-        "candidates\n",
-        o.success, o.kinematic, o.collision, o.equilibrium, o.unsupported, o.noCandidates);
-    if (!r.solved()) {
-      std::printf("  %s\n", r.message.c_str());
-      if (r.diagnostics.keyConfiguration >= 0)
-        std::printf("  failed at key configuration %d of the new guide%s%s\n", r.diagnostics.keyConfiguration,
-                    r.diagnostics.limb.empty() ? "" : ", limb ", r.diagnostics.limb.c_str());
-    }
+    printOutcomes(r, " of the new guide");
     const std::string out = editPlanPath(planPath, n);
     writePlan(plan, problem.robot->model, out);
     std::printf("  plan written to %s\n", out.c_str());

@@ -74,5 +74,8 @@ std::string editPlanPath(const std::string& planPath, int n);
 /// @return 0 when every plan is solved, 1 otherwise.
 int runEdits(Problem& problem, const PlanResult& first, const std::string& planPath, const std::string& html,
              std::shared_ptr<const PlannerSetup> setup);
+/// Prints the contact outcome counts of a run and, when it failed, why and at which key
+/// configuration (`guide` follows its number: "" or " of the new guide").
+void printOutcomes(const PlanResult& r, const char* guide);
 }  // namespace cli
 }  // namespace acyclic

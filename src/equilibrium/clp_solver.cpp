@@ -24,6 +24,19 @@ EquilibriumStatus ClpDual::solve(const Mat6X& G, const Vec6& g1, const Vec6& w, 
   return dualForm ? solveDual(G, g1, w, leftNull) : solvePrimal(G, g1, w);
 }
 
+bool ClpDual::runPrimal(int columns, int rows) {
+  try {
+    model_->loadProblem(columns, rows, start_.data(), index_.data(), value_.data(), colLo_.data(), colUp_.data(),
+                        obj_.data(), rowLo_.data(), rowUp_.data());
+    model_->setOptimizationDirection(1.0);  // minimise (the model's default; never changed)
+    model_->primal();
+  } catch (const CoinError&) {
+    return false;
+  }
+  iterations_ = model_->numberIterations();
+  return true;
+}
+
 EquilibriumStatus ClpDual::solvePrimal(const Mat6X& G, const Vec6& g1, const Vec6& w) {
   const int m = static_cast<int>(G.cols());
   m_ = m;
@@ -45,15 +58,7 @@ EquilibriumStatus ClpDual::solvePrimal(const Mat6X& G, const Vec6& g1, const Vec
   obj_[m] = -1.0;  // minimise -b0
   rowLo_.assign(w.data(), w.data() + 6);
   rowUp_ = rowLo_;
-  try {
-    model_->loadProblem(m + 1, 6, start_.data(), index_.data(), value_.data(), colLo_.data(), colUp_.data(),
-                        obj_.data(), rowLo_.data(), rowUp_.data());
-    model_->setOptimizationDirection(1.0);
-    model_->primal();
-  } catch (const CoinError&) {
-    return EquilibriumStatus::NumericalFailure;
-  }
-  iterations_ = model_->numberIterations();
+  if (!runPrimal(m + 1, 6)) return EquilibriumStatus::NumericalFailure;
   if (model_->isProvenOptimal()) {
     const double* x = model_->primalColumnSolution();
     b0_ = x[m];
@@ -101,15 +106,7 @@ EquilibriumStatus ClpDual::solveDual(const Mat6X& G, const Vec6& g1, const Vec6&
   rowUp_.assign(rows, COIN_DBL_MAX);
   rowLo_[m] = rowUp_[m] = 1.0;
   for (int i = 0; i < nn; ++i) rowUp_[m + 1 + i] = 0.0;
-  try {
-    model_->loadProblem(6, rows, start_.data(), index_.data(), value_.data(), colLo_.data(), colUp_.data(), obj_.data(),
-                        rowLo_.data(), rowUp_.data());
-    model_->setOptimizationDirection(1.0);
-    model_->primal();
-  } catch (const CoinError&) {
-    return EquilibriumStatus::NumericalFailure;
-  }
-  iterations_ = model_->numberIterations();
+  if (!runPrimal(6, rows)) return EquilibriumStatus::NumericalFailure;
   if (model_->isProvenOptimal()) {
     b0_ = model_->objectiveValue();
     const double* x = model_->primalColumnSolution();
@@ -144,14 +141,7 @@ EquilibriumStatus ClpDual::solveFeasibility(const Mat6X& G, const Vec6& w) {
   obj_.assign(m, 0.0);
   rowLo_.assign(w.data(), w.data() + 6);
   rowUp_ = rowLo_;
-  try {
-    model_->loadProblem(m, 6, start_.data(), index_.data(), value_.data(), colLo_.data(), colUp_.data(), obj_.data(),
-                        rowLo_.data(), rowUp_.data());
-    model_->primal();
-  } catch (const CoinError&) {
-    return EquilibriumStatus::NumericalFailure;
-  }
-  iterations_ = model_->numberIterations();
+  if (!runPrimal(m, 6)) return EquilibriumStatus::NumericalFailure;
   if (model_->isProvenOptimal()) return EquilibriumStatus::Optimal;
   if (model_->isProvenPrimalInfeasible()) return EquilibriumStatus::Infeasible;
   return EquilibriumStatus::NumericalFailure;

@@ -44,6 +44,9 @@ class ClpDual {
   }
 
  private:
+  /// Loads the column-major LP held in start_ .. rowUp_ (columns x rows) and runs CLP's primal
+  /// simplex. @return false when CLP throws (a numerical failure).
+  bool runPrimal(int columns, int rows);
   EquilibriumStatus solveFeasibility(const Mat6X& G, const Vec6& w);
   EquilibriumStatus solvePrimal(const Mat6X& G, const Vec6& g1, const Vec6& w);
   EquilibriumStatus solveDual(const Mat6X& G, const Vec6& g1, const Vec6& w, const Mat6X* leftNull);

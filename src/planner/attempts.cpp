@@ -48,6 +48,13 @@ void recordP2(Plan& plan, const SequenceDiagnostics& p2) {
   plan.counters["outcome_equilibrium"] = static_cast<double>(o.equilibrium);
 }
 
+void setPlanHeader(const Problem& problem, Plan& plan) {
+  plan.problem = problem.name;
+  plan.problemFile = problem.file;
+  if (problem.robot) plan.robot = problem.robot->model.name();  // none: a problem stopped before validation
+  plan.seed = problem.parameters.seed;
+}
+
 PlanState toPlanState(const RobotDescription& d, const Scene& scene, const State& s) {
   PlanState p;
   p.root = s.root;

@@ -14,6 +14,8 @@ namespace acyclic::detail {
 
 /// One P2 state as a plan state (limb and obstacle names, contacts, broke/made).
 PlanState toPlanState(const RobotDescription& robot, const Scene& scene, const State& state);
+/// The plan's header fields: problem name and file, robot (when it has one), seed.
+void setPlanHeader(const Problem& problem, Plan& plan);
 
 /// Not solved: where and why (result.message, the failed test with its colliding pair, the
 /// limb, the key configuration) into plan.diagnostics; solved: cleared.

@@ -112,10 +112,7 @@ PlanResult stoppedEarly(const Problem& problem, PlanStatus status, const std::st
   result.message = message;
   result.diagnostics.reason = result.message;
   Plan& plan = result.plan;
-  plan.problem = problem.name;
-  plan.problemFile = problem.file;
-  if (problem.robot) plan.robot = problem.robot->model.name();
-  plan.seed = problem.parameters.seed;
+  detail::setPlanHeader(problem, plan);
   plan.status = status;
   plan.timings["load"] = loadSeconds;
   plan.timings["setup"] = setupSeconds;
@@ -229,13 +226,9 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
                      "the planner set-up was prepared for another robot, limbs or sample parameters");
   const RobotDescription& robot = *problem.robot;
   const Scene& scene = *problem.scene;
-  const ProblemParameters& pp = problem.parameters;
   PlanResult result;
   Plan& plan = result.plan;
-  plan.problem = problem.name;
-  plan.problemFile = problem.file;
-  plan.robot = robot.model.name();
-  plan.seed = pp.seed;
+  detail::setPlanHeader(problem, plan);
   detail::AttemptTotals totals;  // accumulated over the attempts
   const VecX* start = problem.startConfiguration ? &problem.startConfiguration->q : nullptr;
 

@@ -241,14 +241,10 @@ PlanResult Replanner::replan(const Plan& current, int k) const {
   const Problem& problem = problem_;
   const RobotDescription& robot = *problem.robot;
   const Scene& scene = *problem.scene;
-  const ProblemParameters& pp = problem.parameters;
   checkReplan(current, k, robot);
   PlanResult result;
   Plan& plan = result.plan;
-  plan.problem = problem.name;
-  plan.problemFile = problem.file;
-  plan.robot = robot.model.name();
-  plan.seed = pp.seed;
+  detail::setPlanHeader(problem, plan);
   plan.states.assign(current.states.begin(), current.states.begin() + k + 1);
   // The old guide up to state k, and its key configurations before it.
   RootPath prefix;

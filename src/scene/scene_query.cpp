@@ -34,13 +34,16 @@ const Obstacle* obstacleOf(const fcl::CollisionObjectd* o) { return static_cast<
 
 // ---------------------------------------------------------------------------- collision
 
-struct CollideContext {
+// What a broad-phase callback of a collide or distance query reads and writes.
+template <class Request, class Result>
+struct QueryContext {
   const fcl::CollisionObjectd* query;
-  const CollisionRequest* request;
-  CollisionResult* result;
+  const Request* request;
+  Result* result;
   SceneQueryData* data;
   int objectIndex;
 };
+using CollideContext = QueryContext<CollisionRequest, CollisionResult>;
 
 // Appends a hit; the first one is also the result's summary.
 void addHit(CollisionResult& r, const SceneHit& h) {
@@ -590,13 +593,7 @@ bool outsideCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* c
 
 // ---------------------------------------------------------------------------- distance
 
-struct DistanceContext {
-  const fcl::CollisionObjectd* query;
-  const DistanceRequest* request;
-  DistanceResult* result;
-  SceneQueryData* data;
-  int objectIndex;
-};
+using DistanceContext = QueryContext<DistanceRequest, DistanceResult>;
 
 bool distanceCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* cdata, double& dist) {
   auto& c = *static_cast<DistanceContext*>(cdata);

@@ -3,18 +3,12 @@
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/limits.hpp"
 #include "core/yaml_reader.hpp"
+#include "support/error_of.hpp"
 
 using namespace acyclic;
 
 namespace {
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "<no error>";
-}
+using acyclic::test::errorOf;  // support/error_of.hpp
 }  // namespace
 
 TEST(YamlReader, MalformedYamlNamesFileAndLine) {

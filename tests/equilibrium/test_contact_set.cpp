@@ -5,20 +5,13 @@
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/se3.hpp"
 #include "acyclic/equilibrium/contact_set.hpp"
+#include "support/error_of.hpp"
 
 using namespace acyclic;
 
 namespace {
 
-template <typename F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using acyclic::test::errorOf;  // support/error_of.hpp
 
 TEST(ContactSet, FourUnitGeneratorsOnThePyramidEdges) {
   ContactSet cs;

@@ -14,6 +14,7 @@
 #include "acyclic/reachability/reachability_checker.hpp"
 #include "acyclic/robot/robot_description.hpp"
 #include "acyclic/scene/scene.hpp"
+#include "support/error_of.hpp"
 
 using namespace acyclic;
 
@@ -27,14 +28,7 @@ std::string problemText(const std::string& extra, const std::string& start = "{r
 }
 const std::string kName = kData + "/problems/test_inline.yaml";
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "<no error>";
-}
+using acyclic::test::errorOf;  // support/error_of.hpp
 }  // namespace
 
 TEST(ProblemIo, ShippedStairsProblemLoads) {

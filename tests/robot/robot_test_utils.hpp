@@ -4,17 +4,9 @@
 #include <string>
 
 #include "acyclic/core/error.hpp"
+#include "support/error_of.hpp"
 
 namespace acyclic::test {
-
-inline std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "<no error>";
-}
 
 inline std::string robotData(const std::string& rel) { return std::string(ACYCLIC_TEST_DATA_DIR) + "/robots/" + rel; }
 inline std::string dataDir(const std::string& rel) { return std::string(ACYCLIC_DATA_DIR) + "/robots/" + rel; }

@@ -14,6 +14,7 @@
 #include "acyclic/core/se3.hpp"
 #include "acyclic/scene/scene.hpp"
 #include "acyclic/scene/scene_query.hpp"
+#include "support/error_of.hpp"
 
 using namespace acyclic;
 
@@ -24,15 +25,7 @@ fcl::CollisionObjectd boxCollisionObject(const Vec3& size, const Iso3& X) {
   return o;
 }
 
-template <typename F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
+using acyclic::test::errorOf;  // support/error_of.hpp
 }  // namespace
 
 TEST(Obstacle, BoxIsTwelveTrianglesWithOutwardWorldNormals) {

@@ -7,6 +7,7 @@
 #include "acyclic/scene/scene_query.hpp"
 #include "core/yaml_reader.hpp"
 #include "scene/scene_yaml.hpp"
+#include "support/error_of.hpp"
 
 using namespace acyclic;
 
@@ -16,12 +17,7 @@ const std::string kMeshes = kData + "/meshes";
 
 // The InputError message of loading `text` (base folder: the test meshes).
 std::string sceneErrorOf(const std::string& text) {
-  try {
-    loadSceneFromString(text, "s.yaml", kMeshes);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
+  return acyclic::test::errorOf([&] { loadSceneFromString(text, "s.yaml", kMeshes); });
 }
 }  // namespace
 
