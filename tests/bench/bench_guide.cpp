@@ -12,16 +12,6 @@ using namespace acyclic::testing;
 
 namespace {
 
-RobotVolumes shippedVolumes(const std::string& robot) {
-  RobotVolumes r{loadRobotDescription(std::string(ACYCLIC_DATA_DIR) + "/robots/" + robot + "/" + robot + ".yaml"), {}};
-  std::vector<ConvexPolytope> roms;
-  for (const auto& l : r.description.limbs) {
-    roms.push_back(loadRomMesh(std::string(ACYCLIC_DATA_DIR) + "/robots/" + robot + "/roms/" + l.name + ".obj"));
-  }
-  r.volumes = ReachabilityVolumes(r.description, std::move(roms));
-  return r;
-}
-
 void campaign(benchmark::State& state, const std::function<GuideResult(std::uint64_t)>& plan) {
   const int seeds = static_cast<int>(state.range(0));
   std::vector<double> ms;

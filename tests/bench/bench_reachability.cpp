@@ -13,17 +13,6 @@ using namespace acyclic::testing;
 
 namespace {
 
-// The shipped ROMs (data/robots/<robot>/roms, built by `acyclic rom` with 100000 samples).
-RobotVolumes shippedVolumes(const std::string& robot) {
-  RobotVolumes r{loadRobotDescription(std::string(ACYCLIC_DATA_DIR) + "/robots/" + robot + "/" + robot + ".yaml"), {}};
-  std::vector<ConvexPolytope> roms;
-  for (const auto& l : r.description.limbs) {
-    roms.push_back(loadRomMesh(std::string(ACYCLIC_DATA_DIR) + "/robots/" + robot + "/roms/" + l.name + ".obj"));
-  }
-  r.volumes = ReachabilityVolumes(r.description, std::move(roms));
-  return r;
-}
-
 // Root configurations drawn as the guide planner draws them (uniform in the bounds, upright).
 std::vector<RootConfiguration> samples(const GuideParameters& p, int extra, int n) {
   Rng rng(123);

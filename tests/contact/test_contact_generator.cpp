@@ -46,17 +46,23 @@ void expectOnScene(const RobotDescription& d, const Scene& scene, const ContactR
 
 }  // namespace
 
-TEST(ContactGenerator, Hrp2FootOnAStair) {
+// HRP-2 on the first stair, its left foot in contact: the request that places the right foot.
+struct RightFootOnAStair : ::testing::Test {
   const RobotDescription& d = test::hrp2();
   const Scene scene = test::stairsScene();
-  ContactGenerator gen(d, scene, test::databases(d));
+  ContactGenerator gen{d, scene, test::databases(d)};
   const VecX q = test::hrp2OnStep();
   const int rleg = d.limbIndex("rleg"), lleg = d.limbIndex("lleg");
   const std::vector<LimbContact> stance{test::contactAt(d, lleg, q)};
   ContactRequest req;
-  req.configuration = &q;
-  req.limb = rleg;
-  req.contacts = &stance;
+  void SetUp() override {
+    req.configuration = &q;
+    req.limb = rleg;
+    req.contacts = &stance;
+  }
+};
+
+TEST_F(RightFootOnAStair, Hrp2FootOnAStair) {
   req.hasPreviousRoot = true;
   req.previousRoot = rootPlacement(d.model, q).translation() - Vec3(0.15, 0, 0);
   ContactResult r;
@@ -199,17 +205,7 @@ TEST(ContactGenerator, CollisionWithTheSceneIsRejected) {
   if (r.status == ContactStatus::Success) expectOnScene(d, scene, r, req.limb);
 }
 
-TEST(ContactGenerator, MaintainContactKeepsThePlacement) {
-  const RobotDescription& d = test::hrp2();
-  const Scene scene = test::stairsScene();
-  ContactGenerator gen(d, scene, test::databases(d));
-  const VecX q = test::hrp2OnStep();
-  const int rleg = d.limbIndex("rleg"), lleg = d.limbIndex("lleg");
-  const std::vector<LimbContact> stance{test::contactAt(d, lleg, q)};
-  ContactRequest req;
-  req.configuration = &q;
-  req.limb = rleg;
-  req.contacts = &stance;
+TEST_F(RightFootOnAStair, MaintainContactKeepsThePlacement) {
   ContactResult r;
   gen.generate(req, r);
   ASSERT_EQ(r.status, ContactStatus::Success);

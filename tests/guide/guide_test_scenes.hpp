@@ -32,6 +32,18 @@ inline RobotVolumes makeRobotVolumes(const std::string& robot, long samples) {
   return r;
 }
 
+/// Robot description + the shipped ROMs (data/robots/<robot>/roms, built by `acyclic rom` with
+/// 100000 samples).
+inline RobotVolumes shippedVolumes(const std::string& robot) {
+  RobotVolumes r{loadRobotDescription(std::string(ACYCLIC_DATA_DIR) + "/robots/" + robot + "/" + robot + ".yaml"), {}};
+  std::vector<ConvexPolytope> roms;
+  for (const auto& l : r.description.limbs) {
+    roms.push_back(loadRomMesh(std::string(ACYCLIC_DATA_DIR) + "/robots/" + robot + "/roms/" + l.name + ".obj"));
+  }
+  r.volumes = ReachabilityVolumes(r.description, std::move(roms));
+  return r;
+}
+
 /// The paper's scenario 3 stairs (data/scenes/stairs.yaml): three 15 cm steps and a handrail.
 inline Scene stairsScene() { return loadScene(std::string(ACYCLIC_DATA_DIR) + "/scenes/stairs.yaml"); }
 

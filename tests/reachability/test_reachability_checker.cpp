@@ -47,6 +47,21 @@ RootConfiguration standing(const Robot& r, const Vec3& p, double yaw = 0) {
   return q;
 }
 constexpr double kHalfSittingHeight = 0.648702;
+
+// The limbs' volumes as FCL convex objects (the reference the checker is compared with); the
+// objects' placements are set by the caller.
+std::vector<std::unique_ptr<fcl::CollisionObjectd>> romObjects(const ReachabilityVolumes& v) {
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> roms;
+  for (const auto& l : v.limbs()) {
+    auto vertices =
+        std::make_shared<std::vector<fcl::Vector3d>>(l.rom.mesh.vertices.begin(), l.rom.mesh.vertices.end());
+    auto faces = std::make_shared<std::vector<int>>();
+    for (const auto& t : l.rom.mesh.triangles) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+    roms.push_back(
+        std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Convexd>(vertices, l.rom.faceCount(), faces)));
+  }
+  return roms;
+}
 }  // namespace
 
 TEST(ReachabilityVolumes, LimbRootPlacementMatchesForwardKinematics) {
@@ -285,15 +300,7 @@ TEST(ReachabilityChecker, AgreesWithFclSceneQueries) {
                                makeIso(Vec3(1.3, -0.6, 1.1), Mat3(Eigen::AngleAxisd(1.1, Vec3::UnitY())))));
   ReachabilityChecker checker(r.v, scene);
   // The same volumes as FCL objects.
-  std::vector<std::unique_ptr<fcl::CollisionObjectd>> roms;
-  for (const auto& l : r.v.limbs()) {
-    auto vertices =
-        std::make_shared<std::vector<fcl::Vector3d>>(l.rom.mesh.vertices.begin(), l.rom.mesh.vertices.end());
-    auto faces = std::make_shared<std::vector<int>>();
-    for (const auto& t : l.rom.mesh.triangles) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
-    roms.push_back(
-        std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Convexd>(vertices, l.rom.faceCount(), faces)));
-  }
+  const std::vector<std::unique_ptr<fcl::CollisionObjectd>> roms = romObjects(r.v);
   SceneQueryData data;
   CollisionRequest contactOnly;
   contactOnly.filter.contactOnly = true;
@@ -369,15 +376,7 @@ TEST(ReachabilityChecker, LargeTerrainInPlaceAgreesWithMergedTiles) {
   CollisionRequest contactOnly;
   contactOnly.filter.contactOnly = true;
   CollisionResult res;
-  std::vector<std::unique_ptr<fcl::CollisionObjectd>> roms;
-  for (const auto& l : r.v.limbs()) {
-    auto vertices =
-        std::make_shared<std::vector<fcl::Vector3d>>(l.rom.mesh.vertices.begin(), l.rom.mesh.vertices.end());
-    auto faces = std::make_shared<std::vector<int>>();
-    for (const auto& t : l.rom.mesh.triangles) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
-    roms.push_back(
-        std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Convexd>(vertices, l.rom.faceCount(), faces)));
-  }
+  const std::vector<std::unique_ptr<fcl::CollisionObjectd>> roms = romObjects(r.v);
   const SurfaceFilter steepOnly{0.35};  // 20 deg of vertical: part of the bumps only
   Rng rng(91);
   int touching = 0, filteredOut = 0;
