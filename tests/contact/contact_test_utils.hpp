@@ -104,6 +104,13 @@ inline VecX hrp2OnStep() {
 /// HyQ standing (reference posture) at the origin of rubbleScene(seed).
 inline VecX hyqStanding() { return hyq().defaultConfiguration(); }
 
+/// Places the limb chain's base as the robot's configuration q places it.
+inline void placeBase(LimbChain& chain, const RobotDescription& d, const VecX& q) {
+  RobotData data(d.model);
+  forwardKinematics(d.model, data, q);
+  chain.setBase(data.X_WJ[static_cast<std::size_t>(chain.parentJoint())]);
+}
+
 /// Databases of every limb of a robot (N samples), for a ContactGenerator.
 inline std::vector<const LimbSampleDatabase*> databases(const RobotDescription& d, long n = 10000) {
   std::vector<const LimbSampleDatabase*> out;

@@ -12,9 +12,7 @@ namespace {
 
 Iso3 limbRoot(const RobotDescription& d, const std::string& limb, const VecX& q) {
   LimbChain chain(d.model, d.limb(limb));
-  RobotData data(d.model);
-  forwardKinematics(d.model, data, q);
-  chain.setBase(data.X_WJ[static_cast<std::size_t>(chain.parentJoint())]);
+  test::placeBase(chain, d, q);
   return chain.X_WL();
 }
 

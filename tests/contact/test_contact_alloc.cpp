@@ -18,9 +18,7 @@ using namespace acyclic;
 TEST(ContactAllocations, IkSolveAllocatesNothing) {
   const RobotDescription& d = test::hrp2();
   LimbChain chain(d.model, d.limb("rleg"));
-  RobotData data(d.model);
-  forwardKinematics(d.model, data, d.defaultConfiguration());
-  chain.setBase(data.X_WJ[static_cast<std::size_t>(chain.parentJoint())]);
+  test::placeBase(chain, d, d.defaultConfiguration());
   LimbVector q0, q;
   chain.get(d.defaultConfiguration(), q0);
   chain.update(q0);

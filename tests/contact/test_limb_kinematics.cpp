@@ -251,9 +251,7 @@ TEST(InverseKinematics, ConvergesToRandomRomTargetsForHrp2AndHyqLegs) {
 TEST(InverseKinematics, UnreachableTargetStaysWithinLimits) {
   const RobotDescription& d = test::hrp2();
   LimbChain chain(d.model, d.limb("rleg"));
-  RobotData data(d.model);
-  forwardKinematics(d.model, data, d.defaultConfiguration());
-  chain.setBase(data.X_WJ[static_cast<std::size_t>(chain.parentJoint())]);
+  test::placeBase(chain, d, d.defaultConfiguration());
   LimbVector q;
   chain.get(d.defaultConfiguration(), q);
   IkTarget target;
