@@ -84,6 +84,14 @@ if(CLANG_FORMAT)
   set_tests_properties(format_check PROPERTIES LABELS "unit;format")
 endif()
 
+# Issue 18's bound: no function in src/ over 80 lines (scripts/function-lengths.py lists them).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME function_lengths COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/function-lengths.py
+                                         --max 80 ${PROJECT_SOURCE_DIR}/src)
+  set_tests_properties(function_lengths PROPERTIES LABELS "unit;format")
+endif()
+
 # Scenario benchmark through the CLI (short; `acyclic bench PROBLEM --runs 100` for the figures
 # quoted in docs/planner.md).
 if(ACYCLIC_BUILD_BENCHMARKS)

@@ -128,21 +128,11 @@ void BM_IkProjection(benchmark::State& state) {
   state.counters["median_us"] = us.empty() ? 0.0 : us[us.size() / 2];
 }
 
-// The request that places a case's limb, its stance in contact.
-template <class Case>
-ContactRequest placeLimb(const Case& c) {
-  ContactRequest req;
-  req.configuration = &c.q;
-  req.limb = c.limb;
-  req.contacts = &c.stance;
-  return req;
-}
-
 template <class Case>
 void BM_GenerateContact(benchmark::State& state) {
   const Case c;
   ContactGenerator gen(c.d, c.scene, test::databases(c.d));
-  const ContactRequest req = placeLimb(c);
+  const ContactRequest req = test::placeLimb(c.q, c.limb, c.stance);
   ContactResult r;
   for (auto _ : state) {
     gen.generate(req, r);
@@ -155,7 +145,7 @@ void BM_GenerateContact(benchmark::State& state) {
 void BM_MaintainContact(benchmark::State& state) {
   const Hrp2Stair c;
   ContactGenerator gen(c.d, c.scene, test::databases(c.d));
-  const ContactRequest req = placeLimb(c);
+  const ContactRequest req = test::placeLimb(c.q, c.limb, c.stance);
   ContactResult r;
   gen.generate(req, r);
   const LimbContact kept = r.contact;

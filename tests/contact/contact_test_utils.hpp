@@ -104,6 +104,15 @@ inline VecX hrp2OnStep() {
 /// HyQ standing (reference posture) at the origin of rubbleScene(seed).
 inline VecX hyqStanding() { return hyq().defaultConfiguration(); }
 
+/// The request that places `limb` at configuration q, the stance's contacts kept.
+inline ContactRequest placeLimb(const VecX& q, int limb, const std::vector<LimbContact>& stance) {
+  ContactRequest req;
+  req.configuration = &q;
+  req.limb = limb;
+  req.contacts = &stance;
+  return req;
+}
+
 /// Places the limb chain's base as the robot's configuration q places it.
 inline void placeBase(LimbChain& chain, const RobotDescription& d, const VecX& q) {
   RobotData data(d.model);

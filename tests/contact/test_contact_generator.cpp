@@ -54,12 +54,7 @@ struct RightFootOnAStair : ::testing::Test {
   const VecX q = test::hrp2OnStep();
   const int rleg = d.limbIndex("rleg"), lleg = d.limbIndex("lleg");
   const std::vector<LimbContact> stance{test::contactAt(d, lleg, q)};
-  ContactRequest req;
-  void SetUp() override {
-    req.configuration = &q;
-    req.limb = rleg;
-    req.contacts = &stance;
-  }
+  ContactRequest req = test::placeLimb(q, rleg, stance);
 };
 
 TEST_F(RightFootOnAStair, Hrp2FootOnAStair) {
@@ -94,10 +89,7 @@ TEST(ContactGenerator, HyqFootOnRubble) {
     const VecX q = test::hyqStanding();
     std::vector<LimbContact> stance;
     for (const char* l : {"rf", "lh", "rh"}) stance.push_back(test::contactAt(d, d.limbIndex(l), q));
-    ContactRequest req;
-    req.configuration = &q;
-    req.limb = d.limbIndex("lf");
-    req.contacts = &stance;
+    ContactRequest req = test::placeLimb(q, d.limbIndex("lf"), stance);
     ContactResult r;
     gen.generate(req, r);
     if (r.status == ContactStatus::Success) {
@@ -195,10 +187,7 @@ TEST(ContactGenerator, CollisionWithTheSceneIsRejected) {
   ContactGeneratorParameters p;
   p.maxCandidates = 100000;
   ContactGenerator gen(d, scene, test::databases(d), p);
-  ContactRequest req;
-  req.configuration = &q;
-  req.limb = d.limbIndex("rleg");
-  req.contacts = &stance;
+  ContactRequest req = test::placeLimb(q, d.limbIndex("rleg"), stance);
   ContactResult r;
   gen.generate(req, r);
   EXPECT_GT(r.rejected.collision, 0);
@@ -264,10 +253,7 @@ TEST(ContactGenerator, LazyRankingEqualsEagerRanking) {
     ContactGenerator lazy(d, scene, test::databases(d), p);
     ContactGenerator eager(d, scene, test::databases(d), p);
     eager.setHeuristic(d.limbIndex("rleg"), std::make_unique<EagerManipulability>());
-    ContactRequest req;
-    req.configuration = &q;
-    req.limb = d.limbIndex("rleg");
-    req.contacts = &stance;
+    ContactRequest req = test::placeLimb(q, d.limbIndex("rleg"), stance);
     ContactResult a, b;
     lazy.generate(req, a);
     eager.generate(req, b);

@@ -55,10 +55,8 @@ double ikSuccessRate(const RobotDescription& d, const std::string& limbName, int
   const Limb& limb = d.limb(limbName);
   const LimbSampleDatabase& db = test::database(d, limbName);
   LimbChain chain(d.model, limb);
-  RobotData data(d.model);
   const VecX q0 = d.defaultConfiguration();
-  forwardKinematics(d.model, data, q0);
-  chain.setBase(data.X_WJ[static_cast<std::size_t>(chain.parentJoint())]);
+  test::placeBase(chain, d, q0);
   const Iso3 X_WL = chain.X_WL();
   Rng rng(42);
   int ok = 0;
@@ -125,10 +123,8 @@ RomIkRates romTargetRates(const RobotDescription& d, const std::string& robot, c
   EXPECT_GE(rom.faceCount(), 4);
   const LimbSampleDatabase& db = test::database(d, limbName);
   LimbChain chain(d.model, limb);
-  RobotData data(d.model);
   const VecX q0 = d.defaultConfiguration();
-  forwardKinematics(d.model, data, q0);
-  chain.setBase(data.X_WJ[static_cast<std::size_t>(chain.parentJoint())]);
+  test::placeBase(chain, d, q0);
   const Iso3 X_WL = chain.X_WL();
   LimbVector qDefault;
   chain.get(q0, qDefault);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <set>
+#include <utility>
 
 #include "acyclic/core/rng.hpp"
 
@@ -24,18 +25,30 @@ TEST(Rng, KnownFirstValuesArePlatformIndependent) {
   EXPECT_EQ(r.next(), 0x99ec5f36cb75f2b4ULL);
 }
 
+namespace {
+// Mean and variance of n draws of `draw`, each first checked by `check`.
+template <class Draw, class Check>
+std::pair<double, double> moments(int n, Draw&& draw, Check&& check) {
+  double sum = 0, sum2 = 0;
+  for (int i = 0; i < n; ++i) {
+    const double x = draw();
+    check(x);
+    sum += x;
+    sum2 += x * x;
+  }
+  const double mean = sum / n;
+  return {mean, sum2 / n - mean * mean};
+}
+}  // namespace
+
 TEST(Rng, UniformInRangeWithPlausibleMoments) {
   Rng r(1);
-  double sum = 0, sum2 = 0;
-  const int n = 100000;
-  for (int i = 0; i < n; ++i) {
-    const double u = r.uniform(-2.0, 3.0);
-    ASSERT_GE(u, -2.0);
-    ASSERT_LT(u, 3.0);
-    sum += u;
-    sum2 += u * u;
-  }
-  const double mean = sum / n, var = sum2 / n - mean * mean;
+  const auto [mean, var] = moments(
+      100000, [&] { return r.uniform(-2.0, 3.0); },
+      [](double u) {
+        ASSERT_GE(u, -2.0);
+        ASSERT_LT(u, 3.0);
+      });
   EXPECT_NEAR(mean, 0.5, 0.02);
   EXPECT_NEAR(var, 25.0 / 12.0, 0.03);
 }
@@ -53,15 +66,10 @@ TEST(Rng, IndexCoversRangeOnly) {
 
 TEST(Rng, NormalMoments) {
   Rng r(5);
-  double sum = 0, sum2 = 0;
-  const int n = 100000;
-  for (int i = 0; i < n; ++i) {
-    const double x = r.normal();
-    sum += x;
-    sum2 += x * x;
-  }
-  EXPECT_NEAR(sum / n, 0.0, 0.02);
-  EXPECT_NEAR(sum2 / n, 1.0, 0.02);
+  const auto [mean, var] = moments(
+      100000, [&] { return r.normal(); }, [](double) {});
+  EXPECT_NEAR(mean, 0.0, 0.02);
+  EXPECT_NEAR(var + mean * mean, 1.0, 0.02);  // the second moment
 }
 
 TEST(Rng, QuaternionsAreUnitAndSpread) {

@@ -64,15 +64,21 @@ inline Scene rubbleScene(std::uint64_t seed = 4) {
   return s;
 }
 
-/// Guide set-up of HRP-2 on the stairs: upright root (roll, pitch within 0.1 rad), both legs
-/// required on surfaces within 45 degrees of horizontal, hands anywhere, s = 1.2.
-inline GuideParameters hrp2StairsParameters(const RobotDescription& d, std::uint64_t seed) {
+/// Guide parameters of an upright root (roll and pitch within 0.1 rad, any yaw) within `bounds`.
+inline GuideParameters uprightGuide(const Eigen::AlignedBox3d& bounds, std::uint64_t seed, double timeLimit) {
   GuideParameters p;
-  p.positionBounds = Eigen::AlignedBox3d(Vec3(-0.5, -0.6, 0.4), Vec3(2.6, 0.6, 1.3));
+  p.positionBounds = bounds;
   p.rpyLower = Vec3(-0.1, -0.1, -kPi);
   p.rpyUpper = Vec3(0.1, 0.1, kPi);
   p.seed = seed;
-  p.timeLimit = 10;
+  p.timeLimit = timeLimit;
+  return p;
+}
+
+/// Guide set-up of HRP-2 on the stairs: upright root (roll, pitch within 0.1 rad), both legs
+/// required on surfaces within 45 degrees of horizontal, hands anywhere, s = 1.2.
+inline GuideParameters hrp2StairsParameters(const RobotDescription& d, std::uint64_t seed) {
+  GuideParameters p = uprightGuide(Eigen::AlignedBox3d(Vec3(-0.5, -0.6, 0.4), Vec3(2.6, 0.6, 1.3)), seed, 10);
   // As setExtraJointBounds (inlined: the reachability benchmark does not link the guide).
   const int n = static_cast<int>(d.extraRootJoints.size());
   p.extraLower.resize(n);
@@ -106,13 +112,7 @@ inline RootConfiguration hrp2Goal() {
 /// trunk box unscaled (s = 1; the paper's 1.2 was chosen for HRP-2), upright root (roll,
 /// pitch within 0.1 rad).
 inline GuideParameters hyqRubbleParameters(std::uint64_t seed) {
-  GuideParameters p;
-  p.positionBounds = Eigen::AlignedBox3d(Vec3(-0.5, -0.8, 0.4), Vec3(3.8, 0.8, 1.0));
-  p.rpyLower = Vec3(-0.1, -0.1, -kPi);
-  p.rpyUpper = Vec3(0.1, 0.1, kPi);
-  p.seed = seed;
-  p.timeLimit = 10;
-  return p;
+  return uprightGuide(Eigen::AlignedBox3d(Vec3(-0.5, -0.8, 0.4), Vec3(3.8, 0.8, 1.0)), seed, 10);
 }
 inline ReachabilityRequest hyqRequest() {
   ReachabilityRequest r;

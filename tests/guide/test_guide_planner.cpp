@@ -7,6 +7,7 @@
 #include "acyclic/core/error.hpp"
 #include "acyclic/core/se3.hpp"
 #include "acyclic/guide/guide_planner.hpp"
+#include "guide/guide_test_scenes.hpp"
 
 using namespace acyclic;
 
@@ -20,12 +21,8 @@ bool stairsValid(const RootConfiguration& q) {
 }
 
 GuideParameters stairsParameters(std::uint64_t seed) {
-  GuideParameters p;
-  p.positionBounds = Eigen::AlignedBox3d(Vec3(-0.5, -0.5, 0.4), Vec3(3.0, 0.5, 1.3));
-  p.rpyLower = Vec3(-0.1, -0.1, -kPi);
-  p.rpyUpper = Vec3(0.1, 0.1, kPi);
-  p.seed = seed;
-  p.timeLimit = 5.0;
+  GuideParameters p =
+      acyclic::testing::uprightGuide(Eigen::AlignedBox3d(Vec3(-0.5, -0.5, 0.4), Vec3(3.0, 0.5, 1.3)), seed, 5.0);
   p.validationResolution = 0.01;  // the abstract condition has 15 cm jumps at the step edges
   return p;
 }

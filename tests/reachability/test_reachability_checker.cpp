@@ -41,12 +41,30 @@ Scene flatGround() {
   return s;
 }
 
+// flatGround() and three 15 cm steps from x = 1 m.
+Scene groundAndSteps() {
+  Scene s = flatGround();
+  for (int i = 0; i < 3; ++i) {
+    const double h = 0.15 * (i + 1);
+    s.add(Obstacle::box("step" + std::to_string(i), Vec3(0.3, 1.0, h), makeIso(Vec3(1.15 + 0.3 * i, 0, h / 2))));
+  }
+  return s;
+}
+
 RootConfiguration standing(const Robot& r, const Vec3& p, double yaw = 0) {
   RootConfiguration q(p, Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ())));
   q.extraJoints = ExtraRootJoints::Zero(r.v.extraJointCount());
   return q;
 }
 constexpr double kHalfSittingHeight = 0.648702;
+
+// A checker of `r` over flatGround() and an exhaustive request (every limb tested).
+struct FlatGroundCheck {
+  explicit FlatGroundCheck(const Robot& r) : checker(r.v, scene) { request.exhaustive = true; }
+  const Scene scene = flatGround();
+  ReachabilityChecker checker;
+  ReachabilityRequest request;
+};
 
 // The limbs' volumes as FCL convex objects (the reference the checker is compared with); the
 // objects' placements are set by the caller.
@@ -131,10 +149,9 @@ TEST(ReachabilityVolumes, TrunkBoxesFollowTheExtraRootJoints) {
 
 TEST(ReachabilityChecker, FloatingInTheAirIsInvalid) {
   const Robot& r = hrp2();
-  const Scene scene = flatGround();
-  ReachabilityChecker checker(r.v, scene);
-  ReachabilityRequest req;
-  req.exhaustive = true;
+  FlatGroundCheck f(r);
+  ReachabilityChecker& checker = f.checker;
+  ReachabilityRequest& req = f.request;
   ReachabilityResult res;
   EXPECT_FALSE(checker.check(standing(r, Vec3(0, 0, 2.5)), req, res));
   EXPECT_FALSE(res.trunkCollision);
@@ -144,10 +161,9 @@ TEST(ReachabilityChecker, FloatingInTheAirIsInvalid) {
 
 TEST(ReachabilityChecker, StandingHeightAboveFlatGroundIsValid) {
   const Robot& r = hrp2();
-  const Scene scene = flatGround();
-  ReachabilityChecker checker(r.v, scene);
-  ReachabilityRequest req;
-  req.exhaustive = true;
+  FlatGroundCheck f(r);
+  ReachabilityChecker& checker = f.checker;
+  ReachabilityRequest& req = f.request;
   ReachabilityResult res;
   EXPECT_TRUE(checker.check(standing(r, Vec3(0.3, -0.2, kHalfSittingHeight), 0.7), req, res)) << res.reason();
   EXPECT_EQ(res.reason(), "valid");
@@ -213,12 +229,7 @@ TEST(ReachabilityChecker, SurfaceFiltersAndRequiredLimbs) {
 
 TEST(ReachabilityChecker, ScaleOneAcceptsASupersetOfScaleOnePointTwo) {
   const Robot& r = hrp2();
-  Scene scene = flatGround();
-  // Stairs and a wall so that the trunk often collides.
-  for (int i = 0; i < 3; ++i) {
-    const double h = 0.15 * (i + 1);
-    scene.add(Obstacle::box("step" + std::to_string(i), Vec3(0.3, 1.0, h), makeIso(Vec3(1.15 + 0.3 * i, 0, h / 2))));
-  }
+  Scene scene = groundAndSteps();  // and a wall so that the trunk often collides
   scene.add(Obstacle::box("wall", Vec3(0.1, 3, 2), makeIso(Vec3(-0.8, 0, 1.0))));
   ReachabilityChecker checker(r.v, scene);
   Rng rng(2024);
@@ -291,11 +302,7 @@ TEST(ReachabilityChecker, RefreshAfterMovingAnObstacle) {
 // (scene_query.hpp) on the same shapes.
 TEST(ReachabilityChecker, AgreesWithFclSceneQueries) {
   const Robot& r = hrp2();
-  Scene scene = flatGround();
-  for (int i = 0; i < 3; ++i) {
-    const double h = 0.15 * (i + 1);
-    scene.add(Obstacle::box("step" + std::to_string(i), Vec3(0.3, 1.0, h), makeIso(Vec3(1.15 + 0.3 * i, 0, h / 2))));
-  }
+  Scene scene = groundAndSteps();
   scene.add(Obstacle::cylinder("rail", 0.02, 1.0,
                                makeIso(Vec3(1.3, -0.6, 1.1), Mat3(Eigen::AngleAxisd(1.1, Vec3::UnitY())))));
   ReachabilityChecker checker(r.v, scene);

@@ -457,6 +457,25 @@ TEST(SceneQuery, MeshContactsOutsideAZoneAreTheCommonPoints) {
 
 // The traversal that skips the zone's nodes finds a point outside exactly when brute force
 // over every triangle pair does, on a bumpy terrain and random mesh boxes.
+namespace {
+
+// firstContactOutside's verdict on `o` against the reference verdict (a point of contact outside
+// the zone or not), and the outside amount of the point it reports; counts each verdict.
+void expectZoneVerdict(const Scene& s, const fcl::CollisionObjectd& o, const ContactOutsideRequest& req,
+                       const BallRegion& zone, bool reference, SceneQueryData& data, int trial, int& outsideCount,
+                       int& insideCount) {
+  SceneHit hit;
+  double outside = 0;
+  const bool ours = firstContactOutside(s, o, req, zone, hit, outside, data);
+  EXPECT_EQ(ours, reference) << "trial " << trial;
+  if (ours) {
+    EXPECT_NEAR(zone.outside(hit.point), outside, 1e-12);
+  }
+  (ours ? outsideCount : insideCount)++;
+}
+
+}  // namespace
+
 TEST(SceneQuery, MeshContactsOutsideAZoneMatchBruteForce) {
   Rng rng(5);
   const TriangleMesh terrain = bumpyTerrain(12, 0.6, 0.04, rng);
@@ -482,14 +501,7 @@ TEST(SceneQuery, MeshContactsOutsideAZoneMatchBruteForce) {
         const int k = detail::triangleIntersection(P, Q, out);
         for (int i = 0; i < k; ++i) brute = brute || zone.outside(out[i]) > 0;
       }
-    SceneHit hit;
-    double outside = 0;
-    const bool ours = firstContactOutside(s, o, req, zone, hit, outside, data);
-    EXPECT_EQ(ours, brute) << "trial " << trial;
-    if (ours) {
-      EXPECT_NEAR(zone.outside(hit.point), outside, 1e-12);
-    }
-    (ours ? outsideCount : insideCount)++;
+    expectZoneVerdict(s, o, req, zone, brute, data, trial, outsideCount, insideCount);
   }
   EXPECT_GT(outsideCount, 40);
   EXPECT_GT(insideCount, 40);
@@ -530,14 +542,7 @@ void expectZoneVerdictsAgreeWithFcl(const Scene& s, Rng& rng, int trials, const 
     if (fcl::collide(&ob, &o, fr, res) > 0)
       for (std::size_t k = 0; k < res.numContacts(); ++k) theirs = theirs || zone.outside(res.getContact(k).pos) > 0;
     ASSERT_LT(res.numContacts(), 512u) << "trial " << trial << ": FCL's contacts are not all known";
-    SceneHit hit;
-    double outside = 0;
-    const bool ours = firstContactOutside(s, o, req, zone, hit, outside, data);
-    EXPECT_EQ(ours, theirs) << "trial " << trial;
-    if (ours) {
-      EXPECT_NEAR(zone.outside(hit.point), outside, 1e-12);
-    }
-    (ours ? outsideCount : insideCount)++;
+    expectZoneVerdict(s, o, req, zone, theirs, data, trial, outsideCount, insideCount);
   }
 }
 
