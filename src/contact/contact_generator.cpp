@@ -254,8 +254,7 @@ int ContactGenerator::Scratch::rankCandidates(const LimbSampleDatabase& db, cons
     const CandidateRef& ref = cand.candidates[c];
     const CandidateQueryData::Triangle& T = cq.triangles[static_cast<std::size_t>(ref.triangle)];
     ctx.normal = R_LW * T.nW;
-    const auto& f = scene.obstacle(static_cast<std::size_t>(T.obstacle)).friction();
-    ctx.mu = f ? *f : parameters.defaultFriction;
+    ctx.mu = scene.obstacle(static_cast<std::size_t>(T.obstacle)).friction().value_or(parameters.defaultFriction);
     heap.push_back({scoreOf(h.score(db, ref.sample, ctx)), ref.sample, static_cast<int>(c)});
   }
   // Only the first maxCandidates are ever tried: a partial sort orders just those (best
@@ -332,8 +331,7 @@ void ContactGenerator::Scratch::placeContact(LimbChain& chain, const Candidate& 
   contact.X_WC = Iso3::Identity();
   contact.X_WC.linear() = R;
   contact.X_WC.translation() = candidate.point;
-  const auto& f = scene.obstacle(static_cast<std::size_t>(candidate.obstacle)).friction();
-  contact.mu = f ? *f : defaultFriction;
+  contact.mu = scene.obstacle(static_cast<std::size_t>(candidate.obstacle)).friction().value_or(defaultFriction);
   contact.obstacle = candidate.obstacle;
   contact.triangle = candidate.triangle;
 }

@@ -306,8 +306,9 @@ void ContactSequencePlanner::Scratch::findStance(const RobotDescription& d, cons
     c.X_WC = Iso3::Identity();
     c.X_WC.linear() = alignContactRotation(X_WC.linear(), nres.normal);
     c.X_WC.translation() = nres.point;
-    const auto& f = scene.obstacle(static_cast<std::size_t>(nres.obstacle)).friction();
-    c.mu = f ? *f : parameters.contacts.defaultFriction;
+    c.mu = scene.obstacle(static_cast<std::size_t>(nres.obstacle))
+               .friction()
+               .value_or(parameters.contacts.defaultFriction);
     c.obstacle = nres.obstacle;
     c.triangle = nres.triangle;
     if (acceptance.supported(c, why)) {
