@@ -18,8 +18,6 @@ option(ACYCLIC_WARNINGS_AS_ERRORS
        "Compile acyclic's own code (libraries, CLI, tests, benchmarks, fuzzers, Python module) with -Werror; scripts/run-tests.sh turns it on for gcc and clang"
        OFF)
 option(ACYCLIC_PYTHON "Build the Python module acyclic (pybind11, numpy; python/, docs/python.md)" OFF)
-set(ACYCLIC_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
-    "Folder with the shared reference data (equilibrium cases); tests needing it are skipped when absent")
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)

@@ -26,18 +26,19 @@ CAL_SAMPLES="${CAL_SAMPLES:-10000}"
 PYTHON="${PYTHON:-/usr/bin/python3}"  # Debian's, where python3-matplotlib is installed
 SCENARIOS="${SCENARIOS:-hrp2_stairs hrp2_standing hrp2_car_egress hyq_rubble hyq_race hrp2_replanning}"
 # Issue 17's terrains, benched with --verify (TERRAIN_RUNS each, default RUNS; SKIP_TERRAINS=1 to
-# skip). The paper-era mesh problems need the shared scene folder beside the clone
-# (../shared/scenes, see data/scenes/paper_*.yaml) and are skipped without it.
+# skip). The paper-era mesh problems and Solo12 need hpp-environments and example-robot-data on
+# the package search path (ROS_PACKAGE_PATH, or ACYCLIC_EXTERNAL_DATA: docs/testing.md) and are
+# skipped without them.
 TERRAINS="${TERRAINS:-hyq_ramp_20 hyq_ramp_25 hyq_ramp_20_down hrp2_gap_30 hrp2_gap_40 hrp2_steps_20 hyq_stepping_stones hrp2_paper_polaris hrp2_paper_stair_bauzil hyq_paper_darpa solo12_darpareduced}"
 TERRAIN_RUNS="${TERRAIN_RUNS:-$RUNS}"
 export ACYCLIC STORY_SEEDS CAL_SAMPLES
 [[ -x "$ACYCLIC" ]] || { echo "reproduce-results: $ACYCLIC not found (build it, or set ACYCLIC=...)" >&2; exit 2; }
 mkdir -p "$OUT"
-# The public robots (solo12_darpareduced) resolve package:// URIs through ROS_PACKAGE_PATH.
-if [[ -d ../shared/robots ]]; then
-  ROS_PACKAGE_PATH="${ROS_PACKAGE_PATH:+$ROS_PACKAGE_PATH:}$(cd ../shared/robots && pwd)"
-  export ROS_PACKAGE_PATH
-fi
+# The public robots and scenes resolve package:// URIs through ROS_PACKAGE_PATH (with
+# ACYCLIC_EXTERNAL_DATA's robots/ and scenes/ put in front of it).
+eval "$(python3 -c 'import sys; sys.path.insert(0, "scripts"); import external_data as e, shlex
+env = e.package_env(); print("export ROS_PACKAGE_PATH=" + shlex.quote(env.get("ROS_PACKAGE_PATH", "")))
+print("EXTERNAL=" + ("1" if e.packages_found(env) else "0"))')"
 
 load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
 started="$(date -u '+%Y-%m-%d %H:%M UTC')"
@@ -51,12 +52,8 @@ done
 
 if [[ "${SKIP_TERRAINS:-0}" != "1" ]]; then
   for s in $TERRAINS; do
-    if [[ "$s" == *_paper_* && ! -d ../shared/scenes/hpp-environments ]]; then
-      echo "== $s skipped: ../shared/scenes/hpp-environments not found"
-      continue
-    fi
-    if [[ "$s" == solo12_* && ! -d ../shared/robots/example-robot-data ]]; then
-      echo "== $s skipped: ../shared/robots/example-robot-data not found"
+    if [[ ( "$s" == *_paper_* || "$s" == solo12_* ) && "$EXTERNAL" != "1" ]]; then
+      echo "== $s skipped: example-robot-data / hpp-environments not found (docs/testing.md)"
       continue
     fi
     echo "== bench $s ($TERRAIN_RUNS runs, verified)"

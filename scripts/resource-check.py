@@ -17,6 +17,8 @@ import sys
 import tempfile
 import time
 
+import external_data  # scripts/external_data.py
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
@@ -50,9 +52,8 @@ def main():
                          "machine: ctest bench_resource_check); exit codes and memory still fail")
     args = ap.parse_args()
     exe = os.path.abspath(args.acyclic)
-    shared = os.path.join(os.path.dirname(ROOT), "shared")
-    env = dict(os.environ)
-    env["ROS_PACKAGE_PATH"] = os.path.join(shared, "robots") + ":" + os.path.join(shared, "scenes")
+    env = external_data.package_env()
+    external = external_data.packages_found(env)
     bad = os.path.join(ROOT, "tests", "data", "bad")
     failures = 0
     worst_mem = 0.0
@@ -93,8 +94,8 @@ def main():
         for prob in problems:
             src = os.path.join(ROOT, "data", "problems", prob + ".yaml")
             if "darpareduced" in prob or "talos" in prob or "solo12" in prob:
-                if not os.path.isdir(shared):
-                    print("skip %s: ../shared not found" % prob)
+                if not external:
+                    print("skip %s: %s" % (prob, external_data.MISSING))
                     continue
             text = open(src).read()
             for name, add in variants.items():

@@ -15,7 +15,7 @@ import json
 import os
 import sys
 
-# The paper's figures (Tonneau et al. 2018, Tables I-IV, ../shared/SCENARIOS.md).
+# The paper's figures (Tonneau et al. 2018, Tables I-IV).
 PAPER_SUCCESS = {"hrp2_stairs": 100, "hrp2_standing": 68, "hrp2_car_egress": 77, "hyq_rubble": 97, "hyq_race": 88}
 PAPER_OUTCOMES = {  # success / kinematic / equilibrium (%)
     "hrp2_stairs": (99.5, 0.1, 0.4),

@@ -12,42 +12,59 @@
 # (libraries, CLI, tests, benchmarks, fuzzers, Python module) with -Wall -Wextra -Wshadow
 # -Wunused-parameter -Werror (ACYCLIC_WARNINGS_AS_ERRORS): gcc 12, then clang 14. Idempotent.
 # ACYCLIC_BUILD_DIR / ACYCLIC_SANITIZE_BUILD_DIR choose the build folders; ACYCLIC_SKIP_SANITIZE=1
-# skips 2. Each step prints "run-tests: <step> <seconds> s".
-set -euo pipefail
+# skips 2. Each step prints "run-tests: <step> <seconds> s"; a failing step does not stop the
+# others: every failure is listed at the end and the exit code is 1 if any step failed.
+# The tests that need data the repository does not ship (example-robot-data, hpp-environments,
+# the peer's equilibrium cases) find it through ACYCLIC_EXTERNAL_DATA (docs/testing.md) and skip,
+# one line each, without it.
+set -uo pipefail
 cd "$(dirname "$0")/.."
-ACYCLIC_WITH_BROWSER=1 ./scripts/install-deps.sh
+ACYCLIC_WITH_BROWSER=1 ./scripts/install-deps.sh || { echo "run-tests: FAILED: install-deps" >&2; exit 1; }
 jobs="$(nproc)"
-step() { echo "run-tests: $1 ${SECONDS} s"; SECONDS=0; }
+failed=()
+# run NAME COMMAND...: runs one step, records it when it fails, prints its time.
+run() {
+  local name="$1"; shift
+  if "$@"; then echo "run-tests: $name ${SECONDS} s"; else failed+=("$name"); echo "run-tests: $name FAILED ${SECONDS} s"; fi
+  SECONDS=0
+}
 # Ninja for a new folder (it starts a module's compiles before the modules below are archived);
 # an existing folder keeps the generator it was configured with.
 generator() { if [[ -f "$1/CMakeCache.txt" ]]; then :; else echo "-GNinja"; fi; }
 
 build="${ACYCLIC_BUILD_DIR:-build}"
 SECONDS=0
-cmake -S . -B "$build" $(generator "$build") -DCMAKE_BUILD_TYPE=Release -DCMAKE_UNITY_BUILD=ON -DACYCLIC_PYTHON=ON \
-  -DACYCLIC_WARNINGS_AS_ERRORS=ON
-cmake --build "$build" -j"$jobs"
-step "release build"
-ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 900
-step "release tests"
+configure_release() {
+  cmake -S . -B "$build" $(generator "$build") -DCMAKE_BUILD_TYPE=Release -DCMAKE_UNITY_BUILD=ON -DACYCLIC_PYTHON=ON \
+    -DACYCLIC_WARNINGS_AS_ERRORS=ON && cmake --build "$build" -j"$jobs"
+}
+run "release build" configure_release
+run "release tests" ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 900
 
 if [[ "${ACYCLIC_SKIP_SANITIZE:-0}" != "1" ]]; then
   # Any sanitizer report fails the test (or fuzz run) that triggered it.
   export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1}"
   export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
   san="${ACYCLIC_SANITIZE_BUILD_DIR:-build-sanitize}"
-  cmake -S . -B "$san" $(generator "$san") -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
-    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" -DACYCLIC_FUZZ=ON -DACYCLIC_BUILD_BENCHMARKS=OFF \
-    -DACYCLIC_FUZZ_SECONDS="${ACYCLIC_FUZZ_SECONDS:-30}" -DCMAKE_UNITY_BUILD=ON -DACYCLIC_WARNINGS_AS_ERRORS=ON
-  cmake --build "$san" -j"$jobs"
-  step "sanitizer build"
+  configure_sanitize() {
+    cmake -S . -B "$san" $(generator "$san") -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
+      "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" -DACYCLIC_FUZZ=ON -DACYCLIC_BUILD_BENCHMARKS=OFF \
+      -DACYCLIC_FUZZ_SECONDS="${ACYCLIC_FUZZ_SECONDS:-30}" -DCMAKE_UNITY_BUILD=ON -DACYCLIC_WARNINGS_AS_ERRORS=ON &&
+      cmake --build "$san" -j"$jobs"
+  }
+  run "sanitizer build" configure_sanitize
   # Left out under the sanitizers (minutes each there; they run in 1): the campaign and story
   # tests, the 20-seed scenario and real-robot runs, the 2e5-sample ROM coverage, and the
   # 12 000 random equilibrium cases (under clang -O1 the dense backend answers one case
   # NumericalFailure where CLP says Infeasible: docs/reliability.md).
   long='BenchShards\.FourMerged|AtomicWrites\.BenchReport|ReplanningCli\.WholeStory|io\.Scenarios\.|io\.RealRobots\.|RomBuilder\.Converges|RandomCases\.BackendsAgree'
-  ctest --test-dir "$san" --output-on-failure -j"$jobs" --timeout 1800 -LE "packaging|format|bench|python|fuzz" -E "$long"
-  step "sanitizer tests"
-  ctest --test-dir "$san" --output-on-failure -j"$jobs" -L fuzz
-  step "fuzz runs"
+  run "sanitizer tests" ctest --test-dir "$san" --output-on-failure -j"$jobs" --timeout 1800 \
+    -LE "packaging|format|bench|python|fuzz" -E "$long"
+  run "fuzz runs" ctest --test-dir "$san" --output-on-failure -j"$jobs" -L fuzz
 fi
+
+if [[ ${#failed[@]} -gt 0 ]]; then
+  echo "run-tests: FAILED: ${failed[*]}" >&2
+  exit 1
+fi
+echo "run-tests: all steps passed"

@@ -5,8 +5,8 @@ usage: scripts/warm-runs.py PROBLEM.yaml [--seeds 20] [--repeat 1] [--acyclic bu
 
 Runs `acyclic plan PROBLEM --seed S` for S = 0 .. seeds-1 (each `repeat` times, keeping the
 fastest), after one run that fills the cache. Prints per seed the status, the wall time, the
-number of plan states and wall / states, then the medians over the seeds. ROS_PACKAGE_PATH
-defaults to ../shared/robots:../shared/scenes.
+number of plan states and wall / states, then the medians over the seeds. The external robots and
+scenes are found on ROS_PACKAGE_PATH, or in ACYCLIC_EXTERNAL_DATA (docs/testing.md).
 """
 import argparse
 import json
@@ -16,6 +16,8 @@ import subprocess
 import sys
 import tempfile
 import time
+
+import external_data  # scripts/external_data.py
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -27,9 +29,7 @@ def main():
     ap.add_argument("--repeat", type=int, default=1, help="runs per seed; the fastest is kept")
     ap.add_argument("--acyclic", default=os.path.join(ROOT, "build", "bin", "acyclic"))
     args = ap.parse_args()
-    env = dict(os.environ)
-    shared = os.path.join(os.path.dirname(ROOT), "shared")
-    env.setdefault("ROS_PACKAGE_PATH", os.path.join(shared, "robots") + ":" + os.path.join(shared, "scenes"))
+    env = external_data.package_env()
     out = os.path.join(tempfile.mkdtemp(prefix="acyclic-warm-"), "plan.json")
     cmd = [args.acyclic, "plan", args.problem, "-o", out]
     subprocess.run(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)  # fills the cache

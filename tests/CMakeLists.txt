@@ -3,7 +3,6 @@
 set(ACYCLIC_TEST_DEFINES
   ACYCLIC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   ACYCLIC_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-  ACYCLIC_SHARED_DIR="${ACYCLIC_SHARED_DIR}"
   ACYCLIC_CLI_PATH="$<TARGET_FILE:acyclic_cli>")
 
 # Unity builds (-DCMAKE_UNITY_BUILD=ON, as scripts/run-tests.sh builds) compile up to 8 sources of
@@ -84,12 +83,15 @@ if(CLANG_FORMAT)
   set_tests_properties(format_check PROPERTIES LABELS "unit;format")
 endif()
 
-# Issue 18's bound: no function in src/ over 80 lines (scripts/function-lengths.py lists them).
+# The bound on function length: no function in src/ over 80 lines (scripts/function-lengths.py lists them).
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME function_lengths COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/function-lengths.py
                                          --max 80 ${PROJECT_SOURCE_DIR}/src)
   set_tests_properties(function_lengths PROPERTIES LABELS "unit;format")
+  # No shipped file names a path outside the repository (external data by package:// URIs).
+  add_test(NAME shipped_paths COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-paths.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(shipped_paths PROPERTIES LABELS "unit;format")
 endif()
 
 # Scenario benchmark through the CLI (short; `acyclic bench PROBLEM --runs 100` for the figures

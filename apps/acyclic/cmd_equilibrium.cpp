@@ -1,5 +1,5 @@
 // acyclic equilibrium CASES.json: robust static equilibrium (LP (10)/(11)) of every case of a
-// file in the format of shared/equilibrium/cases.json; one JSON line per case on stdout.
+// file in the format of docs/equilibrium.md ("CLI"); one JSON line per case on stdout.
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -121,7 +121,9 @@ int runEquilibrium(const std::string& file, const std::string& backendName) {
 void registerEquilibrium(CLI::App& app, Runner& run) {
   auto* sub = app.add_subcommand("equilibrium", "Robust static equilibrium of contact cases (JSON)");
   static std::string file, backend = "dense";
-  sub->add_option("CASES", file, "cases file in the format of shared/equilibrium/cases.json")->required();
+  sub->add_option("CASES", file,
+                  "cases file (JSON, docs/equilibrium.md: {\"cases\": [{id, mass, mu, com, contacts}, ...]})")
+      ->required();
   sub->add_option("--backend", backend, "LP solver: dense (default), clp or clp_dual");
   sub->footer(
       "Prints one JSON line per case: {\"id\", \"b0\" (N, min generator force), \"robustness\" (r = k b0, N, "

@@ -1,6 +1,6 @@
 # The unmodified example-robot-data HyQ (data/robots/example-robot-data/anymal_c.yaml) walking 2 m
 # on flat ground. Needs example-robot-data on the package search path, e.g.
-#   ROS_PACKAGE_PATH=../shared/robots acyclic plan data/problems/anymal_c_flat.yaml
+#   ROS_PACKAGE_PATH=/path/to/folder/holding/example-robot-data acyclic plan data/problems/anymal_c_flat.yaml
 # Parameters as the shipped HyQ's (hyq_rubble.yaml): a user's first guess.
 name: anymal_c_flat
 robot: ../robots/example-robot-data/anymal_c.yaml

@@ -1,6 +1,6 @@
 # Issue 17, the paper-era mesh: HRP-2 gets out of the utility vehicle of polaris.stl
-# (hpp-environments; data/scenes/paper_polaris.yaml reaches it in the shared scene folder beside
-# the clone, /work/shared/scenes/README.md), legs and both arms (manipulability), as
+# (hpp-environments; data/scenes/paper_polaris.yaml finds it on the package search path, README
+# "Real robots and scenes"), legs and both arms (manipulability), as
 # hrp2_car_egress.yaml. It starts standing in the footwell (floor z ~ 0.47) facing the door (-y),
 # steps out onto the platform beside the car (z 0.37), turns to +x and walks down the two steps
 # (z 0.22, 0.12) to the ground. The peer demo starts seated at (0.3, -0.32, 1.0); a seated start

@@ -1,7 +1,7 @@
 # Issue 17, the paper-era mesh: HRP-2 climbs stair_bauzil.stl of hpp-environments (four 15 cm
 # treads up to a platform at 0.6 m) with a handrail added on its right
-# (data/scenes/paper_stair_bauzil.yaml: the mesh is reached in the shared scene folder beside the
-# clone, /work/shared/scenes/README.md). Feet (manipulability) and right hand (EFORT), as
+# (data/scenes/paper_stair_bauzil.yaml: the mesh is found on the package search path, README
+# "Real robots and scenes"). Feet (manipulability) and right hand (EFORT), as
 # hrp2_stairs.yaml. The start is the peer demo's (0.1, -0.82) moved back by 10 cm so that the
 # toes stay on the ground slab (which ends at x = 0.17).
 name: hrp2_paper_stair_bauzil

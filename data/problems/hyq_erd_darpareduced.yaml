@@ -1,7 +1,8 @@
 # The unmodified example-robot-data HyQ crossing the hpp-environments rubble darpareduced.stl,
 # the set-up of hpp-rbprm's HyQ demo (root x -2 -> 3, yaw within +-0.4, pitch and roll within
 # +-0.3 rad; scenes README). Needs example-robot-data and hpp-environments on the package
-# search path, e.g. ROS_PACKAGE_PATH=../shared/robots:../shared/scenes.
+# search path, e.g. ROS_PACKAGE_PATH=DIR1:DIR2 with
+# DIR1 holding example-robot-data and DIR2 hpp-environments (README "Real robots and scenes").
 name: hyq_erd_darpareduced
 robot: ../robots/example-robot-data/hyq.yaml
 scene: ../scenes/darpareduced.yaml

@@ -1,6 +1,6 @@
 # Issue 17, the paper-era mesh: HyQ crosses the DRC-style rubble of darpa.stl (hpp-environments;
-# data/scenes/paper_darpa.yaml reaches it in the shared scene folder beside the clone,
-# /work/shared/scenes/README.md). The peer demo's set-up: root from (-2, 0) to (3, 0) (our
+# data/scenes/paper_darpa.yaml finds it on the package search path, README "Real robots
+# and scenes"). The peer demo's set-up: root from (-2, 0) to (3, 0) (our
 # standing height 0.59257 instead of its 0.63), robustness 5, feet on surfaces within 45 deg of
 # vertical; its rotation bounds (roll +-0.4, pitch +-0.3, yaw +-0.3).
 name: hyq_paper_darpa

@@ -1,7 +1,7 @@
 # The unmodified example-robot-data Talos (data/robots/example-robot-data/talos.yaml, soles on
 # the URDF's own left_sole_link / right_sole_link) walking 2 m on flat ground on its two legs.
 # Needs example-robot-data on the package search path, e.g.
-#   ROS_PACKAGE_PATH=../shared/robots acyclic plan data/problems/talos_flat.yaml
+#   ROS_PACKAGE_PATH=/path/to/folder/holding/example-robot-data acyclic plan data/problems/talos_flat.yaml
 # Parameters as the shipped HRP-2's (hrp2_stairs.yaml).
 name: talos_flat
 robot: ../robots/example-robot-data/talos.yaml

@@ -2,7 +2,7 @@
 # three 15 cm steps of data/scenes/stairs.yaml (the HRP-2 scenario 3 set-up: feet with the
 # manipulability heuristic, the right hand on the handrail with EFORT). Needs example-robot-data
 # on the package search path, e.g.
-#   ROS_PACKAGE_PATH=../shared/robots acyclic plan data/problems/talos_stairs.yaml
+#   ROS_PACKAGE_PATH=/path/to/folder/holding/example-robot-data acyclic plan data/problems/talos_stairs.yaml
 name: talos_stairs
 robot: ../robots/example-robot-data/talos.yaml
 scene: ../scenes/stairs.yaml

@@ -63,7 +63,7 @@ void reportPercentiles(benchmark::State& state, std::vector<double>& t, std::siz
 
 void BM_Robustness(benchmark::State& state, std::string group, bool shared, EquilibriumBackend backend) {
   if (shared && sharedCases().empty()) {
-    state.SkipWithError("shared cases not found (set ACYCLIC_SHARED_DIR)");
+    state.SkipWithError("equilibrium/cases.json not found (set ACYCLIC_EXTERNAL_DATA, docs/testing.md)");
     return;
   }
   Pool pool = makePool(group, shared, backend);

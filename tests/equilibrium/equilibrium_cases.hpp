@@ -13,6 +13,7 @@
 #include "acyclic/core/se3.hpp"
 #include "acyclic/equilibrium/contact_set.hpp"
 #include "acyclic/equilibrium/static_equilibrium.hpp"
+#include "support/external_data.hpp"
 
 namespace acyclic::testing {
 
@@ -41,21 +42,9 @@ struct EqCase {
   }
 };
 
-/// The folder holding equilibrium/cases.json: $ACYCLIC_SHARED_DIR, else the compile-time
-/// ACYCLIC_SHARED_DIR (CMake option, ../shared by default). Empty when absent.
-inline std::string sharedCasesPath() {
-  std::vector<std::string> dirs;
-  if (const char* env = std::getenv("ACYCLIC_SHARED_DIR")) dirs.emplace_back(env);
-#ifdef ACYCLIC_SHARED_DIR
-  dirs.emplace_back(ACYCLIC_SHARED_DIR);
-#endif
-  for (const auto& d : dirs) {
-    const auto path = std::filesystem::path(d) / "equilibrium" / "cases.json";
-    std::error_code ec;
-    if (std::filesystem::is_regular_file(path, ec)) return path.string();
-  }
-  return {};
-}
+/// The peer's reference cases, equilibrium/cases.json under ACYCLIC_EXTERNAL_DATA
+/// (support/external_data.hpp). Empty when absent.
+inline std::string sharedCasesPath() { return externalFile("equilibrium/cases.json"); }
 
 inline Vec3 vec3(const nlohmann::json& j) {
   return Vec3(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>());

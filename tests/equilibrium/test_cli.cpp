@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "equilibrium/equilibrium_cases.hpp"
+
 namespace {
 
 struct CliRun {
@@ -93,10 +95,9 @@ TEST_F(EquilibriumCli, MalformedInputExitsTwoNamingFileAndField) {
 }
 
 TEST_F(EquilibriumCli, SharedCasesVerdicts) {
-  const std::string dir = std::getenv("ACYCLIC_SHARED_DIR") ? std::getenv("ACYCLIC_SHARED_DIR") : ACYCLIC_SHARED_DIR;
-  const std::string file = dir + "/equilibrium/cases.json";
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) GTEST_SKIP() << "shared cases not found: " << file;
+  const std::string file = acyclic::testing::sharedCasesPath();
+  if (file.empty())
+    GTEST_SKIP() << "equilibrium/cases.json not found (set ACYCLIC_EXTERNAL_DATA, docs/testing.md): skipped";
   const CliRun r = runCli("equilibrium '" + file + "'", false);
   ASSERT_EQ(r.code, 0);
   std::ifstream in(file);

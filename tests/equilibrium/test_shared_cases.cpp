@@ -19,8 +19,7 @@ class SharedCases : public ::testing::TestWithParam<EquilibriumBackend> {
   void SetUp() override {
     path_ = acyclic::testing::sharedCasesPath();
     if (path_.empty())
-      GTEST_SKIP() << "shared reference cases not found: set ACYCLIC_SHARED_DIR (environment or CMake option) "
-                      "to the folder holding equilibrium/cases.json (../shared from the repository root in CI)";
+      GTEST_SKIP() << "equilibrium/cases.json not found (set ACYCLIC_EXTERNAL_DATA, docs/testing.md): skipped";
     cases_ = acyclic::testing::loadSharedCases(path_);
   }
   std::string path_;

@@ -15,6 +15,7 @@
 #include "acyclic/robot/robot_description.hpp"
 #include "acyclic/scene/scene.hpp"
 #include "support/error_of.hpp"
+#include "support/external_data.hpp"
 
 using namespace acyclic;
 
@@ -137,25 +138,41 @@ TEST(ProblemIo, InlineObstacles) {
   EXPECT_EQ(p.robot->name, "hyq");
 }
 
+namespace {
+// True when the problem file, its robot description or its scene names a package:// file.
+bool namesAPackage(const std::string& problem) {
+  const std::string text = readFile(problem);
+  if (text.find("package://") != std::string::npos) return true;
+  for (const char* key : {"\nrobot: ", "\nscene: "}) {
+    const auto at = text.find(key);
+    if (at == std::string::npos) continue;
+    const auto begin = at + std::string(key).size();
+    std::string file = text.substr(begin, text.find_first_of(" \n#", begin) - begin);
+    const std::string path = resolveRelativeTo(problem, file);
+    if (fileExists(path) && readFile(path).find("package://") != std::string::npos) return true;
+  }
+  return false;
+}
+}  // namespace
+
 TEST(ProblemIo, EveryShippedProblemLoads) {
   // The example-robot-data robots and hpp-environments scenes come from the package search
-  // path (ACYCLIC_SHARED_DIR here); their problems are skipped where that data is absent.
-  const std::string shared = ACYCLIC_SHARED_DIR;
-  const bool realData = std::filesystem::is_directory(shared + "/robots/example-robot-data") &&
-                        std::filesystem::is_directory(shared + "/scenes/hpp-environments");
-  if (realData) setenv("ROS_PACKAGE_PATH", (shared + "/robots:" + shared + "/scenes").c_str(), 1);
+  // path (ACYCLIC_EXTERNAL_DATA here); the problems that name a package:// file (in the problem,
+  // its robot description or its scene) are skipped where that data is absent.
+  const bool realData = acyclic::testing::useExternalPackages();
+  int loaded = 0;
   for (const auto& e : std::filesystem::directory_iterator(kData + "/problems")) {
     if (e.path().extension() != ".yaml") continue;
     SCOPED_TRACE(e.path().string());
-    const std::string text = readFile(e.path().string());
-    if (!realData &&
-        (text.find("example-robot-data") != std::string::npos || text.find("darpareduced") != std::string::npos)) {
-      std::printf("skipped %s: example-robot-data / hpp-environments not under %s\n", e.path().c_str(), shared.c_str());
+    if (!realData && namesAPackage(e.path().string())) {
+      std::printf("skipped %s: %s\n", e.path().filename().c_str(), acyclic::testing::externalPackagesMissing().c_str());
       continue;
     }
+    ++loaded;
     const Problem p = loadProblem(e.path().string());
     EXPECT_FALSE(p.scene->empty());
     EXPECT_TRUE(p.positionBounds.contains(p.start.position));
     EXPECT_TRUE(p.positionBounds.contains(p.goal.position));
   }
+  EXPECT_GE(loaded, 10);  // the problems of the shipped robots and scenes load on a clone alone
 }

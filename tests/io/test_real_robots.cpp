@@ -1,7 +1,7 @@
 // The shipped descriptions of the unmodified example-robot-data URDFs
 // (data/robots/example-robot-data/*.yaml) and their problems, with the package search path
-// pointed at ../shared/robots and ../shared/scenes (ACYCLIC_SHARED_DIR). Skipped, saying why,
-// where that data is absent.
+// pointed at example-robot-data and hpp-environments (ACYCLIC_EXTERNAL_DATA,
+// support/external_data.hpp). Skipped, saying why, where that data is absent.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -15,28 +15,11 @@
 #include "acyclic/robot/kinematics.hpp"
 #include "acyclic/robot/robot_description.hpp"
 #include "io/seed_runs.hpp"
+#include "support/external_data.hpp"
 
 using namespace acyclic;
 
 namespace {
-
-const std::string kShared = ACYCLIC_SHARED_DIR;
-
-// Points ROS_PACKAGE_PATH at the shared robots and scenes; false when they are absent.
-bool useSharedPackages() {
-  namespace fs = std::filesystem;
-  if (!fs::is_directory(kShared + "/robots/example-robot-data") ||
-      !fs::is_directory(kShared + "/scenes/hpp-environments"))
-    return false;
-  const std::string path = kShared + "/robots:" + kShared + "/scenes";
-  setenv("ROS_PACKAGE_PATH", path.c_str(), 1);
-  return true;
-}
-
-#define REQUIRE_SHARED()                                                              \
-  if (!useSharedPackages())                                                           \
-  GTEST_SKIP() << "example-robot-data / hpp-environments not found under " << kShared \
-               << "/robots and /scenes (ACYCLIC_SHARED_DIR): real-robot tests skipped"
 
 RobotDescription loadErd(const std::string& robot) {
   return loadRobotDescription(std::string(ACYCLIC_DATA_DIR) + "/robots/example-robot-data/" + robot + ".yaml");
@@ -55,7 +38,7 @@ double lowestContactZ(const RobotDescription& d) {
 }  // namespace
 
 TEST(RealRobots, FourDescriptionsLoadFromThePackageSearchPath) {
-  REQUIRE_SHARED();
+  ACYCLIC_REQUIRE_EXTERNAL_PACKAGES();
   const RobotDescription hyq = loadErd("hyq");
   EXPECT_EQ(hyq.limbs.size(), 4u);
   EXPECT_NEAR(hyq.model.totalMass(), 86.77, 0.05);
@@ -100,7 +83,7 @@ TEST(RealRobots, AnUnresolvedPackageNamesTheUriAndTheSearchPath) {
 }
 
 TEST(RealRobots, HyqOnFlatGroundAndOnDarpareducedPlansAndVerifies) {
-  REQUIRE_SHARED();
+  ACYCLIC_REQUIRE_EXTERNAL_PACKAGES();
   for (const char* name : {"hyq_erd_flat", "hyq_erd_darpareduced"}) {
     Problem problem = loadProblem(std::string(ACYCLIC_DATA_DIR) + "/problems/" + name + ".yaml");
     // fraction_of_weight: 0.005 of HyQ's weight.

@@ -13,6 +13,7 @@
 #include "acyclic/guide/terrain_orientation.hpp"
 #include "acyclic/io/problem_io.hpp"
 #include "acyclic/planner/problem.hpp"
+#include "support/external_data.hpp"
 
 using namespace acyclic;
 
@@ -196,14 +197,9 @@ TEST(TerrainProblems, LoadWithTheirScenes) {
   }
 }
 
-TEST(TerrainProblems, PaperEraMeshesLoadFromTheSharedFolder) {
-  const std::string shared = ACYCLIC_SHARED_DIR;
-  if (!std::filesystem::exists(shared + "/scenes/hpp-environments/meshes/multicontact/darpa.stl"))
-    GTEST_SKIP() << "the shared scenes (" << shared << "/scenes, /work/shared/scenes/README.md) are absent";
-  // The scene files reach the meshes as ../../../shared/... from data/scenes: the shared folder
-  // beside the clone, where ACYCLIC_SHARED_DIR points by default.
-  if (!std::filesystem::exists(std::string(ACYCLIC_DATA_DIR) + "/../../shared/scenes"))
-    GTEST_SKIP() << "the shared folder is not beside the clone (the scene files reach it relatively)";
+TEST(TerrainProblems, PaperEraMeshesLoadFromThePackageSearchPath) {
+  // The scene files name their meshes package://hpp-environments/...
+  ACYCLIC_REQUIRE_EXTERNAL_PACKAGES();
   for (const char* name : {"hrp2_paper_polaris", "hrp2_paper_stair_bauzil", "hyq_paper_darpa"}) {
     const Problem p = loadProblem(kProblems + name + ".yaml");
     EXPECT_GE(p.scene->obstacle(0).localMesh().triangles.size(), 74u) << name;

@@ -9,6 +9,7 @@
 #include "acyclic/reachability/limb_self_collision.hpp"
 #include "acyclic/robot/kinematics.hpp"
 #include "acyclic/robot/self_collision.hpp"
+#include "support/external_data.hpp"
 
 using namespace acyclic;
 
@@ -79,23 +80,24 @@ TEST(LimbSelfCollision, ExactModeMatchesTheRobotsSelfCollisionTest) {
 }
 
 TEST(LimbSelfCollision, MeshRobotHullsAreConservativeAndExactModeMatches) {
-  const std::string yaml = std::string(ACYCLIC_SHARED_DIR) + "/robots/example-robot-data/robots/solo_description";
-  std::error_code ec;
-  if (std::string(ACYCLIC_SHARED_DIR).empty() || !std::filesystem::exists(yaml, ec))
-    GTEST_SKIP() << "ACYCLIC_SHARED_DIR has no example-robot-data (Solo12 meshes): " << yaml;
+  ACYCLIC_REQUIRE_EXTERNAL_PACKAGES();
+  const std::string urdf =
+      findPackageFile("package://example-robot-data/robots/solo_description/robots/solo12.urdf", {});
+  if (urdf.empty()) GTEST_SKIP() << "example-robot-data has no solo_description: skipped";
+  const std::string yaml = std::filesystem::path(urdf).parent_path().parent_path().string();
   const std::string dir = ::testing::TempDir() + "/acyclic_limb_self_collision";
   std::filesystem::create_directories(dir);
   const std::string file = dir + "/solo12.yaml";
   FILE* f = std::fopen(file.c_str(), "w");
   ASSERT_TRUE(f);
   std::fprintf(f,
-               "name: solo12\nurdf: %s/robots/solo12.urdf\nsrdf: %s/srdf/solo.srdf\npackage_dirs: [%s/robots]\n"
+               "name: solo12\nurdf: %s/robots/solo12.urdf\nsrdf: %s/srdf/solo.srdf\n"
                "limbs:\n  - {name: fl, root_joint: FL_HAA, effector_frame: FL_FOOT}\n"
                "trunk_volume:\n  links: [base_link]\nreference_postures:\n  standing:\n"
                "    root: {xyz: [0, 0, 0.235], quaternion: [0, 0, 0, 1]}\n"
                "    joints: {FL_HFE: 0.8, FL_KFE: -1.6, HL_HFE: -0.8, HL_KFE: 1.6, FR_HFE: 0.8, FR_KFE: -1.6, HR_HFE: "
                "-0.8, HR_KFE: 1.6}\n",
-               yaml.c_str(), yaml.c_str(), ACYCLIC_SHARED_DIR);
+               yaml.c_str(), yaml.c_str());
   std::fclose(f);
   const RobotDescription d = loadRobotDescription(file);
   const Counts c = compare(d, 0, 400);

@@ -1,7 +1,6 @@
 # HyQ as published in example-robot-data (hyq_description, BSD-3-Clause), used unmodified.
 # The URDF, SRDF and meshes are found on the package search path (docs/robot-description.md):
 #   ROS_PACKAGE_PATH=/path/to/folder/holding/example-robot-data acyclic info hyq.yaml
-# (in this project's tests: ../shared/robots).
 name: hyq_erd
 urdf: package://example-robot-data/robots/hyq_description/robots/hyq_no_sensors.urdf
 srdf: package://example-robot-data/robots/hyq_description/srdf/hyq.srdf

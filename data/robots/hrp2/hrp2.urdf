@@ -1,7 +1,8 @@
 <?xml version="1.0"?>
 <!--
   HRP-2 (Kawada/AIST, LAAS "HRP-2 No.14"), 30 actuated joints, written by hand for acyclic.
-  No original HRP-2 model file is public; every figure comes from /work/shared/robots/FACTS.md:
+  No original HRP-2 model file is public; every figure comes from the public sources named below
+  ("FACTS n.m": the section of the facts sheet, kept with the project's test data, that collects them):
   - kinematic tree, joint origins and axes: FACTS 2.3 (reconstructed from the gepetto-viewer motion
     file in humanoid-path-planner/hpp-rbprm-corba script/siggraph_asia/stairs/stairs, legs validated
     on andreadelprete/pinocchio_inv_dyn data/hrp2_configs_coplanar). All joint origins have zero

@@ -1,4 +1,4 @@
-# HRP-2 robot description (format: docs/robot-description.md). Figures: /work/shared/robots/FACTS.md.
+# HRP-2 robot description (format: docs/robot-description.md). Figures: the sources cited in hrp2.urdf.
 name: hrp2
 urdf: hrp2.urdf
 srdf: hrp2.srdf

@@ -1,8 +1,9 @@
 <?xml version="1.0"?>
 <!--
-  HyQ (IIT hydraulic quadruped), written by hand for acyclic from /work/shared/robots/FACTS.md section 1,
-  whose figures come from Gepetto/example-robot-data (robots/hyq_description/robots/hyq_no_sensors.urdf,
-  the "ERD" model, HEAD 39aa943):
+  HyQ (IIT hydraulic quadruped), written by hand for acyclic from the figures of
+  Gepetto/example-robot-data (robots/hyq_description/robots/hyq_no_sensors.urdf, the "ERD" model,
+  HEAD 39aa943); "FACTS 1.n" names the section of the facts sheet, kept with the project's test
+  data, that collects them:
   - joint origins, rpy, axes (local z), limits, effort 150, velocity 12, damping 0.1: FACTS 1.2.
   - link masses, COMs and inertias: FACTS 1.4 (total 86.77 kg).
   - collision geometry: FACTS 1.5 (foot sphere r 0.02175; shank cylinder r 0.02 along the lowerleg x

@@ -1,4 +1,4 @@
-# HyQ robot description (format: docs/robot-description.md). Figures: /work/shared/robots/FACTS.md §1.
+# HyQ robot description (format: docs/robot-description.md). Figures: the sources cited in hyq.urdf.
 name: hyq
 urdf: hyq.urdf
 floating_base: true
