@@ -1,6 +1,6 @@
 # One static library per module (src/<module>/*.cpp), linked only to the modules it may use:
 # the layering of DESIGN.md (core <- robot <- scene <- equilibrium <- reachability <- guide
-# <- contact <- planner <- io) is enforced by the linker, not only by convention.
+# <- contact <- motion <- planner <- io) is enforced by the linker, not only by convention.
 # `acyclic` (exported as acyclic::acyclic) is the interface target users link: all modules.
 add_library(acyclic INTERFACE)
 add_library(acyclic::acyclic ALIAS acyclic)
@@ -47,7 +47,8 @@ acyclic_module(equilibrium PUBLIC acyclic_core PRIVATE PkgConfig::ACYCLIC_CLP)
 acyclic_module(reachability PUBLIC acyclic_scene PRIVATE Qhull::qhull_r Qhull::qhullcpp yaml-cpp)
 acyclic_module(guide PUBLIC acyclic_reachability PRIVATE acyclic_dep::ompl)
 acyclic_module(contact PUBLIC acyclic_guide acyclic_equilibrium acyclic_dep::octomap PRIVATE yaml-cpp)
-acyclic_module(planner PUBLIC acyclic_contact acyclic_guide acyclic_equilibrium)
+acyclic_module(motion PUBLIC acyclic_contact PRIVATE acyclic_dep::ompl)
+acyclic_module(planner PUBLIC acyclic_motion acyclic_contact acyclic_guide acyclic_equilibrium)
 acyclic_module(io PUBLIC acyclic_planner PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 
 # Unity builds (-DCMAKE_UNITY_BUILD=ON, as scripts/run-tests.sh builds) compile up to 8 sources of

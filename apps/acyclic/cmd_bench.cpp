@@ -53,7 +53,15 @@ struct Column {
 /// Table III outcome names, in the order of the printed table and of a record's "outcomes".
 constexpr const char* kOutcomes[] = {"success",     "kinematic",   "collision",
                                      "equilibrium", "unsupported", "no_candidates"};
-constexpr const char* kColumns[] = {"guide", "equilibrium", "collision", "ik", "total", "per_step"};
+constexpr const char* kColumns[] = {"guide",     "contacts", "motion", "equilibrium",
+                                    "collision", "ik",       "total",  "per_step"};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
 
 /// The record of one run: seed, status, states, timings (ms), Table III outcome counts and, when
 /// the campaign verifies, whether the solved plan passed (violations, first violation).
@@ -85,6 +93,7 @@ Json summarize(const std::string& problem, std::uint64_t firstSeed, bool verify,
   std::map<std::string, int> statuses;
   int solved = 0, verified = 0;
   std::vector<std::uint64_t> invalidSeeds;
+  std::vector<double> contactTimes, motionTimes;
   for (const Json& rec : records) {
     ++statuses[rec["status"].get<std::string>()];
     for (const char* n : kOutcomes) outcomes[n] += rec["outcomes"][n].get<long>();
@@ -102,8 +111,14 @@ Json summarize(const std::string& problem, std::uint64_t firstSeed, bool verify,
     }
     const Json& ms = rec["ms"];
     auto t = [&ms](const char* k) { return ms.contains(k) ? ms[k].get<double>() : 0.0; };
-    const double total = t("guide") + t("contacts");
+    const double total = t("guide") + t("contacts") + t("motion");
     cols["guide"].add(t("guide"));
+    cols["contacts"].add(t("contacts"));
+    contactTimes.push_back(t("contacts"));
+    if (ms.contains("motion")) {
+      cols["motion"].add(t("motion"));
+      motionTimes.push_back(t("motion"));
+    }
     cols["equilibrium"].add(t("equilibrium"));
     cols["collision"].add(t("collision"));
     cols["ik"].add(t("generate") + t("maintain"));
@@ -115,9 +130,13 @@ Json summarize(const std::string& problem, std::uint64_t firstSeed, bool verify,
   std::printf("%s: %d runs from seed %llu, %d solved (%.1f %%)\n\n", problem.c_str(), runs,
               static_cast<unsigned long long>(firstSeed), solved, rate);
   if (verify) std::printf("verify: %d plans checked, %zu invalid\n\n", verified, invalidSeeds.size());
+  if (!motionTimes.empty())
+    std::printf("motion: median %.3f ms against contacts median %.3f ms (solved runs)\n\n", median(motionTimes),
+                median(contactTimes));
   std::printf("| ms | min | avg | max |\n|---|---|---|---|\n");
   for (const char* n : kColumns) {
     const Column& c = cols[n];
+    if (!c.n && std::string(n) == "motion") continue;  // a campaign without --motion
     if (c.n)
       std::printf("| %s | %.3f | %.3f | %.3f |\n", n, c.min, c.avg(), c.max);
     else
@@ -130,7 +149,8 @@ Json summarize(const std::string& problem, std::uint64_t firstSeed, bool verify,
   for (const char* n : kOutcomes) std::printf("| %s | %.1f %% |\n", n, 100.0 * static_cast<double>(outcomes[n]) / all);
   std::printf(
       "\n(ik = GenerateContact + MaintainContact: retrieval, IK and the generator's tests; "
-      "total = guide + P2, set-up excluded; per step = total / states)\n");
+      "contacts = P2 without its motion; motion = P3 (with --motion); total = guide + contacts + motion, set-up "
+      "excluded; per step = total / states)\n");
 
   Json j;
   j["problem"] = problem;
@@ -149,6 +169,7 @@ Json summarize(const std::string& problem, std::uint64_t firstSeed, bool verify,
     j["ms"][n] = c.n ? Json{{"min", c.min}, {"avg", c.avg()}, {"max", c.max}} : Json(nullptr);
   }
   for (const char* n : kOutcomes) j["outcome_shares"][n] = static_cast<double>(outcomes[n]) / all;
+  if (!motionTimes.empty()) j["median_ms"] = {{"contacts", median(contactTimes)}, {"motion", median(motionTimes)}};
   j["per_run"] = records;
   code = solved == runs && invalidSeeds.empty() ? 0 : 1;
   return j;
@@ -259,9 +280,12 @@ void registerBench(CLI::App& app, Runner& run) {
   sub->add_option("-o,--output", output,
                   "also write the results as JSON to this file (with --shard: the shard's JSON lines, one per run)");
   static bool verify = false;
+  static bool benchMotion = false;
   sub->add_flag("--verify", verify,
                 "re-check every solved plan as 'acyclic verify' would (after a round trip through the plan file "
                 "format) and count the invalid ones (exit 1 if any)");
+  sub->add_flag("--motion", benchMotion,
+                "plan the whole-body motion of every transition too (P3, docs/motion.md); --verify then checks it");
   sub->add_option("--shard", shard,
                   "I/K: run only the runs k (seed S + k, k = 0..N-1) with k mod K == I (0 <= I < K) and write one "
                   "JSON line per run, to -o FILE or else to stdout; 'acyclic bench --merge' combines the K shards")
@@ -282,6 +306,7 @@ void registerBench(CLI::App& app, Runner& run) {
     if (problemFile.empty()) throw CLI::RequiredError("PROBLEM");
     run = []() {
       Problem problem = loadProblem(problemFile);
+      if (benchMotion) problem.parameters.motion = true;
       if (!output.empty()) checkWritable(output, "-o");
       int shardIndex = 0, shardCount = 1;
       const bool sharded = !shard.empty() && parseShard(shard, shardIndex, shardCount);

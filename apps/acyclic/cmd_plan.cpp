@@ -33,6 +33,7 @@ void registerPlan(CLI::App& app, Runner& run) {
   static std::uint64_t seed = 0;
   static double timeLimit = 0;
   static int threads = 0;
+  static bool motion = false;
   sub->add_option("PROBLEM", problemFile, "problem file (YAML); default: the shipped hrp2_stairs.yaml");
   sub->add_option("-o,--output", output, "plan file to write (default: <problem name>.plan.json, not overwritten)");
   sub->add_flag("--force", force, "overwrite the default output file when it exists");
@@ -47,6 +48,9 @@ void registerPlan(CLI::App& app, Runner& run) {
                                      "independently seeded attempts run in parallel, the first success in attempt "
                                      "order kept, 1 to 256 (overrides parameters.threads)")
                          ->check(CLI::Range(1, limits::kMaxThreads));
+  sub->add_flag("--motion", motion,
+                "also plan the whole-body motion of every transition (P3, docs/motion.md; the problem's "
+                "parameters.motion)");
   sub->callback([&run, seedOpt, timeOpt, threadsOpt]() {
     const bool hasSeed = seedOpt->count() > 0, hasTime = timeOpt->count() > 0, hasThreads = threadsOpt->count() > 0;
     run = [hasSeed, hasTime, hasThreads]() {
@@ -57,6 +61,7 @@ void registerPlan(CLI::App& app, Runner& run) {
       if (hasSeed) problem.parameters.seed = seed;
       if (hasTime) problem.parameters.timeLimit = timeLimit;
       if (hasThreads) problem.parameters.threads = threads;
+      if (motion) problem.parameters.motion = true;
       std::string out = output;
       if (out.empty()) {
         out = problem.name + ".plan.json";

@@ -407,6 +407,22 @@ struct ContactSequencePlanner::Scratch::Transition {
            c.normal().dot(old.normal()) >= std::cos(planner.parameters_.contacts.supportAngle);
   }
 
+  // The transition from `previous` to the candidate has a motion (transitionCheck, when set).
+  bool motionFeasible(const State& candidate) {
+    const auto& check = planner.parameters_.transitionCheck;
+    if (!check) return true;
+    std::string failure;
+    if (check(previous, candidate, failure)) return true;
+    planner.diagnostics_.reason = "motion: " + failure;
+    ++planner.diagnostics_.motionRejections;
+    return false;
+  }
+
+  // The candidate's free limbs made collision-free, the state valid and its transition feasible.
+  bool valid(State& candidate) {
+    return freeLimbsFree(candidate) && planner.validState(candidate) && motionFeasible(candidate);
+  }
+
   // Every free limb of the candidate collision-free (stops at the first that cannot be).
   bool freeLimbsFree(State& candidate) {
     bool ok = true;
@@ -464,7 +480,7 @@ struct ContactSequencePlanner::Scratch::Transition {
       candidate.makeContact(s.cres.contact);
       candidate.made = k;
       if (k == broken && !keepOldContact(candidate, k)) continue;
-      if (freeLimbsFree(candidate) && planner.validState(candidate)) {
+      if (valid(candidate)) {
         next = std::move(candidate);
         return true;
       }
@@ -488,7 +504,7 @@ struct ContactSequencePlanner::Scratch::Transition {
       candidate.q = s.cres.configuration;
       candidate.makeContact(c);
       candidate.broke = candidate.made = k;
-      if (freeLimbsFree(candidate) && planner.validState(candidate)) {
+      if (valid(candidate)) {
         next = std::move(candidate);
         return true;
       }
@@ -500,7 +516,7 @@ struct ContactSequencePlanner::Scratch::Transition {
 
   // The candidate, its free limbs made collision-free, when it is valid: into `next`.
   bool accepted(State& candidate) {
-    if (!(freeLimbsFree(candidate) && planner.validState(candidate))) return false;
+    if (!valid(candidate)) return false;
     next = std::move(candidate);
     return true;
   }
@@ -588,7 +604,7 @@ bool ContactSequencePlanner::genFullBody(const State& previous, const RootConfig
   if (t.broken >= 0) freeLimbFree(t.broken, next.q);
   if (t.makeOne()) return true;
   const bool ok = t.freeLimbsFree(next);
-  if (ok && validState(next)) return true;
+  if (ok && validState(next) && t.motionFeasible(next)) return true;
   const std::string plainWhy = ok ? diagnostics_.reason : std::string("no collision-free free-limb configuration");
   if (t.broken < 0 && parameters_.repositionAtNewRoot && t.reposition()) return true;
   diagnostics_.reason = plainWhy;

@@ -141,6 +141,44 @@ VecX readConfiguration(const Reader& r, const RobotModel& model) {
   return q;
 }
 
+// The motion section: one line per sample (q in the model's layout, named by `configuration`)
+// and per transition, so a long motion stays a readable, compact file.
+std::string motionToJson(const Motion& motion, const RobotModel& model) {
+  Json names = Json::array();
+  for (int i = 0; i < model.nq(); ++i) names.push_back(model.qName(i));
+  std::string out = " {\n  \"dt\": " + Json(motion.dt).dump() + ",\n  \"duration\": " + Json(motion.duration()).dump() +
+                    ",\n  \"configuration\": " + names.dump() + ",\n  \"transitions\": [";
+  for (std::size_t t = 0; t < motion.transitions.size(); ++t) {
+    const TransitionMotion& tm = motion.transitions[t];
+    Json jt;
+    jt["from"] = tm.from;
+    jt["to"] = tm.to;
+    jt["begin"] = tm.begin;
+    jt["end"] = tm.end;
+    jt["planned"] = tm.planned;
+    Json phases = Json::array();
+    for (const MotionPhase& ph : tm.phases) {
+      Json jp;
+      jp["kind"] = toString(ph.kind);
+      jp["begin"] = ph.begin;
+      jp["end"] = ph.end;
+      jp["limb"] = ph.limb.empty() ? Json(nullptr) : Json(ph.limb);
+      jp["held"] = ph.held;
+      jp["contacts_of"] = ph.contactsOf;
+      phases.push_back(jp);
+    }
+    jt["phases"] = phases;
+    out += (t ? ",\n   " : "\n   ") + jt.dump();
+  }
+  out += "\n  ],\n  \"q\": [";
+  for (std::size_t k = 0; k < motion.q.size(); ++k) {
+    Json row = Json::array();
+    for (Eigen::Index i = 0; i < motion.q[k].size(); ++i) row.push_back(motion.q[k][i]);
+    out += (k ? ",\n   " : "\n   ") + row.dump();
+  }
+  return out + "\n  ]\n }";
+}
+
 }  // namespace
 
 std::string planToJson(const Plan& plan, const RobotModel& model) {
@@ -202,7 +240,12 @@ std::string planToJson(const Plan& plan, const RobotModel& model) {
   Json timings = Json::object();
   for (const auto& [k, v] : plan.timings) timings[k] = v;
   j["timings"] = timings;
-  return j.dump(1) + "\n";
+  std::string text = j.dump(1);
+  if (!plan.motion.empty()) {  // after the timings (an object's last member), written compactly
+    text.pop_back();           // the closing brace
+    text += ",\n \"motion\":" + motionToJson(plan.motion, model) + "\n}";
+  }
+  return text + "\n";
 }
 
 void writePlan(const Plan& plan, const RobotModel& model, const std::string& path) {
@@ -300,6 +343,68 @@ void readGuide(const Reader& g, Plan& p) {
   for (std::size_t i = 0; i < k.arraySize(); ++i) p.keyConfigurations.push_back(readRoot(k.at(i)));
 }
 
+int readIndex(const Reader& r, int upper) {
+  const double v = r.number();
+  if (v != std::floor(v) || v < 0 || v > upper) r.fail("expected an integer in [0, " + std::to_string(upper) + "]");
+  return static_cast<int>(v);
+}
+
+MotionPhase readPhase(const Reader& r, int samples, int states) {
+  MotionPhase ph;
+  const std::string kind = r["kind"].string();
+  bool known = false;
+  for (MotionPhaseKind k :
+       {MotionPhaseKind::Shift, MotionPhaseKind::Lift, MotionPhaseKind::Swing, MotionPhaseKind::Land})
+    if (kind == toString(k)) {
+      ph.kind = k;
+      known = true;
+    }
+  if (!known) r["kind"].fail("expected 'shift', 'lift', 'swing' or 'land', got '" + quoteCapped(kind, 40) + "'");
+  ph.begin = readIndex(r["begin"], samples);
+  ph.end = readIndex(r["end"], samples);
+  if (ph.end < ph.begin) r["end"].fail("expected end >= begin");
+  ph.limb = r.has("limb") ? r["limb"].string() : "";
+  const Reader held = r["held"];
+  for (std::size_t i = 0; i < held.arraySize(); ++i) ph.held.push_back(held.at(i).string());
+  ph.contactsOf = readIndex(r["contacts_of"], states);
+  return ph;
+}
+
+// The motion section (docs/plan-format.md, "Motion").
+void readMotion(const Reader& r, const RobotModel& model, Plan& p) {
+  Motion& m = p.motion;
+  m.dt = r["dt"].number();
+  if (!(m.dt > 0)) r["dt"].fail("expected a time step > 0 s");
+  const Reader names = r["configuration"];
+  if (names.arraySize() != static_cast<std::size_t>(model.nq()))
+    names.fail("expected the " + std::to_string(model.nq()) + " configuration names of robot " + model.name());
+  for (int i = 0; i < model.nq(); ++i)
+    if (names.at(static_cast<std::size_t>(i)).string() != model.qName(i))
+      names.at(static_cast<std::size_t>(i)).fail("expected '" + model.qName(i) + "'");
+  const Reader q = r["q"];
+  if (q.arraySize() > static_cast<std::size_t>(limits::kMaxMotionSamples))
+    q.fail("more than " + std::to_string(limits::kMaxMotionSamples) +
+           " samples (resource policy, docs/reliability.md)");
+  for (std::size_t k = 0; k < q.arraySize(); ++k) {
+    const auto v = q.at(k).numbers(model.nq());
+    m.q.push_back(Eigen::Map<const VecX>(v.data(), model.nq()));
+  }
+  const int samples = static_cast<int>(m.q.size()), states = static_cast<int>(p.states.size());
+  const Reader ts = r["transitions"];
+  for (std::size_t t = 0; t < ts.arraySize(); ++t) {
+    const Reader jt = ts.at(t);
+    TransitionMotion tm;
+    tm.from = readIndex(jt["from"], states);
+    tm.to = readIndex(jt["to"], states);
+    tm.begin = readIndex(jt["begin"], samples);
+    tm.end = readIndex(jt["end"], samples);
+    tm.planned = jt.has("planned") && jt["planned"].json().is_boolean() && jt["planned"].json().get<bool>();
+    const Reader phases = jt["phases"];
+    for (std::size_t i = 0; i < phases.arraySize(); ++i) tm.phases.push_back(readPhase(phases.at(i), samples, states));
+    m.transitions.push_back(std::move(tm));
+  }
+}
+
 }  // namespace
 
 Plan readPlanFromString(const std::string& text, const std::string& name, const RobotModel& model) {
@@ -325,6 +430,7 @@ Plan readPlanFromString(const std::string& text, const std::string& name, const 
   if (r.has("diagnostics"))
     r["diagnostics"].eachKey([&](const std::string& k, const Reader& v) { p.diagnostics[k] = v.string(); });
   if (r.has("timings")) r["timings"].eachKey([&](const std::string& k, const Reader& v) { p.timings[k] = v.number(); });
+  if (r.has("motion")) readMotion(r["motion"], model, p);
   return p;
 }
 

@@ -152,7 +152,7 @@ int rangedInt(const YamlReader& params, const char* key, int def, int minimum, i
 void readParameters(const YamlReader& n, ProblemParameters& p) {
   n.checkKeys({"scale", "step", "friction", "robustness", "samples", "octree_resolution", "epsilon", "max_tries",
                "time_limit", "guide_time_limit", "max_replans", "seed", "threads", "simplify_guide",
-               "validation_resolution", "terrain_orientation", "trunk_limb_links", "key_repairs"});
+               "validation_resolution", "terrain_orientation", "trunk_limb_links", "key_repairs", "motion"});
   p.scale = n.getDouble("scale", p.scale);
   if (p.scale < 1.0)
     n["scale"].fail("expected s >= 1 (s = 1 is the necessary condition), got " + formatNumber(p.scale));
@@ -188,6 +188,7 @@ void readParameters(const YamlReader& n, ProblemParameters& p) {
   p.terrainOrientation = n.getBool("terrain_orientation", p.terrainOrientation);
   p.trunkLimbLinks = rangedInt(n, "trunk_limb_links", p.trunkLimbLinks, 0, 10);
   p.keyRepairs = rangedInt(n, "key_repairs", p.keyRepairs, 0, 10000);
+  p.motion = n.getBool("motion", p.motion);
 }
 
 // `edits`: a list of {name, at: {state: K} | {x: X}, remove: [NAME...], move: [{name, pose}...],

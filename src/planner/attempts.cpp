@@ -84,7 +84,9 @@ struct Attempt {
   SequenceResult p2;
   std::vector<RootConfiguration> keys;  // those P2 ran along
   bool ranP2 = false;
-  double guideSeconds = 0, contactSeconds = 0;
+  double guideSeconds = 0, contactSeconds = 0, motionSeconds = 0;
+  Motion motion;               // P3: assembled when P2 succeeded with motion on
+  int transitionsPlanned = 0;  // P3: transitions planned (candidates included)
 };
 
 // What every attempt of one request shares (read only: attempts run on several threads).
@@ -127,12 +129,31 @@ void runAttempt(const AttemptContext& c, int attempt, double remaining, Attempt&
       report(c, PlanProgress::Phase::Contacts, attempt, key, keys, states);
     };
   setKeyRepairBounds(local.repair, gp, reachabilityValidity(checker, c.reachability));
+  std::unique_ptr<MotionPlanner> motion;
+  if (problem.parameters.motion) {
+    motion = std::make_unique<MotionPlanner>(robot, *problem.scene, MotionParameters(),
+                                             acceptanceParameters(local.contacts), local.contacts.ik);
+    local.transitionCheck = [m = motion.get()](const State& from, const State& to, std::string& why) {
+      return m->check(from, to, why);
+    };
+  }
   Stopwatch cw;
   ContactSequencePlanner sequence(robot, *problem.scene, c.setup.databases, local);
   a.keys = a.guide.keyConfigurations;
   a.p2 = c.spec.runP2(sequence, a.keys);
   a.ranP2 = true;
+  if (motion && a.p2.success()) {
+    std::string why;
+    if (!motion->assemble(a.p2.states, a.motion, why)) {  // every transition was checked: a broken invariant
+      a.p2.status = SequenceStatus::Failed;
+      a.p2.diagnostics.reason = "motion: " + why;
+    }
+  }
   a.contactSeconds = cw.seconds();
+  if (motion) {
+    a.motionSeconds = motion->seconds();
+    a.transitionsPlanned = motion->transitionsPlanned();
+  }
 }
 
 // Attempts first .. first + n - 1, in parallel when n > 1.
@@ -165,6 +186,7 @@ void addP2(SequenceDiagnostics& sum, const SequenceDiagnostics& d) {
   sum.collisionSeconds += d.collisionSeconds;
   sum.equilibriumSeconds += d.equilibriumSeconds;
   sum.intermediateStates += d.intermediateStates;
+  sum.motionRejections += d.motionRejections;
   sum.keyRepair += d.keyRepair;
 }
 
@@ -192,6 +214,9 @@ Decision takeAttempt(const AttemptContext& c, int index, const Attempt& a, PlanR
   totals.contactSeconds += a.contactSeconds;
   addP2(totals.p2, s.diagnostics);
   c.spec.store(result.plan, g, a.keys, s);
+  totals.motionSeconds += a.motionSeconds;
+  totals.transitionsPlanned += a.transitionsPlanned;
+  result.plan.motion = a.motion;
   const RobotDescription& robot = *c.problem.robot;
   result.diagnostics.keyConfiguration = s.diagnostics.keyConfiguration;
   result.diagnostics.limb =

@@ -8,6 +8,7 @@
 
 #include "acyclic/contact/contact_sequence_planner.hpp"
 #include "acyclic/guide/guide_planner.hpp"
+#include "acyclic/motion/transition_planner.hpp"
 #include "acyclic/planner/planner.hpp"
 
 namespace acyclic::detail {
@@ -51,7 +52,9 @@ struct AttemptSpec {
 
 /// What the attempts add up to.
 struct AttemptTotals {
-  double guideSeconds = 0, contactSeconds = 0;
+  double guideSeconds = 0, contactSeconds = 0;  ///< contactSeconds includes motionSeconds (P3 runs inside P2)
+  double motionSeconds = 0;
+  int transitionsPlanned = 0;
   SequenceDiagnostics p2;
 };
 

@@ -256,8 +256,14 @@ PlanResult Planner::solve(const Problem& problem, const PlannerSetup& setup, dou
     plan.timings["load"] = loadSeconds;
     plan.timings["setup"] = setupSeconds;
     plan.timings["guide"] = totals.guideSeconds;
-    plan.timings["contacts"] = totals.contactSeconds;
+    plan.timings["contacts"] = totals.contactSeconds - totals.motionSeconds;
     plan.timings["total"] = total.seconds();
+    if (problem.parameters.motion) {
+      plan.timings["motion"] = totals.motionSeconds;
+      plan.counters["motion_transitions_planned"] = totals.transitionsPlanned;
+      plan.counters["motion_rejections"] = totals.p2.motionRejections;
+      plan.counters["motion_samples"] = static_cast<double>(plan.motion.q.size());
+    }
     int changes = 0;
     for (const PlanState& s : plan.states) changes += !s.broke.empty() + !s.made.empty();
     plan.counters["guides"] = result.diagnostics.guides;

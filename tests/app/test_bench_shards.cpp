@@ -35,7 +35,8 @@ std::string withoutTimingRows(const std::string& out) {
   std::string line, kept;
   while (std::getline(in, line)) {
     bool timing = false;
-    for (const char* c : {"| guide ", "| equilibrium |", "| collision |", "| ik ", "| total ", "| per_step "})
+    for (const char* c : {"| guide ", "| contacts ", "| motion ", "| equilibrium |", "| collision |", "| ik ",
+                          "| total ", "| per_step "})
       if (line.rfind(c, 0) == 0 && line.find('%') == std::string::npos) timing = true;
     if (!timing) kept += line + "\n";
   }

@@ -135,3 +135,73 @@ TEST(PlanIo, TooManyGuideWaypointsIsAnError) {
     EXPECT_NE(std::string(e.what()).find("guide.waypoints: more than 100000 entries"), std::string::npos) << e.what();
   }
 }
+
+namespace {
+// The fixture's two states joined by a made-up motion of three samples and two phases.
+Plan withMotion(const test::HyqPlanFixture& f) {
+  Plan p = f.plan;
+  p.motion.dt = 0.04;
+  p.motion.q = {f.plan.states[0].q, 0.5 * (f.plan.states[0].q + f.plan.states[1].q), f.plan.states[1].q};
+  p.motion.q[1].segment<4>(3).normalize();
+  TransitionMotion t;
+  t.from = 0;
+  t.to = 1;
+  t.begin = 0;
+  t.end = 2;
+  MotionPhase shift;
+  shift.begin = 0;
+  shift.end = 1;
+  shift.held = {"lf", "rf", "lh", "rh"};
+  MotionPhase lift = shift;
+  lift.kind = MotionPhaseKind::Lift;
+  lift.begin = 1;
+  lift.end = 2;
+  lift.limb = "rh";
+  lift.held = {"lf", "rf", "lh"};
+  t.phases = {shift, lift};
+  p.motion.transitions.push_back(t);
+  return p;
+}
+}  // namespace
+
+TEST(PlanIo, MotionRoundTripsByteIdentical) {
+  const test::HyqPlanFixture f;
+  const RobotModel& m = f.problem.robot->model;
+  const std::string a = planToJson(withMotion(f), m);
+  EXPECT_NE(a.find("\"motion\":"), std::string::npos);
+  const Plan back = readPlanFromString(a, "mem.json", m);
+  EXPECT_EQ(planToJson(back, m), a);
+  ASSERT_EQ(back.motion.q.size(), 3u);
+  EXPECT_DOUBLE_EQ(back.motion.duration(), 0.08);
+  ASSERT_EQ(back.motion.transitions.size(), 1u);
+  ASSERT_EQ(back.motion.transitions[0].phases.size(), 2u);
+  EXPECT_EQ(back.motion.transitions[0].phases[1].kind, MotionPhaseKind::Lift);
+  EXPECT_EQ(back.motion.transitions[0].phases[1].limb, "rh");
+  EXPECT_EQ(back.motion.transitions[0].phases[1].held.size(), 3u);
+  EXPECT_TRUE(back.motion.q[1].isApprox(withMotion(f).motion.q[1], 1e-15));
+  // Without motion the plan has no motion section.
+  EXPECT_EQ(planToJson(f.plan, m).find("\"motion\""), std::string::npos);
+}
+
+TEST(PlanIo, BadMotionsNameTheField) {
+  const test::HyqPlanFixture f;
+  const RobotModel& m = f.problem.robot->model;
+  const std::string good = planToJson(withMotion(f), m);
+  auto errorOf = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    const auto at = text.find(from);
+    if (at == std::string::npos) return std::string("pattern not found: ") + from;
+    text.replace(at, from.size(), to);
+    try {
+      readPlanFromString(text, "mem.json", m);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(errorOf("\"kind\":\"lift\"", "\"kind\":\"hop\"").find("motion.transitions[0].phases[1].kind"),
+            std::string::npos);
+  EXPECT_NE(errorOf("\"dt\": 0.04", "\"dt\": -1").find("motion.dt"), std::string::npos);
+  EXPECT_NE(errorOf("\"root_x\"", "\"x\"").find("motion.configuration[0]"), std::string::npos);
+  EXPECT_NE(errorOf("\"end\":2", "\"end\":7").find("motion.transitions[0].end"), std::string::npos);
+}

@@ -72,6 +72,11 @@ struct SequencePlannerParameters {
   /// Key-configuration repair (key_repair.hpp, docs/key-repair.md): when Algorithm 1 fails at a
   /// key, a small neighbourhood of its root is searched before the guide is given up.
   KeyRepairParameters repair;
+  /// P3 (motion/transition_planner.hpp) as a test of every transition: called for a candidate
+  /// state once it is valid; false rejects it (`why`: the transition's phase and failed test),
+  /// and P2 goes on as after any rejected candidate (another candidate, an intermediate state,
+  /// key repair). Unset: transitions are not tested.
+  std::function<bool(const State& from, const State& to, std::string& why)> transitionCheck;
 };
 
 enum class SequenceStatus { Success, InvalidStart, Failed, TimeLimit };
@@ -86,6 +91,7 @@ struct SequenceDiagnostics {
   ContactOutcomeCounts outcomes;                    ///< every generate/maintain call (Table III)
   ContactOutcomeCounts maintainOutcomes;            ///< the MaintainContact calls only
   int intermediateStates = 0;                       ///< states added by IntermediateContactState
+  int motionRejections = 0;                         ///< candidate states refused by transitionCheck
   KeyRepairCounts keyRepair;                        ///< key-configuration repairs (key_repair.hpp)
   double generateSeconds = 0, maintainSeconds = 0;  ///< in GenerateContact / MaintainContact (IK, their tests)
   double collisionSeconds = 0, equilibriumSeconds = 0;  ///< whole-state checks

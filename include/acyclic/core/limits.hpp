@@ -38,6 +38,7 @@ constexpr int kMaxKeyConfigurations = 100000;  ///< key configurations of one gu
                                                ///< waypoints and key configurations of a plan file
 constexpr int kMaxSceneEdits = 1000;           ///< entries of `edits`
 constexpr int kMaxPlanStates = 100000;         ///< states of a plan file
+constexpr int kMaxMotionSamples = 1000000;     ///< samples of a plan file's motion
 constexpr double kMaxCoordinate = 1e4;         ///< |x|, |y|, |z| of any position or bound [m]
 constexpr double kMaxTimeLimit = 7 * 24 * 3600.0;  ///< any time limit [s]
 constexpr std::size_t kMaxNameLength = 256;        ///< problem, obstacle, limb names [characters]

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "acyclic/guide/root_path.hpp"
+#include "acyclic/motion/motion.hpp"
 #include "acyclic/planner/plan_status.hpp"
 #include "acyclic/reachability/root_configuration.hpp"
 
@@ -46,8 +47,11 @@ struct Plan {
   std::vector<PlanState> states;
   RootPath guide;                                    ///< the guide path followed (P1)
   std::vector<RootConfiguration> keyConfigurations;  ///< its discretisation
-  std::map<std::string, double> timings;             ///< seconds per stage: the only non-deterministic part
-  std::map<std::string, double> counters;            ///< outcome counts (Table III) and sizes
+  /// P3 (ProblemParameters::motion): the whole-body motion through every transition; empty
+  /// when motion is off or the plan is not solved.
+  Motion motion;
+  std::map<std::string, double> timings;   ///< seconds per stage: the only non-deterministic part
+  std::map<std::string, double> counters;  ///< outcome counts (Table III) and sizes
   /// Not solved: where and why, one line each ("message"; "reason": the failed test with its
   /// colliding pair, IK residual or robustness; "limb"; "key_configuration"). Empty when solved.
   std::map<std::string, std::string> diagnostics;

@@ -61,6 +61,9 @@ struct ProblemParameters {
   /// P2 key repair (docs/key-repair.md): at most this many repaired key configurations per
   /// guide (KeyRepairParameters::maxRepairs); 0 turns the repair off (the paper's Algorithm 1).
   int keyRepairs = 6;
+  /// P3 (docs/motion.md): every transition gets a whole-body motion, and a candidate state
+  /// whose transition has none is refused; the plan carries the motion (Plan::motion).
+  bool motion = false;
 };
 
 /// One scene edit event of the problem file (`edits`, docs/problem-format.md): when the plan
