@@ -218,7 +218,7 @@ void recordSuccess(const VecX& q, const LimbContact& contact, int sample, Contac
 void resetResult(ContactResult& result) {
   result.status = ContactStatus::NoCandidates;
   result.sample = -1;
-  result.candidates = result.tried = 0;
+  result.candidates = result.tried = result.refused = 0;
   result.rejected = ContactOutcomeCounts();
   result.ik = IkResult();
   result.why = Rejection();
@@ -387,6 +387,10 @@ void ContactGenerator::generate(const ContactRequest& req, ContactResult& result
     if (s.reachCandidate(db, chain, limb, cand, parameters_, result.ik, why)) {
       s.placeContact(chain, cand, scene_, parameters_.defaultFriction, contact);
       if (accept(req.limb, contact, true, true, req.contacts, why, result)) {
+        if (req.alsoAccept && !(*req.alsoAccept)(s.q, contact)) {
+          ++result.refused;
+          continue;
+        }
         recordSuccess(s.q, contact, cand.sample, result);
         counts_.record(result.status);
         return;

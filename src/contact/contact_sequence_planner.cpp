@@ -51,6 +51,7 @@ struct ContactSequencePlanner::Scratch {
   // question again from the same state (HyQ on rubble: up to half of the calls), so the answers
   // of a run are kept, keyed by the request's bytes; a repeated call counts its outcome again.
   std::unordered_map<std::string, ContactResult> generated;
+  std::string filterContext;      // with ContactRequest::alsoAccept: what the filter depends on (previous q, kind)
   std::string key;                // the request's bytes (reused buffer)
   ContactOutcomeCounts replayed;  // outcomes of the answers given again
 
@@ -159,6 +160,11 @@ ContactStatus ContactSequencePlanner::generateContact(const ContactRequest& requ
       add(&c.obstacle, sizeof c.obstacle);
       add(&c.triangle, sizeof c.triangle);
     }
+  if (request.alsoAccept) {  // the filter's answer depends on the state the transition starts from
+    const char filtered = 1;
+    add(&filtered, 1);
+    add(s.filterContext.data(), s.filterContext.size());
+  }
   if (const auto it = s.generated.find(k); it != s.generated.end()) {
     result = it->second;
     s.replayed.record(result.status);
@@ -390,15 +396,42 @@ struct ContactSequencePlanner::Scratch::Transition {
 
   const std::string& limbName(int k) const { return planner.description_.limbs[static_cast<std::size_t>(k)].name; }
 
-  // GenerateContact for limb k from state `from` (into s.cres).
-  ContactStatus generate(const State& from, int k) {
+  // GenerateContact for limb k from state `from` (into s.cres). With a transition test (motion
+  // on), each candidate is tried as the state `finish` completes from `from` plus the contact,
+  // and refused unless valid with a motion (P3 inside the generator: the next candidate is tried).
+  ContactStatus generate(const State& from, int k, int kind = 0, const std::function<bool(State&)>& finish = nullptr) {
     ContactRequest req;
     req.configuration = &from.q;
     req.limb = k;
     req.contacts = &from.contacts;
     req.hasPreviousRoot = true;
     req.previousRoot = previous.root.position;
+    std::function<bool(const VecX&, const LimbContact&)> filter;
+    if (finish && planner.parameters_.transitionCheck) {
+      filter = [&](const VecX& q, const LimbContact& c) {
+        State candidate = from;
+        candidate.q = q;
+        candidate.makeContact(c);
+        candidate.made = k;
+        return finish(candidate) && valid(candidate);
+      };
+      req.alsoAccept = &filter;
+      setFilterContext(kind);
+    }
     return planner.generateContact(req, s.cres);
+  }
+
+  // What a filtered GenerateContact depends on besides its request: the previous state and the
+  // kind of candidate (which finish).
+  void setFilterContext(int kind) {
+    std::string& k = s.filterContext;
+    k.assign(reinterpret_cast<const char*>(&kind), sizeof kind);
+    k.append(reinterpret_cast<const char*>(previous.q.data()),
+             sizeof(double) * static_cast<std::size_t>(previous.q.size()));
+    for (const LimbContact& c : previous.contacts) {
+      k.append(reinterpret_cast<const char*>(&c.limb), sizeof c.limb);
+      k.append(reinterpret_cast<const char*>(c.X_WC.data()), 16 * sizeof(double));
+    }
   }
 
   // A new contact too close to the old one to count as a move.
@@ -471,7 +504,8 @@ struct ContactSequencePlanner::Scratch::Transition {
   // GenerateContact for the free limbs, longest free first, until one contact is made.
   bool makeOne() {
     for (int k : std::deque<int>(next.freeLimbs)) {
-      if (generate(next, k) != ContactStatus::Success) {
+      const auto finish = [&, k](State& candidate) { return k != broken || keepOldContact(candidate, k); };
+      if (generate(next, k, 1, finish) != ContactStatus::Success) {
         why = limbName(k) + ": " + describe(planner.description_, planner.scene_, s.cres.why);
         continue;
       }
@@ -497,7 +531,11 @@ struct ContactSequencePlanner::Scratch::Transition {
       const LimbContact old = *next.contact(k);
       State base = next;
       base.breakContact(k);
-      if (generate(base, k) != ContactStatus::Success) continue;
+      const auto finish = [&, k](State& candidate) {
+        candidate.broke = candidate.made = k;
+        return !nearlySame(candidate.contact(k) ? *candidate.contact(k) : old, old);
+      };
+      if (generate(base, k, 2, finish) != ContactStatus::Success) continue;
       const LimbContact& c = s.cres.contact;
       if (nearlySame(c, old)) continue;
       State candidate = base;
@@ -528,6 +566,19 @@ struct ContactSequencePlanner::Scratch::Transition {
       req.configuration = &previous.q;
       req.limb = k;
       req.contacts = &previous.contacts;
+      std::function<bool(const VecX&, const LimbContact&)> filter;
+      if (planner.parameters_.transitionCheck) {  // P3 inside the generator (see generate)
+        filter = [&](const VecX& q, const LimbContact& c) {
+          State candidate = previous;
+          candidate.broke = -1;
+          candidate.made = k;
+          candidate.q = q;
+          candidate.makeContact(c);
+          return valid(candidate);
+        };
+        req.alsoAccept = &filter;
+        setFilterContext(3);
+      }
       planner.generateContact(req, s.cres);
       if (s.cres.status != ContactStatus::Success) continue;
       State candidate = previous;

@@ -57,6 +57,23 @@ double pointDisplacement(const std::vector<double>& radius, const RobotData& a, 
 
 }  // namespace
 
+// The held contacts must stay on their surfaces to far below the contact rule's tolerances: a
+// foot whose geometry is larger than its sole would otherwise touch the floor beyond its
+// contact zone by the IK's residual tilt.
+// Held contacts are kept this far off their surface (m; the contact tolerance of the plan is
+// 1 mm), so that a foot geometry wider than its sole does not graze the surface outside its
+// contact zone at the IK's residual tilt.
+constexpr double kHover = 5e-5;
+
+static IkParameters tight(IkParameters ik) {
+  ik.positionTolerance = std::min(ik.positionTolerance, 1e-6);
+  ik.angleTolerance = std::min(ik.angleTolerance, 1e-6);
+  ik.maxIterations = std::max(ik.maxIterations, 100);
+  ik.stallIterations = std::max(ik.stallIterations, 20);
+  ik.stallImprovement = std::min(ik.stallImprovement, 1e-3);
+  return ik;
+}
+
 struct TransitionPlanner::Impl {
   using PathFn = std::function<bool(double s, VecX& q)>;
 
@@ -81,7 +98,7 @@ struct TransitionPlanner::Impl {
         model(description.model),
         scene(s),
         p(parameters),
-        ik(ikp),
+        ik(tight(ikp)),
         acceptance(description, s, a),
         data(description.model),
         dataB(description.model),
@@ -96,6 +113,12 @@ struct TransitionPlanner::Impl {
 
   bool timeUp() const { return clock.seconds() > p.timeBudget; }
   const std::string& name(int k) const { return d.limbs[static_cast<std::size_t>(k)].name; }
+  // Limb k's joints of `source` into q.
+  void copyLimb(int k, const VecX& source, VecX& q) const {
+    LimbVector v;
+    chains[static_cast<std::size_t>(k)].get(source, v);
+    chains[static_cast<std::size_t>(k)].set(v, q);
+  }
 
   // The limb's contact frame onto `target` (IK from the limb's joints in q, root and other
   // limbs fixed; the kinematics of q must be in `data`). Position only for point contacts.
@@ -121,7 +144,7 @@ struct TransitionPlanner::Impl {
   bool holdContacts(const std::vector<LimbContact>& contacts, VecX& q, int& failed) {
     forwardKinematics(model, data, q);
     for (const LimbContact& c : contacts)
-      if (!reach(c.limb, c.X_WC, q)) {
+      if (!reach(c.limb, above(c, kHover), q)) {
         failed = c.limb;
         return false;
       }
@@ -129,13 +152,16 @@ struct TransitionPlanner::Impl {
   }
 
   // The acceptance rule at q with `contacts` held: limits, equilibrium, collisions.
-  bool valid(const VecX& q, const std::vector<LimbContact>& contacts) {
+  bool valid(const VecX& q, const std::vector<LimbContact>& contacts) { return valid(q, contacts, contacts); }
+  // The same with the contact zones of `zones` for the collision test (a limb lifting off or
+  // landing may touch its own surface inside its contact zone; it carries nothing).
+  bool valid(const VecX& q, const std::vector<LimbContact>& contacts, const std::vector<LimbContact>& zones) {
     if (!withinLimits(model, q, 1e-9)) {
       reason = "joint limits";
       return false;
     }
     acceptance.setConfiguration(q);
-    if (!acceptance.inEquilibrium(contacts, why, eq) || !acceptance.collisionFree(nullptr, contacts, why)) {
+    if (!acceptance.inEquilibrium(contacts, why, eq) || !acceptance.collisionFree(nullptr, zones, why)) {
       reason = describe(d, scene, why);
       return false;
     }
@@ -183,14 +209,16 @@ struct TransitionPlanner::Impl {
   // Samples of one phase at the fixed step (s in (0, 1]) appended to out.q, each checked with
   // `contacts` held (the last one with `last` when given: the landing contact made).
   bool samplePhase(const PathFn& f, MotionPhase phase, const std::vector<LimbContact>& contacts,
-                   const std::vector<LimbContact>* last, TransitionSamples& out) {
-    if (sampleSteps(f, phase, contacts, last, out)) return true;
+                   const std::vector<LimbContact>* last, TransitionSamples& out,
+                   const std::vector<LimbContact>* zones = nullptr) {
+    if (sampleSteps(f, phase, contacts, last, zones ? *zones : contacts, out)) return true;
     reason = std::string(toString(phase.kind)) + (phase.limb.empty() ? "" : " of " + phase.limb) + ": " + reason;
     return false;
   }
 
   bool sampleSteps(const PathFn& f, MotionPhase phase, const std::vector<LimbContact>& contacts,
-                   const std::vector<LimbContact>* last, TransitionSamples& out) {
+                   const std::vector<LimbContact>* last, const std::vector<LimbContact>& zones,
+                   TransitionSamples& out) {
     std::vector<double> gs, gt;
     const VecX start = out.q.back();
     if (!timeGrid(f, start, gs, gt)) {
@@ -214,7 +242,7 @@ struct TransitionPlanner::Impl {
         reason = "the path leaves the limbs' reach";
         return false;
       }
-      if (!valid(q, m == n && last ? *last : contacts)) return false;
+      if (!(m == n && last ? valid(q, *last) : valid(q, contacts, zones))) return false;
       out.q.push_back(q);
     }
     phase.end = static_cast<int>(out.q.size());
@@ -236,63 +264,88 @@ struct TransitionPlanner::Impl {
     return X;
   }
 
-  bool plan(const State& from, const State& to, int A, int B, TransitionSamples& out);
-  bool supportConfiguration(const State& from, const State& to, int A, int B, const std::vector<LimbContact>& H,
-                            std::vector<VecX>& candidates);
-  bool swingThrough(const VecX& qs, const State& from, const State& to, int A, int B, const std::vector<LimbContact>& H,
+  using Found = std::vector<std::pair<double, VecX>>;
+  void supportRoots(const State& from, const State& to, const std::vector<LimbContact>& H,
+                    const std::vector<LimbContact>& holding, const LimbContact* made, std::initializer_list<double> ts,
+                    Found& found);
+  bool swingThrough(const VecX& q2, const State& from, const State& to, int A, int B, const std::vector<LimbContact>& H,
                     TransitionSamples& out);
-  bool arc(int k, const Iso3& X0, const Iso3& X1, double apex, const std::vector<LimbContact>& H,
-           TransitionSamples& out);
-  bool jointSwing(int k, const VecX& target, const std::vector<LimbContact>& H, TransitionSamples& out);
+  bool swing(int k, const VecX& qa, const VecX& qb, const std::vector<LimbContact>& H,
+             const std::function<bool(double, VecX&)>& moveLimb, TransitionSamples& out);
+  std::function<bool(double, VecX&)> jointPath(int k, const VecX& a, const VecX& b) const;
+  bool step(int A, const LimbContact& broken, const LimbContact& made, const VecX& start, const VecX& q2,
+            const std::vector<LimbContact>& H, TransitionSamples& out);
+  bool throughRoots(const VecX& q1, const VecX& q2, const State& from, const State& to, int A, int B,
+                    const std::vector<LimbContact>& H, TransitionSamples& out);
+  bool plan(const State& from, const State& to, int A, int B, TransitionSamples& out);
+  // A shift: the root (and every joint) from qa to qb with `holding`'s contacts kept.
+  bool shift(const VecX& qa, const VecX& qb, const State& holding, int contactsOf, TransitionSamples& out) {
+    MotionPhase phase;
+    phase.kind = MotionPhaseKind::Shift;
+    phase.contactsOf = contactsOf;
+    for (const LimbContact& c : holding.contacts) phase.held.push_back(name(c.limb));
+    const PathFn f = [&](double s, VecX& q) {
+      interpolate(model, qa, qb, s, q);
+      int failed = -1;
+      return holdContacts(holding.contacts, q, failed);
+    };
+    return samplePhase(f, phase, holding.contacts, nullptr, out);
+  }
 };
 
-// Root placements where the contacts that stay (H) can carry the robot while A and B move:
-// along the segment from -> to (middle first), each shifted horizontally toward H's contacts
-// until the equilibrium on H holds; every contact of `from` kept there (IK), B's new contact
-// reachable. Best robustness first.
-bool TransitionPlanner::Impl::supportConfiguration(const State& from, const State& to, int A, int B,
-                                                   const std::vector<LimbContact>& H, std::vector<VecX>& candidates) {
-  (void)A;
-  std::vector<std::pair<double, VecX>> found;
+// Root placements where the contacts that stay (H) carry the robot: along the segment from ->
+// to at the fractions `ts`, each moved horizontally by the smallest fraction (0, 1/4, .., 5/4)
+// of the COM's offset from H's supporting contacts for which the equilibrium on H holds;
+// `holding` kept there (IK), and `made`'s approach reachable when given. Into `found` with
+// their robustness.
+void TransitionPlanner::Impl::supportRoots(const State& from, const State& to, const std::vector<LimbContact>& H,
+                                           const std::vector<LimbContact>& holding, const LimbContact* made,
+                                           std::initializer_list<double> ts, Found& found) {
   Vec3 target = Vec3::Zero();
-  for (const LimbContact& c : H) target += c.position();
-  target /= static_cast<double>(H.size());
-  const LimbContact* made = B >= 0 ? to.contact(B) : nullptr;
-  for (double t : {0.5, 0.25, 0.75, 0.0, 1.0}) {
+  double weight = 0;
+  for (const LimbContact& c : H) {  // contacts that carry weight (facing up) count most
+    const double w = 0.05 + std::max(0.0, c.normal().z());
+    target += w * c.position();
+    weight += w;
+  }
+  target /= weight;
+  int failed = -1;
+  for (double t : ts) {
     VecX q;
     interpolate(model, from.q, to.q, t, q);
-    int failed = -1;
-    for (int it = 0; it <= p.shiftIterations; ++it) {
-      if (!holdContacts(from.contacts, q, failed)) break;
+    // Warm starts: a limb that moves keeps its joints of the state where it is in contact.
+    if (to.broke >= 0) copyLimb(to.broke, from.q, q);
+    if (made) copyLimb(made->limb, to.q, q);
+    if (!holdContacts(holding, q, failed)) continue;
+    acceptance.setConfiguration(q);
+    const Eigen::Vector2d offset = (target - acceptance.centerOfMass()).head<2>();
+    const VecX base = q;
+    for (double alpha : {0.0, 0.25, 0.5, 0.75, 1.0, 1.25}) {  // the smallest move that balances
+      q = base;
+      q.head<2>() += alpha * offset;
+      if (alpha > 0 && !holdContacts(holding, q, failed)) break;  // the move loses a held contact
       acceptance.setConfiguration(q);
-      const Vec3 com = acceptance.centerOfMass();
-      const bool balanced = acceptance.inEquilibrium(H, why, eq);
-      if (balanced) {
-        VecX check = q;
-        if (!made || reach(B, above(*made, p.approach), check)) found.emplace_back(eq.robustness, q);
-        break;
-      }
-      Vec3 shift = target - com;
-      shift.z() = 0;
-      q.head<2>() += shift.head<2>();
+      if (!acceptance.inEquilibrium(H, why, eq)) continue;
+      VecX check = q;
+      forwardKinematics(model, data, check);
+      if (!made || reach(made->limb, above(*made, p.approach), check)) found.emplace_back(eq.robustness, q);
+      break;
     }
   }
-  std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  for (auto& f : found) candidates.push_back(std::move(f.second));
-  return !candidates.empty();
 }
 
-// The moving limb k from contact frame X0 to X1 (both `approach` above their surfaces) on an
-// arc raised by `apex` along world z, its contact frame's orientation slerped.
-bool TransitionPlanner::Impl::arc(int k, const Iso3& X0, const Iso3& X1, double apex, const std::vector<LimbContact>& H,
-                                  TransitionSamples& out) {
-  const Quat R0(X0.linear()), R1(X1.linear());
-  const PathFn f = [&, k](double s, VecX& q) {
-    Iso3 X = Iso3::Identity();
-    X.linear() = R0.slerp(s, R1).toRotationMatrix();
-    X.translation() = (1 - s) * X0.translation() + s * X1.translation() + 4 * s * (1 - s) * apex * Vec3::UnitZ();
-    forwardKinematics(model, data, q);
-    return reach(k, X, q);
+// A swing of limb k: the root goes from qa's to qb's (H held, every other joint linear) while
+// `moveLimb` places limb k at s (its joints of the previous sample as the warm start).
+bool TransitionPlanner::Impl::swing(int k, const VecX& qa, const VecX& qb, const std::vector<LimbContact>& H,
+                                    const std::function<bool(double, VecX&)>& moveLimb, TransitionSamples& out) {
+  const LimbChain& chain = chains[static_cast<std::size_t>(k)];
+  const PathFn f = [&](double s, VecX& q) {
+    LimbVector keep;
+    chain.get(q, keep);
+    interpolate(model, qa, qb, s, q);
+    chain.set(keep, q);
+    int failed = -1;
+    return holdContacts(H, q, failed) && moveLimb(s, q);
   };
   MotionPhase phase;
   phase.kind = MotionPhaseKind::Swing;
@@ -301,27 +354,44 @@ bool TransitionPlanner::Impl::arc(int k, const Iso3& X0, const Iso3& X1, double 
   return samplePhase(f, phase, H, nullptr, out);
 }
 
-// Limb k's joints interpolated from their value in the last sample to those of `target`.
-bool TransitionPlanner::Impl::jointSwing(int k, const VecX& target, const std::vector<LimbContact>& H,
-                                         TransitionSamples& out) {
-  const LimbChain& chain = chains[static_cast<std::size_t>(k)];
-  LimbVector a, b;
-  chain.get(out.q.back(), a);
-  chain.get(target, b);
-  const PathFn f = [&, a, b](double s, VecX& q) {
-    LimbVector v = a + s * (b - a);
-    chain.set(v, q);
+// Limb k's joints from their value in `a` to that in `b` (a joint-space swing step).
+std::function<bool(double, VecX&)> TransitionPlanner::Impl::jointPath(int k, const VecX& a, const VecX& b) const {
+  const LimbChain* chain = &chains[static_cast<std::size_t>(k)];
+  LimbVector va, vb;
+  chain->get(a, va);
+  chain->get(b, vb);
+  return [chain, va, vb](double s, VecX& q) {
+    chain->set(LimbVector(va + s * (vb - va)), q);
     return true;
   };
-  MotionPhase phase;
-  phase.kind = MotionPhaseKind::Swing;
-  phase.limb = name(k);
-  for (const LimbContact& c : H) phase.held.push_back(name(c.limb));
-  return samplePhase(f, phase, H, nullptr, out);
 }
 
-// From the support configuration qs: lift A, swing, land B (samples appended to out).
-bool TransitionPlanner::Impl::swingThrough(const VecX& qs, const State& from, const State& to, int A, int B,
+// A step of limb A: an arc from `approach` above its old contact to above the new one, the
+// root from `start`'s to q2's, the apex raised until the arc is clear.
+bool TransitionPlanner::Impl::step(int A, const LimbContact& broken, const LimbContact& made, const VecX& start,
+                                   const VecX& q2, const std::vector<LimbContact>& H, TransitionSamples& out) {
+  const Iso3 X0 = above(broken, p.approach), X1 = above(made, p.approach);
+  const Quat R0(X0.linear()), R1(X1.linear());
+  const std::size_t keep = out.q.size(), keepPhases = out.phases.size();
+  for (int i = 1; i <= p.swingApexes + 1; ++i) {
+    const double apex = i <= p.swingApexes ? p.swingHeight * i : 0.0;
+    out.q.resize(keep);
+    out.phases.resize(keepPhases);
+    const auto arcAt = [&, apex](double s, VecX& q) {
+      Iso3 X = Iso3::Identity();
+      X.linear() = R0.slerp(s, R1).toRotationMatrix();
+      X.translation() = (1 - s) * X0.translation() + s * X1.translation() + 4 * s * (1 - s) * apex * Vec3::UnitZ();
+      forwardKinematics(model, data, q);
+      return reach(A, X, q);
+    };
+    if (swing(A, start, q2, H, arcAt, out)) return true;
+    if (timeUp()) break;
+  }
+  return false;
+}
+
+// From the lift root q1 to the landing root q2: lift A, swing, land B (samples appended).
+bool TransitionPlanner::Impl::swingThrough(const VecX& q2, const State& from, const State& to, int A, int B,
                                            const std::vector<LimbContact>& H, TransitionSamples& out) {
   MotionPhase phase;
   for (const LimbContact& c : H) phase.held.push_back(name(c.limb));
@@ -334,94 +404,97 @@ bool TransitionPlanner::Impl::swingThrough(const VecX& qs, const State& from, co
       forwardKinematics(model, data, q);
       return reach(A, above(*broken, s * p.approach), q);
     };
-    if (!samplePhase(lift, phase, H, nullptr, out)) return false;
+    std::vector<LimbContact> withA = H;
+    withA.push_back(*broken);
+    if (!samplePhase(lift, phase, H, nullptr, out, &withA)) return false;
   }
+  const VecX start = out.q.back();
   if (broken && made && A == B) {
-    const std::size_t keep = out.q.size(), keepPhases = out.phases.size();
-    bool ok = false;
-    for (int i = 1; i <= p.swingApexes + 1 && !ok; ++i) {
-      const double apex = i <= p.swingApexes ? p.swingHeight * i : 0.0;
-      out.q.resize(keep);
-      out.phases.resize(keepPhases);
-      ok = arc(A, above(*broken, p.approach), above(*made, p.approach), apex, H, out);
-      if (timeUp()) break;
-    }
-    if (!ok) return false;
+    if (!step(A, *broken, *made, start, q2, H, out)) return false;
   } else {
-    if (broken && !jointSwing(A, to.q, H, out)) return false;  // to A's free posture
-    if (made) {
+    if (broken && !swing(A, start, q2, H, jointPath(A, start, to.q), out)) return false;  // to A's free posture
+    if (made) {  // B from its free posture to above its new contact
       VecX top = out.q.back();
       forwardKinematics(model, data, top);
       if (!reach(B, above(*made, p.approach), top)) {
         reason = "the new contact's approach is out of reach";
         return false;
       }
-      if (!jointSwing(B, top, H, out)) return false;
+      const VecX here = out.q.back();
+      if (!swing(B, here, here, H, jointPath(B, here, top), out)) return false;
     }
   }
-  (void)qs;
   if (made) {
     std::vector<LimbContact> withB = H;
     withB.push_back(*made);
     phase.kind = MotionPhaseKind::Land;
     phase.limb = name(B);
-    phase.contactsOf = 0;
     const PathFn land = [&](double s, VecX& q) {
       forwardKinematics(model, data, q);
       return reach(B, above(*made, (1 - s) * p.approach), q);
     };
-    if (!samplePhase(land, phase, H, &withB, out)) return false;
+    if (!samplePhase(land, phase, H, &withB, out, &withB)) return false;
   }
   return true;
 }
 
+// The whole transition through the lift root q1 and the landing root q2.
+bool TransitionPlanner::Impl::throughRoots(const VecX& q1, const VecX& q2, const State& from, const State& to, int A,
+                                           int B, const std::vector<LimbContact>& H, TransitionSamples& out) {
+  out.q.assign(1, from.q);
+  out.phases.clear();
+  if (!shift(from.q, q1, from, 0, out)) return false;
+  out.phases.front().begin = 0;
+  if (!swingThrough(q2, from, to, A, B, H, out)) return false;
+  const VecX landed = out.q.back();
+  const std::size_t land = out.phases.size() - 1;
+  if (!shift(landed, to.q, to, 1, out)) return false;
+  if (B >= 0) {  // the landed sample holds the new contact: the shift's, not the landing's
+    --out.phases[land].end;
+    --out.phases.back().begin;
+  }
+  out.q.back() = to.q;
+  return true;
+}
+
 bool TransitionPlanner::Impl::plan(const State& from, const State& to, int A, int B, TransitionSamples& out) {
-  auto shift = [&](const VecX& qa, const VecX& qb, const State& holding, int contactsOf) {
-    MotionPhase phase;
-    phase.kind = MotionPhaseKind::Shift;
-    phase.contactsOf = contactsOf;
-    for (const LimbContact& c : holding.contacts) phase.held.push_back(name(c.limb));
-    const PathFn f = [&](double s, VecX& q) {
-      interpolate(model, qa, qb, s, q);
-      int failed = -1;
-      return holdContacts(holding.contacts, q, failed);
-    };
-    return samplePhase(f, phase, holding.contacts, nullptr, out);
-  };
   out.q.assign(1, from.q);
   out.phases.clear();
   if (A < 0 && B < 0) {
-    if (!shift(from.q, to.q, from, 0)) return false;
+    if (!shift(from.q, to.q, from, 0, out)) return false;
     out.q.back() = to.q;
     out.phases.front().begin = 0;
     return true;
   }
-  std::vector<LimbContact> H = contactsWithout(from, A);
+  const std::vector<LimbContact> H = contactsWithout(from, A);
   if (H.empty()) {
-    reason = "no contact carries the robot while " + d.limbs[static_cast<std::size_t>(A)].name + " moves";
+    reason = "no contact carries the robot while " + name(A) + " moves";
     return false;
   }
-  std::vector<VecX> supports;
-  if (!supportConfiguration(from, to, A, B, H, supports)) {
-    reason = "no root where the contacts that stay carry the robot (" + reason + describe(d, scene, why) + ")";
+  Found lifts, lands;
+  if (A >= 0) supportRoots(from, to, H, from.contacts, nullptr, {0.5, 0.25, 0.0, 0.75, 1.0}, lifts);
+  if (B >= 0) supportRoots(from, to, H, H, to.contact(B), {0.5, 0.75, 1.0, 0.25, 0.0}, lands);
+  const auto byRobustness = [](const auto& a, const auto& b) { return a.first > b.first; };
+  std::stable_sort(lifts.begin(), lifts.end(), byRobustness);
+  std::stable_sort(lands.begin(), lands.end(), byRobustness);
+  if ((A >= 0 && lifts.empty()) || (B >= 0 && lands.empty())) {
+    reason = "no root where the contacts that stay carry the robot" +
+             (A >= 0 && lifts.empty() ? " with " + name(A) + " still in contact" : " and " + name(B) + " reaches") +
+             " (" + describe(d, scene, why) + ")";
     return false;
   }
-  for (const VecX& qs : supports) {
-    out.q.assign(1, from.q);
-    out.phases.clear();
-    if (!shift(from.q, qs, from, 0)) continue;
-    out.phases.front().begin = 0;
-    if (!swingThrough(qs, from, to, A, B, H, out)) continue;
-    const VecX landed = out.q.back();
-    const std::size_t land = out.phases.size() - 1;
-    if (!shift(landed, to.q, to, 1)) continue;
-    if (B >= 0) {  // the landed sample holds the new contact: the shift's, not the landing's
-      --out.phases[land].end;
-      --out.phases.back().begin;
+  if (A < 0) lifts = lands;
+  if (B < 0) lands = lifts;
+  constexpr std::size_t kPairs = 3;  // candidates of each root tried
+  std::string first;
+  for (std::size_t i = 0; i < std::min(kPairs, lifts.size()); ++i)
+    for (std::size_t j = 0; j < std::min(kPairs, lands.size()); ++j) {
+      if ((A < 0 || B < 0) && i != j) continue;  // one root only
+      if (throughRoots(lifts[i].second, lands[j].second, from, to, A, B, H, out)) return true;
+      if (first.empty()) first = reason;
+      if (timeUp()) break;
     }
-    out.q.back() = to.q;
-    return true;
-  }
+  reason = first;
   return false;
 }
 

@@ -23,6 +23,7 @@
 ///
 /// A ContactGenerator holds references to the (immutable, shared) robot description, scene
 /// and sample databases, and its own scratch: use one per thread.
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -78,6 +79,10 @@ struct ContactRequest {
   /// Root position of the previous state: EFORT's motion direction is root(q) - previous.
   bool hasPreviousRoot = false;
   Vec3 previousRoot = Vec3::Zero();
+  /// A further test of each candidate the acceptance rule passed (the sequence planner's test of
+  /// the whole candidate state and of its transition's motion, P3): false refuses the candidate
+  /// (ContactResult::refused) and the next one is tried. Null: none.
+  const std::function<bool(const VecX& configuration, const LimbContact& contact)>* alsoAccept = nullptr;
 };
 
 struct MaintainRequest {
@@ -98,6 +103,7 @@ struct ContactResult {
   double robustness = 0;          ///< success: r = k b0 (N)
   int candidates = 0;             ///< retrieved candidates
   int tried = 0;                  ///< candidates projected
+  int refused = 0;                ///< candidates the acceptance rule passed and ContactRequest::alsoAccept refused
   IkResult ik;                    ///< of the last projection
   ContactOutcomeCounts rejected;  ///< per-candidate rejection reasons of this call
   /// Failure: the last rejection of the furthest stage reached (the colliding pair, the IK
