@@ -91,6 +91,9 @@ struct TransitionPlanner::Impl {
   std::string reason;
   Stopwatch clock;
   std::vector<LimbContact> held;
+  std::vector<char> grips;  // per limb: a gripping point contact (setGrips)
+  std::vector<Quat> gripFrom, gripTo;
+  double gripBlend = 0;  // 0: gripFrom, 1: gripTo
 
   Impl(const RobotDescription& description, const Scene& s, const MotionParameters& parameters,
        const AcceptanceParameters& a, const IkParameters& ikp)
@@ -121,8 +124,9 @@ struct TransitionPlanner::Impl {
   }
 
   // The limb's contact frame onto `target` (IK from the limb's joints in q, root and other
-  // limbs fixed; the kinematics of q must be in `data`). Position only for point contacts.
-  bool reach(int k, const Iso3& target, VecX& q) {
+  // limbs fixed; the kinematics of q must be in `data`). Position only for point contacts,
+  // unless `pose`.
+  bool reach(int k, const Iso3& target, VecX& q, bool pose = false) {
     const auto L = static_cast<std::size_t>(k);
     LimbChain& chain = chains[L];
     chain.setBase(data.X_WJ[static_cast<std::size_t>(chain.parentJoint())]);
@@ -130,7 +134,7 @@ struct TransitionPlanner::Impl {
     chain.get(q, ql);
     IkTarget t;
     t.position = target.translation();
-    if (d.limbs[L].contactType == ContactType::Surface) {
+    if (pose || d.limbs[L].contactType == ContactType::Surface) {
       t.kind = IkTarget::Kind::Pose;
       t.rotation = target.linear();
     }
@@ -140,11 +144,46 @@ struct TransitionPlanner::Impl {
     return true;
   }
 
+  // The grips of a transition: a held point contact of a limb with six joints or more (a hand
+  // on a rail) keeps its effector's orientation too, that of the state it starts from, blended
+  // to that of the state it ends in during the last shift (gripBlend); a point contact of a
+  // shorter limb (a leg) only its position.
+  void setGrips(const State& from, const State& to) {
+    grips.assign(d.limbs.size(), 0);
+    gripFrom.assign(d.limbs.size(), Quat::Identity());
+    gripTo.assign(d.limbs.size(), Quat::Identity());
+    gripBlend = 0;
+    auto effector = [&](const VecX& q, int k) {
+      forwardKinematics(model, dataB, q);
+      LimbChain& chain = chains[static_cast<std::size_t>(k)];
+      chain.setBase(dataB.X_WJ[static_cast<std::size_t>(chain.parentJoint())]);
+      LimbVector ql;
+      chain.get(q, ql);
+      chain.update(ql);
+      return Quat(chain.X_WC().linear());
+    };
+    for (const State* s : {&from, &to})
+      for (const LimbContact& c : s->contacts) {
+        const auto L = static_cast<std::size_t>(c.limb);
+        if (c.type == ContactType::Surface || chains[L].size() < 6) continue;
+        grips[L] = 1;
+        gripFrom[L] = effector(from.contact(c.limb) ? from.q : to.q, c.limb);
+        gripTo[L] = effector(to.contact(c.limb) ? to.q : from.q, c.limb);
+      }
+  }
+
   // Every held contact kept (IK) at configuration q. False: the limb that cannot.
   bool holdContacts(const std::vector<LimbContact>& contacts, VecX& q, int& failed) {
     forwardKinematics(model, data, q);
     for (const LimbContact& c : contacts)
-      if (!reach(c.limb, above(c, kHover), q)) {
+      if (const auto L = static_cast<std::size_t>(c.limb); L < grips.size() && grips[L]) {
+        Iso3 X = above(c, kHover);
+        X.linear() = gripFrom[L].slerp(gripBlend, gripTo[L]).toRotationMatrix();
+        if (!reach(c.limb, X, q, true)) {
+          failed = c.limb;
+          return false;
+        }
+      } else if (!reach(c.limb, above(c, kHover), q)) {
         failed = c.limb;
         return false;
       }
@@ -265,6 +304,8 @@ struct TransitionPlanner::Impl {
   }
 
   using Found = std::vector<std::pair<double, VecX>>;
+  bool balancedRoot(const std::vector<LimbContact>& H, const std::vector<LimbContact>& holding, const LimbContact* made,
+                    const Vec3& target, VecX& q, Found& found);
   void supportRoots(const State& from, const State& to, const std::vector<LimbContact>& H,
                     const std::vector<LimbContact>& holding, const LimbContact* made, std::initializer_list<double> ts,
                     Found& found);
@@ -287,11 +328,39 @@ struct TransitionPlanner::Impl {
     const PathFn f = [&](double s, VecX& q) {
       interpolate(model, qa, qb, s, q);
       int failed = -1;
-      return holdContacts(holding.contacts, q, failed);
+      gripBlend = contactsOf == 1 ? s : 0.0;  // the last shift turns the grips to the next state's
+      const bool ok = holdContacts(holding.contacts, q, failed);
+      gripBlend = 0;
+      return ok;
     };
     return samplePhase(f, phase, holding.contacts, nullptr, out);
   }
 };
+
+// From q, the smallest horizontal move toward `target` (0, 1/4, .., 5/4 of the COM's offset)
+// for which H carries the robot with `holding` kept and `made`'s approach reachable: into
+// `found` with its robustness. False when there is none.
+bool TransitionPlanner::Impl::balancedRoot(const std::vector<LimbContact>& H, const std::vector<LimbContact>& holding,
+                                           const LimbContact* made, const Vec3& target, VecX& q, Found& found) {
+  int failed = -1;
+  if (!holdContacts(holding, q, failed)) return false;
+  acceptance.setConfiguration(q);
+  const Eigen::Vector2d offset = (target - acceptance.centerOfMass()).head<2>();
+  const VecX base = q;
+  for (double alpha : {0.0, 0.25, 0.5, 0.75, 1.0, 1.25}) {
+    q = base;
+    q.head<2>() += alpha * offset;
+    if (alpha > 0 && !holdContacts(holding, q, failed)) return false;  // the move loses a held contact
+    acceptance.setConfiguration(q);
+    if (!acceptance.inEquilibrium(H, why, eq)) continue;
+    VecX check = q;
+    forwardKinematics(model, data, check);
+    if (made && !reach(made->limb, above(*made, p.approach), check)) return false;
+    found.emplace_back(eq.robustness, q);
+    return true;
+  }
+  return false;
+}
 
 // Root placements where the contacts that stay (H) carry the robot: along the segment from ->
 // to at the fractions `ts`, each moved horizontally by the smallest fraction (0, 1/4, .., 5/4)
@@ -309,29 +378,16 @@ void TransitionPlanner::Impl::supportRoots(const State& from, const State& to, c
     weight += w;
   }
   target /= weight;
-  int failed = -1;
-  for (double t : ts) {
-    VecX q;
-    interpolate(model, from.q, to.q, t, q);
-    // Warm starts: a limb that moves keeps its joints of the state where it is in contact.
-    if (to.broke >= 0) copyLimb(to.broke, from.q, q);
-    if (made) copyLimb(made->limb, to.q, q);
-    if (!holdContacts(holding, q, failed)) continue;
-    acceptance.setConfiguration(q);
-    const Eigen::Vector2d offset = (target - acceptance.centerOfMass()).head<2>();
-    const VecX base = q;
-    for (double alpha : {0.0, 0.25, 0.5, 0.75, 1.0, 1.25}) {  // the smallest move that balances
-      q = base;
-      q.head<2>() += alpha * offset;
-      if (alpha > 0 && !holdContacts(holding, q, failed)) break;  // the move loses a held contact
-      acceptance.setConfiguration(q);
-      if (!acceptance.inEquilibrium(H, why, eq)) continue;
-      VecX check = q;
-      forwardKinematics(model, data, check);
-      if (!made || reach(made->limb, above(*made, p.approach), check)) found.emplace_back(eq.robustness, q);
-      break;
+  for (double t : ts)
+    for (double dz : {0.0, -0.04, -0.08, -0.12}) {  // a lower root reaches further out
+      VecX q;
+      interpolate(model, from.q, to.q, t, q);
+      if (model.hasFloatingBase()) q[2] += dz;
+      // Warm starts: a limb that moves keeps its joints of the state where it is in contact.
+      if (to.broke >= 0) copyLimb(to.broke, from.q, q);
+      if (made) copyLimb(made->limb, to.q, q);
+      if (balancedRoot(H, holding, made, target, q, found)) break;
     }
-  }
 }
 
 // A swing of limb k: the root goes from qa's to qb's (H held, every other joint linear) while
@@ -458,6 +514,7 @@ bool TransitionPlanner::Impl::throughRoots(const VecX& q1, const VecX& q2, const
 }
 
 bool TransitionPlanner::Impl::plan(const State& from, const State& to, int A, int B, TransitionSamples& out) {
+  setGrips(from, to);
   out.q.assign(1, from.q);
   out.phases.clear();
   if (A < 0 && B < 0) {
