@@ -31,32 +31,7 @@ namespace {
 
 using acyclic::test::dump;
 
-std::shared_ptr<const RobotDescription> robot(const std::string& name) { return test::scenarioRobot(name); }
-
-// HyQ on a flat floor (top at z = 0), walking `distance` forward from the standing posture.
-Problem hyqFlat(double distance, std::uint64_t seed) {
-  Problem p;
-  p.name = "hyq_flat_walk";
-  p.robot = robot("hyq");
-  auto scene = std::make_shared<Scene>();
-  scene->add(Obstacle::box("floor", Vec3(6, 4, 0.1), makeIso(Vec3(0, 0, -0.05))));
-  p.scene = scene;
-  for (int k = 0; k < 4; ++k) p.limbs.push_back(k);
-  for (const Limb& l : p.robot->limbs) p.heuristics.push_back(l.heuristic);
-  const double z = 0.59257;  // the standing posture's root height (hyq.yaml)
-  p.start = RootConfiguration(Vec3(0, 0, z), Quat::Identity());
-  p.goal = RootConfiguration(Vec3(distance, 0, z), Quat::Identity());
-  p.positionBounds = Eigen::AlignedBox3d(Vec3(-0.5, -0.5, 0.45), Vec3(distance + 0.5, 0.5, 0.7));
-  p.rpyLower = Vec3(-0.1, -0.1, -0.2);
-  p.rpyUpper = Vec3(0.1, 0.1, 0.2);
-  p.surfaceFilters = {};
-  p.parameters.scale = 1.0;
-  p.parameters.step = 0.15;  // the paper's 15 cm between postures
-  p.parameters.samples = 3000;
-  p.parameters.seed = seed;
-  p.parameters.timeLimit = 60;
-  return p;
-}
+Problem hyqFlat(double distance, std::uint64_t seed) { return test::hyqFlatProblem(distance, seed); }
 
 // data/problems/hrp2_stairs.yaml, built in code (scenario_problems.hpp).
 Problem hrp2Stairs(std::uint64_t seed) { return test::stairsProblem(seed); }
