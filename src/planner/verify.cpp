@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <set>
 
 #include "acyclic/core/error.hpp"
@@ -268,15 +269,20 @@ struct Verifier {
     report.violations.push_back({state, check, std::move(message)});
   }
 
-  // Joint limits.
-  void limits(int si, const PlanState& s) {
+  // Where a check sends its violations: the state's list, or the motion's (with the sample).
+  using Sink = std::function<void(const char* check, std::string message)>;
+  Sink toState(int si) {
+    return [this, si](const char* check, std::string message) { fail(si, check, std::move(message)); };
+  }
+
+  // Joint limits of q.
+  void limits(const VecX& q, const Sink& out) const {
     for (int j = 1; j < model.njoints(); ++j) {
       const Joint& jt = model.joint(j);
       if (jt.nq != 1) continue;
-      const double v = s.q[jt.idxQ];
+      const double v = q[jt.idxQ];
       if (v < jt.lower - o.limitTolerance || v > jt.upper + o.limitTolerance)
-        fail(si, "limits",
-             "joint " + jt.name + " = " + num(v) + " outside [" + num(jt.lower) + ", " + num(jt.upper) + "]");
+        out("limits", "joint " + jt.name + " = " + num(v) + " outside [" + num(jt.lower) + ", " + num(jt.upper) + "]");
     }
   }
 
@@ -337,6 +343,19 @@ struct Verifier {
     }
   }
 
+  // The effector (FK in data) on its contact: its contact point within tolerance of the
+  // placement and, for a surface contact, its normal along the contact normal (a point contact
+  // constrains the position only).
+  void effectorOnPatch(const Limb& limb, const PlanContact& c, const Sink& out) const {
+    const Iso3& X_WF = data.X_WF[static_cast<std::size_t>(limb.effectorFrame)];
+    const double d = (X_WF * limb.effectorOffset - c.placement.translation()).norm();
+    if (d > o.contactTolerance)
+      out("contact", c.limb + ": effector is " + num(d * 1e3) + " mm from its contact placement");
+    const double a = angleDeg(X_WF.linear() * limb.contactNormal, c.normal);
+    if (limb.contactType == ContactType::Surface && a > o.normalTolerance)
+      out("contact", c.limb + ": effector normal is " + num(a) + " deg from the contact normal");
+  }
+
   // Contacts: on a usable surface, aligned, matching FK; their equilibrium contact set and the
   // active contacts (for the contact-zone rule) as results.
   void contacts(int si, const PlanState& s, ContactSet& set, std::vector<ActiveContact>& active) {
@@ -350,16 +369,8 @@ struct Verifier {
       bool used = false;
       for (int u : problem.limbs) used |= (u == k);
       if (!used) fail(si, "contact", "limb " + c.limb + " is not one of the problem's limbs");
-      const Iso3& X_WF = data.X_WF[static_cast<std::size_t>(limb->effectorFrame)];
-      const Vec3 p = X_WF * limb->effectorOffset;
-      const Vec3 nEff = X_WF.linear() * limb->contactNormal;
       const Vec3 pc = c.placement.translation();
-      if ((p - pc).norm() > o.contactTolerance)
-        fail(si, "contact", c.limb + ": effector is " + num((p - pc).norm() * 1e3) + " mm from its contact placement");
-      // A point contact constrains the position only; a surface contact the orientation too.
-      if (limb->contactType == ContactType::Surface && angleDeg(nEff, c.normal) > o.normalTolerance)
-        fail(si, "contact",
-             c.limb + ": effector normal is " + num(angleDeg(nEff, c.normal)) + " deg from the contact normal");
+      effectorOnPatch(*limb, c, toState(si));
       if (angleDeg(c.placement.linear().col(2), c.normal) > o.normalTolerance)
         fail(si, "contact", c.limb + ": contact frame z is not the contact normal");
       if (!(c.friction > 0) || !std::isfinite(c.friction)) fail(si, "contact", c.limb + ": friction must be > 0");
@@ -375,40 +386,44 @@ struct Verifier {
   // Collisions with the scene under the contact-zone rule (docs/contact-generation.md,
   // "Contact acceptance"; checked here pair by pair, independently of the planner's kernel),
   // and self-collisions.
-  void collisions(int si, const std::vector<ActiveContact>& active) {
+  void collisions(const std::vector<ActiveContact>& active, const Sink& out) {
     for (int g = 0; g < robot.collision.ngeometries(); ++g) {
       const std::string failure = sceneCollision(robot, scene, collision, g, active);
-      if (!failure.empty()) fail(si, "collision", failure);
+      if (!failure.empty()) out("collision", failure);
     }
     SelfCollisionResult sres;
     selfCollision(model, robot.collision, collision, SelfCollisionRequest{}, sres);
     if (sres.collision)
-      fail(si, "self-collision",
-           robot.collision.geometry(sres.first).name + " collides with " + robot.collision.geometry(sres.second).name);
+      out("self-collision",
+          robot.collision.geometry(sres.first).name + " collides with " + robot.collision.geometry(sres.second).name);
   }
 
-  // Equilibrium, from scratch with CLP.
-  void equilibrium(int si, const PlanState& s, const ContactSet& set) {
-    const Vec3 com = centerOfMass(model, data);
-    if ((com - s.com).norm() > 1e-6) fail(si, "equilibrium", "the state's COM is not the COM of its configuration");
+  // Equilibrium at the COM of the configuration in data, from scratch with CLP, on the
+  // contacts last given to lp.setContacts (`set`, which tells whether there is any).
+  void equilibrium(const ContactSet& set, const Sink& out) {
     if (set.empty()) {
-      fail(si, "equilibrium", "no contact: the robot cannot be in static equilibrium");
+      out("equilibrium", "no contact: the robot cannot be in static equilibrium");
       return;
     }
-    lp.setContacts(set);
     EquilibriumRequest ereq;
-    ereq.com = com;
+    ereq.com = centerOfMass(model, data);
     ereq.mass = model.totalMass();
     ereq.backend = EquilibriumBackend::Clp;
     const EquilibriumResult eres = lp.solve(ereq);
     if (!eres.equilibrium)
-      fail(si, "equilibrium",
-           std::string("not in static equilibrium (LP ") + toString(eres.status) + ", r = " + num(eres.robustness) +
-               " N)");
+      out("equilibrium", std::string("not in static equilibrium (LP ") + toString(eres.status) +
+                             ", r = " + num(eres.robustness) + " N)");
     else if (eres.robustness < problem.parameters.robustness - o.equilibriumTolerance)
-      fail(si, "equilibrium",
-           "robustness r = " + num(eres.robustness) + " N below the threshold " + num(problem.parameters.robustness) +
-               " N");
+      out("equilibrium", "robustness r = " + num(eres.robustness) + " N below the threshold " +
+                             num(problem.parameters.robustness) + " N");
+  }
+
+  // A state's equilibrium: its COM is that of its configuration, and the LP on its contacts.
+  void equilibrium(int si, const PlanState& s, const ContactSet& set) {
+    if ((centerOfMass(model, data) - s.com).norm() > 1e-6)
+      fail(si, "equilibrium", "the state's COM is not the COM of its configuration");
+    if (!set.empty()) lp.setContacts(set);
+    equilibrium(set, toState(si));
   }
 
   // Transition from the previous state: at most one contact broken and one created, as the
@@ -452,14 +467,14 @@ struct Verifier {
           "configuration has " + std::to_string(s.q.size()) + " finite values, expected " + std::to_string(model.nq()));
       return;
     }
-    limits(si, s);
+    limits(s.q, toState(si));
     forwardKinematics(model, data, s.q);
     collision.update(model, robot.collision, data);
     root(i, s);
     ContactSet set;
     std::vector<ActiveContact> active;
     contacts(si, s, set, active);
-    collisions(si, active);
+    collisions(active, toState(si));
     equilibrium(si, s, set);
     if (i > 0) transition(si, plan.states[i - 1], s);
   }
