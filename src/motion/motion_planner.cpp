@@ -23,6 +23,10 @@ void appendTransition(Motion& motion, const TransitionSamples& samples, int from
     phase.contactsOf = phase.contactsOf == 0 ? t.from : t.to;
     t.phases.push_back(std::move(phase));
   }
+  // The samples' phases cover every sample of the transition, its last one included; in the
+  // motion that sample is owned by the next transition's first phase (or, for the last
+  // transition, by the motion's rule for its final sample): phases cover [begin, end).
+  if (!t.phases.empty()) t.phases.back().end = std::min(t.phases.back().end, t.end);
   motion.transitions.push_back(std::move(t));
 }
 

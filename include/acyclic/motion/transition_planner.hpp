@@ -58,7 +58,8 @@ class TransitionPlanner {
 };
 
 /// A transition's samples appended to a whole motion (its first sample is the motion's last
-/// when the motion is not empty); `from` is the transition's first state index.
+/// when the motion is not empty); `from` is the transition's first state index. Its phases
+/// cover [begin, end) of the motion (TransitionSamples' cover every sample, the last one too).
 void appendTransition(Motion& motion, const TransitionSamples& samples, int from);
 
 /// P3 for P2: plans every transition P2 proposes (check) and remembers the motions, so that
