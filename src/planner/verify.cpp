@@ -223,6 +223,15 @@ std::string sceneCollision(const RobotDescription& robot, const Scene& scene, co
   }
   return "";
 }
+
+// A plan contact into an equilibrium contact set: the sole's rectangle or the point.
+void addToSet(const Limb& limb, const PlanContact& c, ContactSet& set) {
+  if (limb.contactType == ContactType::Surface)
+    set.addSurface(c.placement, 0.5 * limb.soleSize.x(), 0.5 * limb.soleSize.y(), c.friction);
+  else
+    set.addPoint(c.placement.translation(), c.normal, c.friction);
+}
+
 // What a plan names must exist in its problem: every contact's obstacle is an obstacle of the
 // scene (with the edits the plan was made after applied). Checked before anything else.
 void checkReferences(const Problem& problem, const Plan& plan, VerifyReport& report) {
@@ -369,16 +378,12 @@ struct Verifier {
       bool used = false;
       for (int u : problem.limbs) used |= (u == k);
       if (!used) fail(si, "contact", "limb " + c.limb + " is not one of the problem's limbs");
-      const Vec3 pc = c.placement.translation();
       effectorOnPatch(*limb, c, toState(si));
       if (angleDeg(c.placement.linear().col(2), c.normal) > o.normalTolerance)
         fail(si, "contact", c.limb + ": contact frame z is not the contact normal");
       if (!(c.friction > 0) || !std::isfinite(c.friction)) fail(si, "contact", c.limb + ": friction must be > 0");
       support(si, c, *limb);
-      if (limb->contactType == ContactType::Surface)
-        set.addSurface(c.placement, 0.5 * limb->soleSize.x(), 0.5 * limb->soleSize.y(), c.friction);
-      else
-        set.addPoint(pc, c.normal, c.friction);
+      addToSet(*limb, c, set);
       active.push_back({k, c});
     }
   }
@@ -480,6 +485,300 @@ struct Verifier {
   }
 };
 
+// The checks of the plan's motion (docs/plan-format.md, "acyclic verify"): its structure
+// against the states first (transitions, sample ranges, phases, held contacts), then every
+// sample with the contacts its phase holds and every step between two consecutive samples.
+// Every violation has the check "motion"; the first VerifyReport::kMaxMotionListed are listed.
+struct MotionVerifier {
+  // A phase as its samples are checked: its held contacts (patches of state contacts_of), the
+  // contact zones of the collision test (the held contacts, and the moving limb's own patch
+  // during a lift or a landing: it may touch it, carrying no force) and its equilibrium set.
+  struct Phase {
+    int state = -1;     // the transition's `to` state: the state of the violations
+    std::string label;  // "transition 3 -> 4, swing of rleg"
+    std::vector<ActiveContact> held, zones;
+    ContactSet set;
+  };
+  static constexpr int kUnowned = -1;      // owner of a sample no phase owns
+  static constexpr int kUncheckable = -2;  // owner of a sample whose phase names what is not there
+
+  Verifier& v;
+  const Motion& motion;
+  const int samples, states;
+  std::vector<Phase> phases;
+  std::vector<int> owner;        // per sample: index in phases, or kUnowned / kUncheckable
+  std::vector<char> wellFormed;  // per sample: nq finite values
+  std::vector<double> radius;    // per body: largest distance of its geometry from its origin, -1: none
+  RobotData previous;            // kinematics of the previous sample
+  int lpPhase = -1;              // the phase whose contacts the LP holds
+
+  explicit MotionVerifier(Verifier& verifier)
+      : v(verifier),
+        motion(verifier.plan.motion),
+        samples(static_cast<int>(motion.q.size())),
+        states(static_cast<int>(verifier.plan.states.size())),
+        owner(motion.q.size(), kUnowned),
+        wellFormed(motion.q.size(), 0),
+        radius(static_cast<std::size_t>(verifier.model.njoints()), -1.0),
+        previous(verifier.model) {
+    for (int g = 0; g < v.robot.collision.ngeometries(); ++g) {
+      const RobotGeometry& geo = v.robot.collision.geometry(g);
+      double& r = radius[static_cast<std::size_t>(geo.joint)];
+      r = std::max(r, 0.0);
+      for (const Vec3& p : geo.mesh.vertices) r = std::max(r, (geo.X_JG * p).norm());
+    }
+  }
+
+  void fail(int state, std::string message) {
+    if (++v.report.motionViolations <= VerifyReport::kMaxMotionListed) v.fail(state, "motion", std::move(message));
+  }
+  bool isState(int s) const { return s >= 0 && s < states; }
+  const VecX& q(int k) const { return motion.q[static_cast<std::size_t>(k)]; }
+  static std::string name(const TransitionMotion& tm) {
+    return "transition " + std::to_string(tm.from) + " -> " + std::to_string(tm.to);
+  }
+  static std::string name(const MotionPhase& ph) {
+    return std::string(toString(ph.kind)) + (ph.limb.empty() ? "" : " of " + ph.limb);
+  }
+  int stateOf(const TransitionMotion& tm) const { return isState(tm.to) ? tm.to : -1; }
+  // "sample 57 (t = 2.28 s, transition 3 -> 4, swing of rleg)"
+  std::string where(int k) const {
+    const int ph = owner[static_cast<std::size_t>(k)];
+    return "sample " + std::to_string(k) + " (t = " + num(k * motion.dt, "%.2f") + " s" +
+           (ph >= 0 ? ", " + phases[static_cast<std::size_t>(ph)].label : std::string()) + ")";
+  }
+
+  // Every sample: the robot's nq values, all finite.
+  void sampleShapes() {
+    for (int k = 0; k < samples; ++k) {
+      const bool sized = q(k).size() == v.model.nq();
+      wellFormed[static_cast<std::size_t>(k)] = sized && q(k).allFinite();
+      if (!sized)
+        fail(-1, "sample " + std::to_string(k) + " has " + std::to_string(q(k).size()) + " values, expected " +
+                     std::to_string(v.model.nq()));
+      else if (!q(k).allFinite())
+        fail(-1, "sample " + std::to_string(k) + " has a value that is not finite");
+    }
+  }
+
+  // Sample k (the transition's `which` sample) is state s's configuration, 1e-6 per entry.
+  void sameAs(const TransitionMotion& tm, int k, const char* which, int s) {
+    const VecX& qs = v.plan.states[static_cast<std::size_t>(s)].q;
+    if (!wellFormed[static_cast<std::size_t>(k)] || qs.size() != q(k).size()) return;  // reported already
+    Eigen::Index i = 0;
+    const double d = (q(k) - qs).cwiseAbs().maxCoeff(&i);
+    if (d > 1e-6)
+      fail(stateOf(tm), name(tm) + ": its " + which + " sample " + std::to_string(k) + " is not state " +
+                            std::to_string(s) + "'s configuration (" + v.model.qName(static_cast<int>(i)) +
+                            " differs by " + num(d) + ")");
+  }
+
+  // The contact of `limb` in state s appended to `out`; false (reported) when s has none.
+  bool contactOf(const std::string& limb, int s, std::vector<ActiveContact>& out, int state, const std::string& where,
+                 const char* role) {
+    int k = -1;
+    if (!findLimb(v.robot, limb, &k)) {
+      fail(state, where + ": " + role + " '" + quoteCapped(limb, 100) + "' is not a limb of the robot");
+      return false;
+    }
+    for (const PlanContact& c : v.plan.states[static_cast<std::size_t>(s)].contacts)
+      if (c.limb == limb) {
+        out.push_back({k, c});
+        return true;
+      }
+    fail(state, where + ": " + role + " " + limb + " is not a contact of state " + std::to_string(s));
+    return false;
+  }
+
+  // A phase's held contacts, zones and contact set: its index in phases, or kUncheckable
+  // (reported) when it names a state or a contact that is not there.
+  int resolve(const TransitionMotion& tm, const MotionPhase& ph) {
+    Phase out;
+    out.state = stateOf(tm);
+    out.label = name(tm) + ", " + name(ph);
+    if ((ph.contactsOf != tm.from && ph.contactsOf != tm.to) || !isState(ph.contactsOf)) {
+      fail(out.state, out.label + ": contacts_of " + std::to_string(ph.contactsOf) +
+                          " is neither the transition's from nor its to state");
+      return kUncheckable;
+    }
+    bool ok = true;
+    for (const std::string& limb : ph.held)
+      ok &= contactOf(limb, ph.contactsOf, out.held, out.state, out.label, "held limb");
+    out.zones = out.held;
+    if (ph.kind == MotionPhaseKind::Lift || ph.kind == MotionPhaseKind::Land)
+      ok &= contactOf(ph.limb, ph.kind == MotionPhaseKind::Lift ? tm.from : tm.to, out.zones, out.state, out.label,
+                      "moving limb");
+    if (!ok) return kUncheckable;
+    for (const ActiveContact& a : out.held)
+      addToSet(v.robot.limbs[static_cast<std::size_t>(a.limb)], a.contact, out.set);
+    phases.push_back(std::move(out));
+    return static_cast<int>(phases.size()) - 1;
+  }
+
+  // The phases of transition t: in order, covering [begin, end), each given its samples (the
+  // last phase of the last transition also the motion's final sample).
+  void phasesOf(std::size_t t) {
+    const TransitionMotion& tm = motion.transitions[t];
+    const bool known = isState(tm.from) && isState(tm.to);  // else reported by the caller
+    const bool lastTransition = t + 1 == motion.transitions.size();
+    int cursor = tm.begin;
+    for (std::size_t p = 0; p < tm.phases.size(); ++p) {
+      const MotionPhase& ph = tm.phases[p];
+      if (ph.begin != cursor || ph.end < ph.begin || ph.end > tm.end) {
+        fail(stateOf(tm), name(tm) + ": phase " + std::to_string(p) + " (" + name(ph) + ") owns samples [" +
+                              std::to_string(ph.begin) + ", " + std::to_string(ph.end) + "), expected [" +
+                              std::to_string(cursor) + ", ...) within [" + std::to_string(tm.begin) + ", " +
+                              std::to_string(tm.end) + ")");
+        return;
+      }
+      cursor = ph.end;
+      const int index = known ? resolve(tm, ph) : kUncheckable;
+      const bool final = lastTransition && p + 1 == tm.phases.size() && ph.end == samples - 1;
+      for (int k = ph.begin; k < ph.end + (final ? 1 : 0); ++k) owner[static_cast<std::size_t>(k)] = index;
+    }
+    if (cursor != tm.end)
+      fail(stateOf(tm), name(tm) + ": its phases cover samples [" + std::to_string(tm.begin) + ", " +
+                            std::to_string(cursor) + "), not [" + std::to_string(tm.begin) + ", " +
+                            std::to_string(tm.end) + ")");
+  }
+
+  // One transition: the states it joins, its sample range (contiguous with the previous
+  // transition's), its boundary samples equal to the states' configurations, its phases.
+  void transition(std::size_t t) {
+    const TransitionMotion& tm = motion.transitions[t];
+    const int ti = static_cast<int>(t);
+    if (tm.from != ti || tm.to != ti + 1)
+      fail(-1, "transition " + std::to_string(t) + " is " + std::to_string(tm.from) + " -> " + std::to_string(tm.to) +
+                   ", expected " + std::to_string(t) + " -> " + std::to_string(t + 1));
+    if (!(tm.begin >= 0 && tm.begin < tm.end && tm.end < samples)) {
+      fail(stateOf(tm), name(tm) + ": samples [" + std::to_string(tm.begin) + ", " + std::to_string(tm.end) +
+                            "] are not a range of the motion's " + std::to_string(samples) + " samples");
+      return;
+    }
+    const int previousEnd = t == 0 ? 0 : motion.transitions[t - 1].end;
+    if (tm.begin != previousEnd)
+      fail(stateOf(tm), name(tm) + " begins at sample " + std::to_string(tm.begin) + ", expected " +
+                            std::to_string(previousEnd) +
+                            (t == 0 ? " (the motion's first)" : " (where the previous transition ends)"));
+    if (t + 1 == motion.transitions.size() && tm.end != samples - 1)
+      fail(stateOf(tm), name(tm) + ", the last, ends at sample " + std::to_string(tm.end) +
+                            ", not at the motion's last (" + std::to_string(samples - 1) + ")");
+    if (isState(tm.from)) sameAs(tm, tm.begin, "first", tm.from);
+    if (isState(tm.to)) sameAs(tm, tm.end, "last", tm.to);
+    phasesOf(t);
+  }
+
+  // The transitions: one per pair of consecutive states (at most that many for a plan that is
+  // not solved); a motion without any is the single state's configuration.
+  void structure() {
+    if (!(motion.dt > 0) || !std::isfinite(motion.dt))
+      fail(-1, "time step dt = " + num(motion.dt) + " s, expected a finite dt > 0");
+    const int n = static_cast<int>(motion.transitions.size());
+    const bool solved = v.plan.status == PlanStatus::Solved;
+    if (solved ? n != states - 1 : n > states - 1)
+      fail(-1, "the motion has " + std::to_string(n) + " transitions for " + std::to_string(states) +
+                   " states, expected " + std::to_string(states - 1) + " (one per pair of consecutive states)");
+    if (n == 0 && states == 1 && samples == 1) {
+      TransitionMotion alone;
+      alone.to = 0;
+      sameAs(alone, 0, "only", 0);
+      owner[0] = kUncheckable;  // state 0 itself, checked as a state
+    }
+    for (std::size_t t = 0; t < motion.transitions.size(); ++t) transition(t);
+    for (int k = 0; k < samples;) {  // samples no phase owns, one line per run
+      int e = k;
+      while (e < samples && owner[static_cast<std::size_t>(e)] == kUnowned) ++e;
+      if (e > k)
+        fail(-1, (e == k + 1 ? "sample " + std::to_string(k) + " is"
+                             : "samples " + std::to_string(k) + ".." + std::to_string(e - 1) + " are") +
+                     " owned by no phase");
+      k = std::max(e, k + 1);
+    }
+  }
+
+  // Sample k (kinematics in v.data) with the contacts its phase holds: every held effector on
+  // its patch, collisions under the contact zones, self-collision, equilibrium on the held
+  // contacts.
+  void held(int ph, const Verifier::Sink& out) {
+    const Phase& p = phases[static_cast<std::size_t>(ph)];
+    for (const ActiveContact& a : p.held)
+      v.effectorOnPatch(v.robot.limbs[static_cast<std::size_t>(a.limb)], a.contact, out);
+    v.collision.update(v.model, v.robot.collision, v.data);
+    v.collisions(p.zones, out);
+    if (lpPhase != ph && !p.set.empty()) {
+      v.lp.setContacts(p.set);
+      lpPhase = ph;
+    }
+    v.equilibrium(p.set, out);
+  }
+
+  // From the previous sample (kinematics in `previous`) to this one (in v.data): no point of
+  // the collision geometry moves more than motionStep (per body |o1 - o0| + angle r_b), no
+  // joint faster than its velocity limit.
+  void step(int k, const Verifier::Sink& out) {
+    double worst = 0;
+    int body = -1;
+    for (std::size_t j = 0; j < radius.size(); ++j) {
+      if (radius[j] < 0) continue;
+      const Iso3 &a = previous.X_WJ[j], &b = v.data.X_WJ[j];
+      const double d =
+          (b.translation() - a.translation()).norm() + Quat(a.linear()).angularDistance(Quat(b.linear())) * radius[j];
+      if (d > worst) worst = d, body = static_cast<int>(j);
+    }
+    if (worst > v.o.motionStep && body >= 0) {
+      const int frame = v.model.joint(body).childFrame;
+      out("step", "a point of " + (frame >= 0 ? "link " + v.model.frame(frame).name : v.model.joint(body).name) +
+                      " moves up to " + num(worst * 100, "%.2f") + " cm from sample " + std::to_string(k - 1) +
+                      " (at most " + num(v.o.motionStep * 100, "%.2f") + " cm)");
+    }
+    if (!(motion.dt > 0) || !std::isfinite(motion.dt)) return;
+    for (int j = 1; j < v.model.njoints(); ++j) {
+      const Joint& jt = v.model.joint(j);
+      if (jt.nq != 1 || !std::isfinite(jt.velocityLimit)) continue;
+      const double speed = std::abs(q(k)[jt.idxQ] - q(k - 1)[jt.idxQ]) / motion.dt;
+      const char* unit = jt.type == JointType::Prismatic ? " m/s" : " rad/s";
+      if (speed > jt.velocityLimit * (1 + 1e-9))
+        out("velocity", "joint " + jt.name + " moves at " + num(speed) + unit + " from sample " +
+                            std::to_string(k - 1) + ", above its limit " + num(jt.velocityLimit) + unit);
+    }
+  }
+
+  // Every sample: one FK, its checks, the step from the previous one.
+  void sampleChecks() {
+    bool havePrevious = false;
+    for (int k = 0; k < samples; ++k) {
+      if (!wellFormed[static_cast<std::size_t>(k)]) {
+        havePrevious = false;
+        continue;
+      }
+      const int ph = owner[static_cast<std::size_t>(k)];
+      const int state = ph >= 0 ? phases[static_cast<std::size_t>(ph)].state : -1;
+      const Verifier::Sink out = [&](const char* check, std::string message) {
+        fail(state, where(k) + ": " + check + ": " + message);
+      };
+      forwardKinematics(v.model, v.data, q(k));
+      v.limits(q(k), out);
+      if (ph >= 0) held(ph, out);
+      if (havePrevious) step(k, out);
+      std::swap(v.data, previous);
+      havePrevious = true;
+    }
+  }
+
+  void run() {
+    v.report.motionSamples = samples;
+    v.report.motionDuration = motion.duration();
+    sampleShapes();
+    structure();
+    sampleChecks();
+    const int unlisted = v.report.motionViolations - VerifyReport::kMaxMotionListed;
+    if (unlisted > 0)
+      v.fail(-1, "motion",
+             std::to_string(unlisted) + " more motion violation" + (unlisted > 1 ? "s" : "") + " (the first " +
+                 std::to_string(VerifyReport::kMaxMotionListed) + " are listed)");
+  }
+};
+
 }  // namespace
 
 VerifyReport verifyPlan(const Problem& problem, const Plan& plan, const VerifyOptions& o) {
@@ -494,6 +793,7 @@ VerifyReport verifyPlan(const Problem& problem, const Plan& plan, const VerifyOp
   checkReferences(problem, plan, report);
   Verifier v(problem, plan, o, report);
   for (std::size_t i = 0; i < plan.states.size(); ++i) v.state(i);
+  if (!plan.motion.q.empty() || !plan.motion.transitions.empty()) MotionVerifier(v).run();
   return report;
 }
 

@@ -12,7 +12,13 @@
 ///  - every state in static equilibrium with r >= the problem's robustness threshold;
 ///  - between consecutive states at most one contact broken and one created (the same limb may
 ///    do both), maintained contacts unmoved, and the broke/made fields telling the truth;
-///  - the root continuous along the guide, from the start to the goal.
+///  - the root continuous along the guide, from the start to the goal;
+///  - the motion (Plan::motion, when there is one): one transition per pair of consecutive
+///    states, joining their configurations; every sample within joint limits, its held
+///    contacts on their patches, collision-free under their contact zones (and the moving
+///    limb's own during a lift or a landing), in robust static equilibrium on them; no point of
+///    the robot's geometry moving more than VerifyOptions::motionStep between two samples and
+///    every joint within its velocity limit.
 #include <string>
 #include <vector>
 
@@ -33,19 +39,35 @@ struct VerifyOptions {
   double limitTolerance = 1e-6;        ///< rad or m beyond a joint limit
   double rootTolerance = 1e-3;         ///< weighted distance: root to the guide, first to start, last to goal
   double equilibriumTolerance = 1e-6;  ///< N below the robustness threshold still accepted
+  /// m: the largest displacement of a point of the robot's collision geometry between two
+  /// consecutive motion samples (bounded per body by |o1 - o0| + angle(R0, R1) r_b, r_b the
+  /// largest distance of the body's geometry from its origin).
+  double motionStep = 0.01;
 };
 
 struct Violation {
-  int state = -1;  ///< state index (-1: the plan as a whole)
-  std::string
-      check;  ///< "limits", "collision", "self-collision", "contact", "equilibrium", "transition", "root", "plan"
+  int state = -1;     ///< state index (-1: the plan as a whole)
+  std::string check;  ///< "limits", "collision", "self-collision", "contact", "equilibrium", "transition", "root",
+                      ///< "plan", "motion"
   std::string message;
 };
 
 struct VerifyReport {
+  /// Every violation of the states; of the motion's (check "motion"), the first
+  /// kMaxMotionListed, then one line with the count of the others.
   std::vector<Violation> violations;
   int statesChecked = 0;
+  int motionSamples = 0;      ///< samples of the plan's motion (0: none)
+  double motionDuration = 0;  ///< s
+  int motionViolations = 0;   ///< all of them, listed or not
+  static constexpr int kMaxMotionListed = 20;
   bool ok() const { return violations.empty(); }
+  /// Violations in all: the states' and every motion violation, listed or not.
+  std::size_t count() const {
+    std::size_t n = static_cast<std::size_t>(motionViolations);
+    for (const Violation& v : violations) n += v.check != "motion";
+    return n;
+  }
 };
 
 /// Checks `plan` against `problem`. Never throws on a bad plan (every problem is a violation);
