@@ -76,7 +76,7 @@ Json runRecord(const PlanResult& r, std::uint64_t seed, const VerifyReport* veri
     rec["valid"] = verified->ok();
     if (!verified->ok()) {
       const Violation& first = verified->violations.front();
-      rec["violations"] = verified->violations.size();
+      rec["violations"] = verified->count();
       rec["first_violation"] = "state " + std::to_string(first.state) + ": " + first.check + ": " + first.message;
     }
   }

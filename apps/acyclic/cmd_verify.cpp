@@ -1,8 +1,8 @@
 // `acyclic verify PROBLEM.yaml PLAN.json`: re-checks a plan independently of the planner
 // (planner/verify.hpp). Exit 0 when every check passes and the plan reaches the goal (status
-// "solved"), 1 when any check fails (each printed with its state index) or when a valid plan is
-// incomplete (another status; --allow-partial accepts it), 2 on bad input (unreadable files, a
-// plan for another robot).
+// "solved"), 1 when any check fails (each printed with its state index; the motion's, at most
+// the first 20, with their sample) or when a valid plan is incomplete (another status;
+// --allow-partial accepts it), 2 on bad input (unreadable files, a plan for another robot).
 #include <cstdio>
 
 #include "acyclic/core/error.hpp"
@@ -31,6 +31,10 @@ void registerVerify(CLI::App& app, Runner& run) {
                   "degrees: a sole corner's supporting triangle vs the contact normal (the contact model's bound)")
       ->capture_default_str()
       ->check(FinitePositive(90.0));
+  sub->add_option("--motion-step", options.motionStep,
+                  "m: the most a point of the robot may move between two motion samples")
+      ->capture_default_str()
+      ->check(FinitePositive(1.0));
   sub->add_flag("-q,--quiet", quiet, "Print nothing; the exit code tells");
   static bool allowPartial = false;
   sub->add_flag("--allow-partial", allowPartial,
@@ -71,8 +75,11 @@ void registerVerify(CLI::App& app, Runner& run) {
           else
             std::printf("plan: %s: %s\n", v.check.c_str(), v.message.c_str());
         }
-        std::printf("%s: %d states, %zu violations: %s\n", planFile.c_str(), report.statesChecked,
-                    report.violations.size(), verdict.c_str());
+        if (report.motionSamples > 0 || !plan.motion.transitions.empty())
+          std::printf("motion: %d samples, %.2f s, %d violations\n", report.motionSamples, report.motionDuration,
+                      report.motionViolations);
+        std::printf("%s: %d states, %zu violations: %s\n", planFile.c_str(), report.statesChecked, report.count(),
+                    verdict.c_str());
       }
       return report.ok() && (complete || allowPartial) ? 0 : 1;
     };
