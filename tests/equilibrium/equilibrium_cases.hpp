@@ -79,14 +79,16 @@ inline std::vector<EqCase> loadSharedCases(const std::string& path) {
 /// A random stance. group: "point1".."point4" (90 kg quadruped feet, normals within 40 deg
 /// of vertical), "hum_feet" (58 kg, two 0.24 x 0.14 soles), "hum_hand" (+ a hand on a wall).
 /// The COM is above the feet, sometimes outside their hull, so both verdicts occur.
+/// A unit normal tilted from +z by up to maxDeg degrees, in a uniformly random direction.
+inline Vec3 tiltedNormal(Rng& rng, double maxDeg) {
+  const double a = rng.uniform(0, maxDeg * M_PI / 180.0), phi = rng.uniform(0, 2 * M_PI);
+  return Vec3(std::sin(a) * std::cos(phi), std::sin(a) * std::sin(phi), std::cos(a));
+}
+
 inline EqCase randomCase(Rng& rng, const std::string& group, double mu = 0.5) {
   EqCase e;
   e.group = group;
   e.mu = mu;
-  auto tiltedNormal = [&](double maxDeg) {
-    const double a = rng.uniform(0, maxDeg * M_PI / 180.0), phi = rng.uniform(0, 2 * M_PI);
-    return Vec3(std::sin(a) * std::cos(phi), std::sin(a) * std::sin(phi), std::cos(a));
-  };
   Vec3 lo(1e9, 1e9, 0), hi(-1e9, -1e9, 0);
   auto grow = [&](const Vec3& p) { lo = lo.cwiseMin(p), hi = hi.cwiseMax(p); };
   if (group.rfind("point", 0) == 0) {
@@ -96,14 +98,14 @@ inline EqCase randomCase(Rng& rng, const std::string& group, double mu = 0.5) {
     for (int i = 0; i < np; ++i) {
       const Vec3 p = feet[i] + Vec3(rng.uniform(-0.08, 0.08), rng.uniform(-0.08, 0.08), rng.uniform(-0.05, 0.05));
       e.p.push_back(p);
-      e.n.push_back(tiltedNormal(40));
+      e.n.push_back(tiltedNormal(rng, 40));
       grow(p);
     }
   } else {
     e.mass = 58;
     for (int f = 0; f < 2; ++f) {
       const Vec3 c(rng.uniform(-0.15, 0.15), (f ? 0.1 : -0.1) + rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05));
-      const Vec3 n = tiltedNormal(25);
+      const Vec3 n = tiltedNormal(rng, 25);
       const Quat q =
           Quat::FromTwoVectors(Vec3::UnitZ(), n) * Quat(Eigen::AngleAxisd(rng.uniform(-0.5, 0.5), Vec3::UnitZ()));
       ContactSet tmp;
@@ -136,6 +138,67 @@ inline EqCase randomCase(Rng& rng, const std::string& group, double mu = 0.5) {
 inline const std::vector<std::string>& randomGroups() {
   static const std::vector<std::string> g = {"point1", "point2", "point3", "point4", "hum_feet", "hum_hand"};
   return g;
+}
+
+/// A legged stance on uneven terrain, the footholds that randomCase does not produce: 2 to 4
+/// point feet (hull order) on up to 3 terrain patches, often sharing one. A patch is flat
+/// (normal exactly +z), tilted up to 35 deg about a world axis, or tilted up to 35 deg in any
+/// direction; half the feet add mesh rounding to the normal (1e-9 .. 1e-6). mu in [0.3, 1],
+/// 30-120 kg. The COM is 0.3-0.9 m above the feet, over a point inside their hull (on their
+/// segment for 2 feet), near an edge of the hull (up to 5 cm on either side) or anywhere in
+/// their xy box +- 0.2 m.
+inline EqCase terrainStanceCase(Rng& rng) {
+  EqCase e;
+  e.group = "terrain";
+  e.mass = rng.uniform(30, 120);
+  e.mu = rng.uniform(0.3, 1.0);
+  Vec3 patches[3];
+  for (Vec3& n : patches) {
+    const double kind = rng.uniform(), a = rng.uniform(-35, 35) * M_PI / 180.0;
+    if (kind < 0.3) {
+      n = Vec3::UnitZ();
+    } else if (kind < 0.65) {
+      n = rng.uniform() < 0.5 ? Vec3(std::sin(a), 0, std::cos(a)) : Vec3(0, std::sin(a), std::cos(a));
+    } else {
+      n = tiltedNormal(rng, 35);
+    }
+  }
+  const int np = 2 + static_cast<int>(rng.index(3));
+  const Vec3 corners[4] = {{0.4, 0.3, 0}, {0.4, -0.3, 0}, {-0.4, -0.3, 0}, {-0.4, 0.3, 0}};
+  const Mat3 yaw = Eigen::AngleAxisd(rng.uniform(-M_PI, M_PI), Vec3::UnitZ()).toRotationMatrix();
+  const int first = static_cast<int>(rng.index(4));
+  Vec3 lo(1e9, 1e9, 1e9), hi(-1e9, -1e9, -1e9);
+  for (int i = 0; i < np; ++i) {
+    const Vec3 offset(rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(0, 0.25));
+    const Vec3 p = yaw * corners[(first + i) % 4] + offset;
+    Vec3 n = patches[rng.index(3)];
+    if (rng.uniform() < 0.5) n += std::pow(10.0, rng.uniform(-9, -6)) * Vec3(rng.normal(), rng.normal(), rng.normal());
+    e.p.push_back(p);
+    e.n.push_back(n.normalized());
+    lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  }
+  const double where = rng.uniform();
+  if (where < 0.35 && np == 2) {
+    e.com = e.p[0] + rng.uniform() * (e.p[1] - e.p[0]);
+  } else if (where < 0.35) {
+    Vec3 c = Vec3::Zero();
+    double sum = 0;
+    for (const Vec3& p : e.p) {
+      const double wgt = rng.uniform();
+      c += wgt * p, sum += wgt;
+    }
+    e.com = c / sum;
+  } else if (where < 0.75) {
+    const int k = static_cast<int>(rng.index(np));
+    const Vec3 a = e.p[k], b = e.p[(k + 1) % np];
+    const Vec3 across = Vec3::UnitZ().cross(b - a).normalized();
+    const double off = (np == 2 && rng.uniform() < 0.5) ? 0.0 : rng.uniform(-0.05, 0.05);
+    e.com = a + rng.uniform() * (b - a) + off * across;
+  } else {
+    e.com = Vec3(rng.uniform(lo.x() - 0.2, hi.x() + 0.2), rng.uniform(lo.y() - 0.2, hi.y() + 0.2), 0);
+  }
+  e.com.z() = 0.5 * (lo.z() + hi.z()) + rng.uniform(0.3, 0.9);
+  return e;
 }
 
 }  // namespace acyclic::testing

@@ -8,28 +8,12 @@
 #include <map>
 
 #include "equilibrium/equilibrium_cases.hpp"
+#include "equilibrium/equilibrium_checks.hpp"
 
 using namespace acyclic;
+using acyclic::testing::certify;
 
 namespace {
-
-struct Check {
-  int failures = 0;
-  double worstResidual = 0, worstGap = 0;
-};
-
-void certify(const StaticEquilibrium& eq, const EquilibriumRequest& req, const EquilibriumResult& res,
-             const std::string& what) {
-  const Mat6X& G = eq.generators();
-  const Vec6 w = StaticEquilibrium::requiredWrench(req);
-  ASSERT_EQ(res.beta.size(), G.cols()) << what;
-  const double scale = 1.0 + w.cwiseAbs().maxCoeff();
-  EXPECT_LE((G * res.beta - w).cwiseAbs().maxCoeff(), 1e-8 * scale) << what;
-  EXPECT_GE(res.beta.minCoeff(), res.b0 - 1e-8 * scale) << what;
-  EXPECT_GE((G.transpose() * res.dual).minCoeff(), -1e-8) << what;
-  EXPECT_NEAR(G.rowwise().sum().dot(res.dual), 1.0, 1e-8) << what;
-  EXPECT_NEAR(w.dot(res.dual), res.b0, 1e-8 * scale) << what;
-}
 
 TEST(RandomCases, BackendsAgreeAndCertificatesHold) {
   Rng rng(20260314);
@@ -59,7 +43,7 @@ TEST(RandomCases, BackendsAgreeAndCertificatesHold) {
         ASSERT_EQ(res.status, ref.status) << what << " vs dense " << ref.b0;
         EXPECT_EQ(res.equilibrium, ref.equilibrium) << what;
         if (res.status == EquilibriumStatus::Optimal) {
-          EXPECT_NEAR(res.b0, ref.b0, 1e-6 * std::abs(ref.b0) + 1e-6) << what;
+          EXPECT_NEAR(res.b0, ref.b0, acyclic::testing::b0Tolerance(ref.b0)) << what;
         }
       }
       if (res.status == EquilibriumStatus::Optimal && res.b0 > 0) certify(eq, req, res, what);
