@@ -1,5 +1,7 @@
 #include "dense_simplex.hpp"
 
+#include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 
 namespace acyclic::detail {
@@ -27,9 +29,9 @@ void DenseSimplex::pivot(int r, int e) {
 
 int DenseSimplex::chooseEntering(int limit, int costRow, bool bland) const {
   int best = -1;
-  double bestCost = -kCostTol;
+  double bestCost = -costTol_;
   for (int j = 0; j < limit; ++j) {
-    if (basic_[j]) continue;
+    if (basic_[j]) continue;  // basic, or set aside for this pivot (avoidPoorPivot)
     const double d = T_(costRow, j);
     if (d < bestCost) {
       best = j;
@@ -59,32 +61,143 @@ int DenseSimplex::chooseLeaving(int e, bool bland) const {
   return best;
 }
 
+// Dead rows hold only rounding, so they need not be left out of the column's largest entry.
+double DenseSimplex::quality(int r, int e) const { return T_(r, e) / T_.col(e).head<6>().cwiseAbs().maxCoeff(); }
+
+bool DenseSimplex::poorPivot(int r, int e) const {
+  return T_(r, e) < kPivotQuality * T_.col(e).head<6>().cwiseAbs().maxCoeff();
+}
+
+// The ratio test alone takes any pivot above kPivotTol, and at the degenerate vertices of
+// LP (10) (w has exact zeros: no horizontal force, no vertical moment under vertical gravity)
+// a ratio of 0 wins whatever its pivot. With flat ground up to rounding or axis-aligned
+// slopes, the entries of those rows are of the size of the normals' rounding (1e-9 .. 1e-7):
+// pivoting on one multiplies the tableau by up to 1e9, rounding noise then passes the absolute
+// pivot and reduced-cost tolerances, further pivots are taken on noise, and the clamp of
+// negative basic values hides the infeasibility that results (b0 = +396 N for a COM outside
+// its support, "unbounded" phase 1s, NaN). So an entering column whose pivot is poor (below
+// kPivotQuality of the column's largest entry) is set aside and the next improving column
+// is tried; only when all of them are poor is the best of them taken, and the tableau is then
+// rebuilt from G (refactor) once the basis is well-conditioned again, and before optimality
+// or unboundedness is believed.
+void DenseSimplex::avoidPoorPivot(int limit, int costRow, bool bland, int& e, int& r) {
+  int poorE = e, poorR = r;
+  double poorQuality = quality(r, e);
+  basic_[e] = 2;  // set aside: chooseEntering skips it
+  for (;;) {
+    const int j = chooseEntering(limit, costRow, bland);
+    if (j < 0) break;
+    const int i = chooseLeaving(j, bland);
+    const double q = i < 0 ? 1.0 : quality(i, j);
+    if (q >= kPivotQuality) {
+      poorE = j, poorR = i, poorQuality = q;
+      break;
+    }
+    if (q > poorQuality) poorE = j, poorR = i, poorQuality = q;
+    basic_[j] = 2;
+  }
+  for (int j = 0; j < limit; ++j)
+    if (basic_[j] == 2) basic_[j] = 0;
+  e = poorE, r = poorR;
+  if (poorQuality < kPivotQuality) noisy_ = true;
+}
+
+Vec6 DenseSimplex::column(int j) const {
+  Vec6 a = Vec6::Zero();
+  if (j >= m_ + 2) {
+    a[j - m_ - 2] = 1.0;  // artificial: a unit column of the sign-flipped rows
+    return a;
+  }
+  a = j < m_ ? Vec6(G_->col(j)) : j == m_ ? *g1_ : Vec6(-*g1_);
+  return a.cwiseProduct(Eigen::Map<const Vec6>(sign_));
+}
+
+void DenseSimplex::refactor() {
+  Mat6 B;
+  for (int i = 0; i < 6; ++i) B.col(i) = column(basis_[i]);
+  const Mat6 Binv = Eigen::PartialPivLU<Mat6>(B).inverse();
+  const Mat6 M = Binv * Eigen::Map<const Vec6>(sign_).asDiagonal();
+  const int art = m_ + 2;
+  auto T = T_.leftCols(rhs_ + 1);
+  T.topLeftCorner(6, m_).noalias() = M.lazyProduct(*G_);
+  T.block<6, 1>(0, m_).noalias() = M * *g1_;
+  T.block<6, 1>(0, m_ + 1) = -T.block<6, 1>(0, m_);
+  T.block<6, 6>(0, art) = Binv;
+  T.block<6, 1>(0, rhs_) = (M * *w_).cwiseMax(0.0);
+  for (int i = 0; i < 6; ++i) {
+    T.col(basis_[i]).head<6>().setZero();
+    T(i, basis_[i]) = 1.0;
+  }
+  // Reduced costs c - c_B' T: phase 1 (c = 1 on the artificials), phase 2 (c = -1, 1 on b0p, b0m).
+  T.row(6).setZero();
+  T.row(6).segment<6>(art).setOnes();
+  T.row(7).setZero();
+  T(7, m_) = -1.0;
+  T(7, m_ + 1) = 1.0;
+  for (int i = 0; i < 6; ++i) {
+    const int j = basis_[i];
+    if (j >= art) T.row(6) -= T.row(i);
+    if (j == m_) T.row(7) += T.row(i);
+    if (j == m_ + 1) T.row(7) -= T.row(i);
+  }
+  fresh_ = true;
+  updateConditioning();
+}
+
+void DenseSimplex::afterPivot() {
+  fresh_ = false;
+  // Keep the basic values non-negative against rounding.
+  for (int i = 0; i < 6; ++i)
+    if (T_(i, rhs_) < 0.0) T_(i, rhs_) = 0.0;
+  if (noisy_) updateConditioning();
+}
+
+void DenseSimplex::updateConditioning() {
+  // The artificial columns hold B^-1; with unit-scale columns of B its size is the condition.
+  const double growth = T_.block<6, 6>(0, m_ + 2).cwiseAbs().maxCoeff();
+  if (growth * kPivotQuality > 1.0) {
+    // Reduced costs are known to about 1e-14 |B^-1| here (rounding of sums of O(1) terms
+    // amplified by B^-1): below that a "negative" one is noise.
+    costTol_ = kCostTol + kRounding * growth;
+  } else if (!fresh_) {
+    refactor();  // well-conditioned again: drop the rounding amplified by the poor pivots
+  } else {
+    noisy_ = false;
+    costTol_ = kCostTol;
+  }
+}
+
 bool DenseSimplex::iterate(int limit, int costRow, int maxIter) {
   int degenerate = 0;
   while (iterations_ < maxIter) {
     const bool bland = degenerate >= 12;
-    const int e = chooseEntering(limit, costRow, bland);
-    if (e < 0) return true;
-    const int r = chooseLeaving(e, bland);
-    if (r < 0) {
-      unbounded_ = true;
+    int e = chooseEntering(limit, costRow, bland);
+    int r = e < 0 ? -1 : chooseLeaving(e, bland);
+    if (r >= 0 && poorPivot(r, e)) avoidPoorPivot(limit, costRow, bland, e, r);
+    if (e < 0 || r < 0) {
+      if (noisy_ && !fresh_) {
+        refactor();
+        continue;
+      }
+      unbounded_ = e >= 0;
       return true;
     }
     degenerate = (T_(r, rhs_) <= 1e-14) ? degenerate + 1 : 0;
     pivot(r, e);
-    // Keep the basic values non-negative against rounding.
-    for (int i = 0; i < 6; ++i)
-      if (T_(i, rhs_) < 0.0) T_(i, rhs_) = 0.0;
+    afterPivot();
   }
   return false;
 }
 
-EquilibriumStatus DenseSimplex::solve(const Mat6X& G, const Vec6& g1, const Vec6& w, bool robust) {
+void DenseSimplex::start(const Mat6X& G, const Vec6& g1, const Vec6& w) {
   const int m = static_cast<int>(G.cols());
   reserve(m);
   m_ = m;
   const int b0p = m, b0m = m + 1, art = m + 2;
   rhs_ = m + 8;
+  G_ = &G, g1_ = &g1, w_ = &w;
+  noisy_ = fresh_ = false;
+  costTol_ = kCostTol;
   iterations_ = 0;
   unbounded_ = false;
   maxIter_ = 50 + 10 * (m + 8);
@@ -112,14 +225,12 @@ EquilibriumStatus DenseSimplex::solve(const Mat6X& G, const Vec6& g1, const Vec6
     basis_[i] = art + i;
     basic_[art + i] = 1;
   }
+}
 
-  const int phase1Limit = robust ? art : m;
-  if (!iterate(phase1Limit, 6, maxIter_) || unbounded_) return EquilibriumStatus::NumericalFailure;
-  if (-T_(6, rhs_) > kFeasTol * (1.0 + w.cwiseAbs().sum())) return EquilibriumStatus::Infeasible;
-  if (!robust) return EquilibriumStatus::Optimal;
-
+void DenseSimplex::driveOutArtificials() {
   // Drive the remaining (zero-valued) artificials out; rows where that is impossible are
   // redundant (rank-deficient G: 1 or 2 contacts, collinear points) and are ignored.
+  const int art = m_ + 2;
   for (int i = 0; i < 6; ++i) {
     if (basis_[i] < art) continue;
     int e = -1;
@@ -130,11 +241,20 @@ EquilibriumStatus DenseSimplex::solve(const Mat6X& G, const Vec6& g1, const Vec6
       dead_[i] = true;
       continue;
     }
+    if (best < kPivotQuality * T_.col(e).head<6>().cwiseAbs().maxCoeff()) noisy_ = true;
     pivot(i, e);
-    for (int k = 0; k < 6; ++k)
-      if (T_(k, rhs_) < 0.0) T_(k, rhs_) = 0.0;
+    afterPivot();
   }
+}
 
+EquilibriumStatus DenseSimplex::solve(const Mat6X& G, const Vec6& g1, const Vec6& w, bool robust) {
+  start(G, g1, w);
+  const int b0p = m_, b0m = m_ + 1, art = m_ + 2;
+  const int phase1Limit = robust ? art : m_;
+  if (!iterate(phase1Limit, 6, maxIter_) || unbounded_) return EquilibriumStatus::NumericalFailure;
+  if (-T_(6, rhs_) > kFeasTol * (1.0 + w.cwiseAbs().sum())) return EquilibriumStatus::Infeasible;
+  if (!robust) return EquilibriumStatus::Optimal;
+  driveOutArtificials();
   if (!iterate(art, 7, maxIter_)) return EquilibriumStatus::NumericalFailure;
   if (unbounded_) return EquilibriumStatus::Unbounded;
   b0_ = 0.0;
