@@ -14,13 +14,16 @@ void DenseSimplex::reserve(int m) {
 
 void DenseSimplex::pivot(int r, int e) {
   const int n = rhs_ + 1;
-  auto T = T_.leftCols(n);
-  const double inv = 1.0 / T(r, e);
-  T.row(r) *= inv;
-  col_ = T.col(e);
+  const double inv = 1.0 / T_(r, e);
+  col_ = T_.col(e);
   col_(r) = 0.0;
-  T.noalias() -= col_ * T.row(r);
-  T(r, e) = 1.0;
+  // Row r scaled by 1 / pivot and the rank-1 update, in one pass over the columns.
+  for (int j = 0; j < n; ++j) {
+    const double f = T_(r, j) * inv;
+    T_.col(j) -= f * col_;
+    T_(r, j) = f;
+  }
+  T_(r, e) = 1.0;
   basic_[basis_[r]] = 0;
   basic_[e] = 1;
   basis_[r] = e;
