@@ -41,4 +41,26 @@ TEST(NoAllocation, RepeatedDenseQueriesAllocateNothing) {
   }
 }
 
+// Terrain stances take the dense simplex's rarer paths: set-aside columns, poor pivots and the
+// tableau rebuilt from G (about 15 stances in these 2000). Each stance is solved once to size
+// the result, then again with the allocations counted.
+TEST(NoAllocation, DenseTerrainStancesAllocateNothing) {
+  Rng rng(3);
+  StaticEquilibrium eq;
+  EquilibriumResult result;
+  long allocations = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const auto c = acyclic::testing::terrainStanceCase(rng);
+    eq.setContacts(c.contacts());
+    auto req = c.request(EquilibriumBackend::Dense);
+    req.wantPrimal = true;
+    eq.solve(req, result);
+    const long before = acyclic::test::heapAllocations();
+    eq.solve(req, result);
+    (void)eq.checkStaticEquilibrium(req);
+    allocations += acyclic::test::heapAllocations() - before;
+  }
+  EXPECT_EQ(allocations, 0);
+}
+
 }  // namespace
