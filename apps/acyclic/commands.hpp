@@ -56,6 +56,7 @@ void registerVerify(CLI::App& app, Runner& run);
 void registerPlan(CLI::App& app, Runner& run);
 void registerBench(CLI::App& app, Runner& run);
 void registerView(CLI::App& app, Runner& run);
+void registerExport(CLI::App& app, Runner& run);
 void registerCalibrate(CLI::App& app, Runner& run);
 void registerCache(CLI::App& app, Runner& run);
 

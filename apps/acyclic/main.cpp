@@ -62,6 +62,7 @@ int main(int argc, char** argv) {
   cli::registerPlan(app, run);
   cli::registerBench(app, run);
   cli::registerView(app, run);
+  cli::registerExport(app, run);
   cli::registerCalibrate(app, run);
   cli::registerCache(app, run);
 

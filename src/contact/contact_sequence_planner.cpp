@@ -722,6 +722,8 @@ SequenceResult ContactSequencePlanner::interpolate(const State& initial, const s
 }
 
 bool ContactSequencePlanner::repairFailedKey(SequenceResult& result, std::size_t key) {
+  // The last key is the problem's goal: a repaired (moved) goal would end the plan elsewhere.
+  if (key + 1 == result.keys.size()) return false;
   const SequenceDiagnostics failure = diagnostics_;  // the failure reported if the repair fails
   const std::size_t before = result.states.size();
   const auto repaired = repairKey(*this, parameters_.repair, parameters_.maxTries, result.states, result.keys, key,

@@ -479,4 +479,45 @@ Plan readPlan(const std::string& path, const Problem& problem) {
   return plan;
 }
 
+MotionTable readMotionTable(const std::string& text, const std::string& name) {
+  Json j;
+  try {
+    j = Json::parse(text);
+  } catch (const Json::exception& e) {
+    throw InputError(name, "", std::string("malformed JSON: ") + e.what());
+  }
+  const Reader r(j, name, "");
+  checkFormat(j, r);
+  if (!r.has("motion"))
+    r.fail("the plan has no motion (plan it with parameters.motion: true or acyclic plan --motion)");
+  const Reader m = r["motion"];
+  MotionTable t;
+  t.dt = m["dt"].number();
+  if (!(t.dt > 0)) m["dt"].fail("expected a time step > 0 s");
+  const Reader names = m["configuration"];
+  t.columns.push_back("time");
+  for (std::size_t i = 0; i < names.arraySize(); ++i) t.columns.push_back(names.at(i).string());
+  const Reader q = m["q"];
+  if (q.arraySize() > static_cast<std::size_t>(limits::kMaxMotionSamples))
+    q.fail("more than " + std::to_string(limits::kMaxMotionSamples) +
+           " samples (resource policy, docs/reliability.md)");
+  for (std::size_t k = 0; k < q.arraySize(); ++k) {
+    std::vector<double> row = q.at(k).numbers(static_cast<int>(names.arraySize()));
+    row.insert(row.begin(), t.dt * static_cast<double>(k));
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+std::string motionTableCsv(const MotionTable& table) {
+  std::string out;
+  for (std::size_t i = 0; i < table.columns.size(); ++i) out += (i ? "," : "") + table.columns[i];
+  out += "\n";
+  for (const auto& row : table.rows) {
+    for (std::size_t i = 0; i < row.size(); ++i) out += (i ? "," : "") + Json(row[i]).dump();
+    out += "\n";
+  }
+  return out;
+}
+
 }  // namespace acyclic

@@ -199,7 +199,7 @@ PlanResult Planner::solve(const Problem& problem) const {
   if (options_.onProgress) {
     PlanProgress pr;
     pr.phase = PlanProgress::Phase::SetUp;
-    pr.seconds = load + clock.seconds();
+    pr.seconds = load + setup->seconds;  // the clock solve() continues from (its `total`)
     options_.onProgress(pr);
   }
   return solve(problem, *setup, setup->seconds, load);

@@ -70,3 +70,42 @@ TEST(VerifyMotionFile, CliPrintsTheMotionLine) {
   EXPECT_LT(at, run.out.find(": 3 states, "));  // before the verdict line
   std::filesystem::remove_all(dir);
 }
+
+TEST(VerifyMotionFile, ExportWritesOneCsvRowPerSample) {
+  const test::HyqMotionFixture f;
+  const RobotModel& m = f.problem.robot->model;
+  const auto dir = std::filesystem::temp_directory_path() / "acyclic_test_export_motion";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string plan = (dir / "plan.json").string(), csv = (dir / "motion.csv").string();
+  writePlan(f.plan, m, plan);
+  test::ShellRun run = test::runCli("export " + plan + " --csv " + csv);
+  ASSERT_EQ(run.code, 0) << run.out;
+  std::ifstream in(csv);
+  std::string header, line;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("time,root_x,root_y,root_z,root_qx,root_qy,root_qz,root_qw,", 0), 0u) << header;
+  EXPECT_NE(header.find(",lf_haa_joint"), std::string::npos) << header;
+  std::size_t rows = 0;
+  std::string last;
+  while (std::getline(in, line)) {
+    ++rows;
+    last = line;
+  }
+  EXPECT_EQ(rows, f.plan.motion.q.size());
+  // The last row: time (n - 1) dt, then the last sample, as the plan file has them.
+  const MotionTable t = readMotionTable(planToJson(f.plan, m), "mem.json");
+  EXPECT_DOUBLE_EQ(std::stod(last.substr(0, last.find(','))), t.dt * static_cast<double>(rows - 1));
+  EXPECT_DOUBLE_EQ(t.rows.back()[3], f.plan.motion.q.back()[2]);  // root_z
+  // An existing file is kept unless --force; a plan without motion is bad input.
+  run = test::runCli("export " + plan + " --csv " + csv);
+  EXPECT_EQ(run.code, 2) << run.out;
+  EXPECT_NE(run.out.find("exists; pass --force"), std::string::npos) << run.out;
+  Plan without = f.plan;
+  without.motion = Motion();
+  writePlan(without, m, plan);
+  run = test::runCli("export " + plan + " --csv " + csv + " --force");
+  EXPECT_EQ(run.code, 2) << run.out;
+  EXPECT_NE(run.out.find("the plan has no motion"), std::string::npos) << run.out;
+  std::filesystem::remove_all(dir);
+}

@@ -3,6 +3,7 @@
 /// Plan files (JSON; format in docs/plan-format.md). Writing is atomic (temporary file +
 /// rename): a failed or interrupted write leaves the previous file intact.
 #include <string>
+#include <vector>
 
 #include "acyclic/core/error.hpp"
 #include "acyclic/planner/plan.hpp"
@@ -29,5 +30,18 @@ Plan readPlanFromString(const std::string& text, const std::string& name, const 
 /// configurations) has as many extra root joint values as the robot has extra root joints.
 /// @throws InputError naming the file and field when the plan does not fit the problem.
 Plan readPlan(const std::string& path, const Problem& problem);
+
+/// A plan file's motion as a table (docs/plan-format.md, "Motion"), read without the robot:
+/// one row per sample, `time` (k dt, s) then the `configuration` entries.
+struct MotionTable {
+  double dt = 0;
+  std::vector<std::string> columns;  ///< "time", then the configuration names
+  std::vector<std::vector<double>> rows;
+};
+/// @throws InputError naming the file and field: not a plan, no `motion` section (a plan made
+/// without parameters.motion), rows of the wrong size, non-finite numbers.
+MotionTable readMotionTable(const std::string& text, const std::string& name);
+/// The table as CSV: a header line, then one line per sample (round-trip precision).
+std::string motionTableCsv(const MotionTable& table);
 
 }  // namespace acyclic
