@@ -334,6 +334,8 @@ PYBIND11_MODULE(acyclic, m) {
       .def_readwrite("validation_resolution", &ProblemParameters::validationResolution)
       .def_readwrite("terrain_orientation", &ProblemParameters::terrainOrientation)
       .def_readwrite("key_repairs", &ProblemParameters::keyRepairs, "P2 repaired keys per guide (0: off)")
+      .def_readwrite("motion", &ProblemParameters::motion,
+                     "P3: plan the whole-body motion of every transition (docs/motion.md)")
       .def_readonly("trunk_limb_links", &ProblemParameters::trunkLimbLinks,
                     "applied when the problem file is loaded (W0 of the problem's copy of the robot)");
 
@@ -454,6 +456,40 @@ PYBIND11_MODULE(acyclic, m) {
       .def_readonly("broke", &PlanState::broke, "limb whose contact was broken since the previous state ('' none)")
       .def_readonly("made", &PlanState::made, "limb whose contact was made since the previous state ('' none)");
   py::bind_vector<std::vector<PlanState>>(m, "StateList", "The states of a plan (a sequence of State).");
+  py::class_<Motion>(m, "Motion", "P3: the whole-body motion of a plan (docs/motion.md), samples every dt seconds.")
+      .def_readonly("dt", &Motion::dt, "seconds between two samples")
+      .def_property_readonly("duration", &Motion::duration, "seconds")
+      .def_property_readonly(
+          "times",
+          [](const Motion& mo) {
+            return VecX(VecX::LinSpaced(static_cast<Eigen::Index>(mo.q.size()), 0.0, mo.duration()));
+          },
+          "sample times (numpy, k dt)")
+      .def_property_readonly(
+          "q",
+          [](const Motion& mo) {
+            MatX out(static_cast<Eigen::Index>(mo.q.size()), mo.q.empty() ? 0 : mo.q.front().size());
+            for (std::size_t k = 0; k < mo.q.size(); ++k) out.row(static_cast<Eigen::Index>(k)) = mo.q[k].transpose();
+            return out;
+          },
+          "configurations (numpy, samples x nq, the robot model's layout)")
+      .def_property_readonly(
+          "transitions",
+          [](const Motion& mo) {
+            py::list out;
+            for (const TransitionMotion& t : mo.transitions) {
+              py::list phases;
+              for (const MotionPhase& ph : t.phases)
+                phases.append(py::dict(py::arg("kind") = toString(ph.kind), py::arg("begin") = ph.begin,
+                                       py::arg("end") = ph.end, py::arg("limb") = ph.limb, py::arg("held") = ph.held,
+                                       py::arg("contacts_of") = ph.contactsOf));
+              out.append(py::dict(py::arg("from") = t.from, py::arg("to") = t.to, py::arg("begin") = t.begin,
+                                  py::arg("end") = t.end, py::arg("phases") = phases));
+            }
+            return out;
+          },
+          "per transition: from, to, begin, end (sample indices) and its phases (docs/plan-format.md, Motion)")
+      .def("__len__", [](const Motion& mo) { return mo.q.size(); });
   py::class_<Plan>(m, "Plan", "A contact plan (docs/plan-format.md).")
       .def_readonly("problem", &Plan::problem)
       .def_readonly("robot", &Plan::robot)
@@ -462,6 +498,7 @@ PYBIND11_MODULE(acyclic, m) {
       .def_readonly("states", &Plan::states, "list of State")
       .def_readonly("timings", &Plan::timings, "seconds per stage (dict)")
       .def_readonly("counters", &Plan::counters, "outcome counts and sizes (dict)")
+      .def_readonly("motion", &Plan::motion, "the whole-body motion (empty without parameters.motion)")
       .def("__len__", [](const Plan& p) { return p.states.size(); });
 
   py::class_<ContactOutcomeCounts>(m, "OutcomeCounts", "Table III outcome counts.")
@@ -490,6 +527,9 @@ PYBIND11_MODULE(acyclic, m) {
           py::return_value_policy::reference_internal, "r.plan.states")
       .def_property_readonly(
           "timings", [](const PlanResult& r) { return r.plan.timings; }, "r.plan.timings (seconds)")
+      .def_property_readonly(
+          "motion", [](const PlanResult& r) -> const Motion& { return r.plan.motion; },
+          py::return_value_policy::reference_internal, "r.plan.motion")
       .def_readonly("diagnostics", &PlanResult::diagnostics)
       .def("__repr__", [](const PlanResult& r) {
         return std::string("<acyclic.PlanResult ") + toString(r.status) + ", " + std::to_string(r.plan.states.size()) +

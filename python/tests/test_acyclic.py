@@ -277,3 +277,37 @@ def test_docstrings():
         assert f.__doc__ and len(f.__doc__) > 40, f
     assert "GIL" in acyclic.plan.__doc__
     assert acyclic.__doc__ and acyclic.InputError.__doc__
+
+
+def test_motion_of_a_plan(tmp_path):
+    # HyQ on flat ground with parameters.motion: the motion through every transition as numpy
+    # arrays, the same as the plan file's, and verify checks it.
+    problem_file = tmp_path / "hyq_flat_motion.yaml"
+    problem_file.write_text(
+        "name: hyq_flat_motion\n"
+        f"robot: {os.path.join(SRC, 'data', 'robots', 'hyq', 'hyq.yaml')}\n"
+        "obstacles:\n  - {name: floor, box: {size: [6, 4, 0.1]}, pose: {xyz: [0, 0, -0.05]}}\n"
+        "start: {root: {xyz: [0, 0, 0.59257]}}\ngoal: {root: {xyz: [0.45, 0, 0.59257]}}\n"
+        "bounds:\n  position: {min: [-0.5, -0.5, 0.45], max: [0.95, 0.5, 0.7]}\n"
+        "  rpy: {min: [-0.1, -0.1, -0.2], max: [0.1, 0.1, 0.2]}\n"
+        "parameters: {scale: 1.0, step: 0.15, samples: 3000}\n")
+    p = acyclic.load_problem(str(problem_file))
+    assert not p.parameters.motion
+    p.parameters.motion = True
+    r = acyclic.plan(p)
+    assert r.solved, r.message
+    mo = r.motion
+    q = mo.q
+    assert q.shape == (len(mo), len(r.states[0].q))
+    assert mo.times[0] == 0.0 and mo.times[-1] == pytest.approx(mo.duration)
+    assert np.allclose(np.diff(mo.times), mo.dt)
+    assert len(mo.transitions) == len(r.states) - 1
+    for t in mo.transitions:
+        assert np.allclose(q[t["begin"]], r.states[t["from"]].q)
+        assert np.allclose(q[t["end"]], r.states[t["to"]].q)
+        assert t["phases"][0]["kind"] == "shift"
+    assert acyclic.verify(p, r.plan).ok
+    out = tmp_path / "plan.json"
+    acyclic.write_plan(r.plan, p, str(out))
+    written = json.loads(out.read_text())["motion"]
+    assert np.array_equal(np.array(written["q"]), q)

@@ -90,7 +90,6 @@ struct TransitionPlanner::Impl {
   EquilibriumResult eq;
   std::string reason;
   Stopwatch clock;
-  std::vector<LimbContact> held;
   std::vector<char> grips;  // per limb: a gripping point contact (setGrips)
   std::vector<Quat> gripFrom, gripTo;
   double gripBlend = 0;  // 0: gripFrom, 1: gripTo
