@@ -1,5 +1,6 @@
 #include "acyclic/io/html_viewer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -136,6 +137,14 @@ nlohmann::json contactsJson(const PlanState& s) {
   return contacts;
 }
 
+// A configuration of the robot's size, or bad input naming `field`.
+void checkConfiguration(const RobotModel& model, const VecX& q, const std::string& planName, const std::string& field) {
+  if (q.size() != model.nq())
+    throw InputError(planName, field,
+                     "expected " + std::to_string(model.nq()) + " values for robot '" + model.name() + "', got " +
+                         std::to_string(q.size()));
+}
+
 // The states (root, contacts), each robot geometry's pose in each state (into `poses`), and
 // the robot's radius about its root in the first state (at least 0.3 m).
 nlohmann::json statesJson(const Problem& problem, const Plan& plan, const std::string& planName,
@@ -147,10 +156,7 @@ nlohmann::json statesJson(const Problem& problem, const Plan& plan, const std::s
   nlohmann::json states = nlohmann::json::array();
   for (std::size_t i = 0; i < plan.states.size(); ++i) {
     const PlanState& s = plan.states[i];
-    if (s.q.size() != model.nq())
-      throw InputError(planName, "states[" + std::to_string(i) + "].q",
-                       "expected " + std::to_string(model.nq()) + " values for robot '" + model.name() + "', got " +
-                           std::to_string(s.q.size()));
+    checkConfiguration(model, s.q, planName, "states[" + std::to_string(i) + "].q");
     forwardKinematics(model, kin, s.q);
     const Vec3 root = s.root.position;
     for (const RobotGeometry& g : geometries) {
@@ -166,6 +172,64 @@ nlohmann::json statesJson(const Problem& problem, const Plan& plan, const std::s
                       {"contacts", contactsJson(s)}});
   }
   return states;
+}
+
+// The contacts of state `contactsOf` held by a phase (its `held` limbs), as the states' contacts.
+nlohmann::json heldJson(const Plan& plan, const MotionPhase& phase, const std::string& planName,
+                        const std::string& field) {
+  if (phase.contactsOf < 0 || phase.contactsOf >= static_cast<int>(plan.states.size()))
+    throw InputError(planName, field + ".contactsOf", "no state " + std::to_string(phase.contactsOf));
+  const PlanState& s = plan.states[static_cast<std::size_t>(phase.contactsOf)];
+  PlanState held;
+  for (const std::string& limb : phase.held)
+    for (const PlanContact& c : s.contacts)
+      if (c.limb == limb) held.contacts.push_back(c);
+  return contactsJson(held);
+}
+
+// The motion's phases (transition, kind, moving limb, held contacts) and, per sample, the index
+// of the phase that owns it (-1: none): begin <= k < end, the final sample the last phase's.
+nlohmann::json phasesJson(const Plan& plan, const std::string& planName, std::vector<int>& samplePhase) {
+  const int n = static_cast<int>(plan.motion.q.size());
+  samplePhase.assign(static_cast<std::size_t>(n), -1);
+  nlohmann::json phases = nlohmann::json::array();
+  for (std::size_t t = 0; t < plan.motion.transitions.size(); ++t) {
+    const TransitionMotion& tm = plan.motion.transitions[t];
+    for (std::size_t j = 0; j < tm.phases.size(); ++j) {
+      const MotionPhase& ph = tm.phases[j];
+      const std::string field = "motion.transitions[" + std::to_string(t) + "].phases[" + std::to_string(j) + "]";
+      const int index = static_cast<int>(phases.size());
+      for (int k = std::max(ph.begin, 0); k < std::min(ph.end, n); ++k)
+        samplePhase[static_cast<std::size_t>(k)] = index;
+      phases.push_back({{"from", tm.from},
+                        {"to", tm.to},
+                        {"kind", toString(ph.kind)},
+                        {"limb", ph.limb},
+                        {"contacts", heldJson(plan, ph, planName, field)}});
+    }
+  }
+  if (n > 0 && !phases.empty() && !plan.motion.transitions.back().phases.empty())
+    samplePhase.back() = static_cast<int>(phases.size()) - 1;
+  return phases;
+}
+
+// The motion (docs/viewer.md, "Motion"): dt, the sample count, each robot geometry's pose at
+// each sample (encoded as the states' poses), the phases and each sample's phase.
+nlohmann::json motionJson(const Problem& problem, const Plan& plan, const std::string& planName) {
+  const RobotModel& model = problem.robot->model;
+  const auto& geometries = problem.robot->collision.geometries();
+  RobotData kin(model);
+  std::vector<float> poses;
+  poses.reserve(plan.motion.q.size() * geometries.size() * 7);
+  for (std::size_t k = 0; k < plan.motion.q.size(); ++k) {
+    checkConfiguration(model, plan.motion.q[k], planName, "motion.q[" + std::to_string(k) + "]");
+    forwardKinematics(model, kin, plan.motion.q[k]);
+    for (const RobotGeometry& g : geometries) appendPose(poses, kin.X_WF[g.frame] * g.X_FG);
+  }
+  std::vector<int> samplePhase;
+  nlohmann::json phases = phasesJson(plan, planName, samplePhase);
+  return {{"dt", plan.motion.dt},           {"samples", plan.motion.q.size()}, {"duration", plan.motion.duration()},
+          {"poses", viewer::base64(poses)}, {"phases", std::move(phases)},     {"samplePhase", samplePhase}};
 }
 
 // Reachable volumes: meshes once (W0 boxes in their box frame, W^k in the limb-root
@@ -249,6 +313,7 @@ std::string planToHtml(const Problem& problem, const Plan& plan, const HtmlViewe
   nlohmann::json guide = nlohmann::json::array();
   for (const RootConfiguration& w : plan.guide.waypoints) guide.push_back(jsonVec3(w.position));
   data["guide"] = std::move(guide);
+  if (!plan.motion.empty()) data["motion"] = motionJson(problem, plan, planName);
   return page(data, scripts);
 }
 

@@ -66,9 +66,14 @@ const char* kTail = R"PAGE(</script>
 <div id="info"></div>
 <div id="errors"></div>
 <div id="panel">
-<button id="play">play</button>
+<select id="mode" style="display:none" title="key states or the whole-body motion"><option value="states">states</option><option value="motion">motion</option></select>
+<span id="statebar"><button id="play">play</button>
 <input id="slider" type="range" min="0" max="0" value="0" step="1">
-<span id="index"></span>
+<span id="index"></span></span>
+<span id="motionbar" style="display:none"><button id="mplay">play</button>
+<input id="tslider" type="range" min="0" max="0" value="0" step="1">
+<select id="speed" title="playback speed"><option value="0.25">0.25x</option><option value="0.5">0.5x</option><option value="1" selected>1x</option><option value="2">2x</option><option value="4">4x</option></select>
+<span id="time"></span></span>
 <label><input id="cones" type="checkbox">friction cones</label>
 <label><input id="guide" type="checkbox">guide</label>
 <label><input id="volumes" type="checkbox">reachable volumes</label>
@@ -182,25 +187,44 @@ try {
       if (c.geometry) c.geometry.dispose();
     }
   }
-  function setState(i) {
-    i = Math.max(0, Math.min(nstates - 1, i | 0));
-    current = i;
+  // Robot geometry poses from `arr` (7 floats per geometry) at index i (a state or a sample).
+  function poseRobot(arr, i) {
     for (var k = 0; k < ngeom; ++k) {
       var o = 7 * (i * ngeom + k);
-      robotMeshes[k].position.set(poses[o], poses[o + 1], poses[o + 2]);
-      robotMeshes[k].quaternion.set(poses[o + 3], poses[o + 4], poses[o + 5], poses[o + 6]);
+      robotMeshes[k].position.set(arr[o], arr[o + 1], arr[o + 2]);
+      robotMeshes[k].quaternion.set(arr[o + 3], arr[o + 4], arr[o + 5], arr[o + 6]);
     }
+  }
+  function poseVolumes(i) {
     for (var v = 0; v < nvol; ++v) {
       var ov = 7 * (i * nvol + v);
       volumeMeshes[v].position.set(volumePoses[ov], volumePoses[ov + 1], volumePoses[ov + 2]);
       volumeMeshes[v].quaternion.set(volumePoses[ov + 3], volumePoses[ov + 4], volumePoses[ov + 5], volumePoses[ov + 6]);
     }
+  }
+  function setState(i) {
+    i = Math.max(0, Math.min(nstates - 1, i | 0));
+    current = i;
+    poseRobot(poses, i);
+    poseVolumes(i);
+    var s = D.states[i];
+    drawContacts(s.contacts, s.made);
+    document.getElementById('slider').value = String(i);
+    document.getElementById('index').textContent = 'state ' + i + ' / ' + (nstates - 1);
+    var what = i === 0 ? 'start' : ((s.broke ? 'broke ' + s.broke : '') + (s.broke && s.made ? ', ' : '') +
+                                    (s.made ? 'made ' + s.made : '') || 'no contact change');
+    document.getElementById('info').textContent =
+        D.title + '\nstate ' + i + ': ' + what + '\ncontacts: ' +
+        (s.contacts.map(function (c) { return c.limb; }).join(', ') || 'none') +
+        '\nrobustness r = ' + s.robustness.toFixed(2) + ' N';
+  }
+  // Contacts: a dot (green for the limb `made`), the normal, the friction cone.
+  function drawContacts(contacts, made) {
     clearGroup(contactGroup);
     clearGroup(coneGroup);
-    var s = D.states[i];
-    s.contacts.forEach(function (c) {
+    contacts.forEach(function (c) {
       var p = new THREE.Vector3().fromArray(c.p), n = new THREE.Vector3().fromArray(c.n).normalize();
-      var dot = new THREE.Mesh(new THREE.SphereBufferGeometry(0.025, 12, 8), c.limb === s.made ? madeMaterial : contactMaterial);
+      var dot = new THREE.Mesh(new THREE.SphereBufferGeometry(0.025, 12, 8), c.limb === made ? madeMaterial : contactMaterial);
       dot.position.copy(p);
       contactGroup.add(dot);
       contactGroup.add(new THREE.ArrowHelper(n, p, 0.2, 0xff3b3b, 0.05, 0.03));
@@ -213,14 +237,29 @@ try {
       cone.position.copy(p);
       coneGroup.add(cone);
     });
-    document.getElementById('slider').value = String(i);
-    document.getElementById('index').textContent = 'state ' + i + ' / ' + (nstates - 1);
-    var what = i === 0 ? 'start' : ((s.broke ? 'broke ' + s.broke : '') + (s.broke && s.made ? ', ' : '') +
-                                    (s.made ? 'made ' + s.made : '') || 'no contact change');
+  }
+
+  // The motion (D.motion, absent without one): per-sample poses, each sample's phase.
+  var M = D.motion || null, nsamples = M ? M.samples : 0, sample = 0;
+  var motionPoses = M ? decode(M.poses, Float32Array) : null;
+  if (M && motionPoses.length !== 7 * ngeom * nsamples) throw new Error('motion pose array size ' + motionPoses.length);
+  if (M && M.samplePhase.length !== nsamples) throw new Error('motion phase array size ' + M.samplePhase.length);
+  function phaseText(ph) {
+    return ph ? 'transition ' + ph.from + ' -> ' + ph.to + ', ' + ph.kind + (ph.limb ? ' of ' + ph.limb : '') : 'no phase';
+  }
+  function setSample(k) {
+    k = Math.max(0, Math.min(nsamples - 1, k | 0));
+    sample = k;
+    poseRobot(motionPoses, k);
+    var pi = M.samplePhase[k], ph = pi >= 0 ? M.phases[pi] : null;
+    poseVolumes(ph ? ph.from : 0);
+    drawContacts(ph ? ph.contacts : [], null);
+    document.getElementById('tslider').value = String(k);
+    var readout = 't = ' + (k * M.dt).toFixed(2) + ' s / ' + M.duration.toFixed(2) + ' s';
+    document.getElementById('time').textContent = readout + ' (sample ' + k + ' / ' + (nsamples - 1) + ')';
     document.getElementById('info').textContent =
-        D.title + '\nstate ' + i + ': ' + what + '\ncontacts: ' +
-        (s.contacts.map(function (c) { return c.limb; }).join(', ') || 'none') +
-        '\nrobustness r = ' + s.robustness.toFixed(2) + ' N';
+        D.title + '\n' + readout + '\n' + phaseText(ph) + '\nheld: ' +
+        ((ph ? ph.contacts : []).map(function (c) { return c.limb; }).join(', ') || 'none');
   }
 
   // Camera: framed on the robot's path (root positions of every state) and the robot size.
@@ -253,17 +292,29 @@ try {
     gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
     return px;
   }
-  function robotPixels(i) {
-    setState(i);
+  // The pixels covered by the robot alone once posed by `pose()`: 1 covered, 0 not.
+  function robotMask(pose) {
+    pose();
     var saved = [sceneGroup.visible, guideGroup.visible, contactGroup.visible, coneGroup.visible, volumeGroup.visible];
     sceneGroup.visible = guideGroup.visible = contactGroup.visible = coneGroup.visible = volumeGroup.visible = false;
     scene.background = new THREE.Color(0x000000);
     render();
-    var px = readPixels(), count = 0;
-    for (var k = 0; k < px.length; k += 4) if (px[k] + px[k + 1] + px[k + 2] > 30) ++count;
+    var px = readPixels(), mask = new Uint8Array(px.length / 4);
+    for (var k = 0; k < px.length; k += 4) mask[k / 4] = px[k] + px[k + 1] + px[k + 2] > 30 ? 1 : 0;
     scene.background = background;
     sceneGroup.visible = saved[0]; guideGroup.visible = saved[1]; contactGroup.visible = saved[2]; coneGroup.visible = saved[3];
     volumeGroup.visible = saved[4];
+    return mask;
+  }
+  function robotPixels(i) {
+    var mask = robotMask(function () { setState(i); }), count = 0;
+    for (var k = 0; k < mask.length; ++k) count += mask[k];
+    return count;
+  }
+  // Pixels covered by the robot at motion sample 0 or at sample k, not both.
+  function motionPixelsMoved(k) {
+    var a = robotMask(function () { setSample(0); }), b = robotMask(function () { setSample(k); }), count = 0;
+    for (var j = 0; j < a.length; ++j) count += a[j] !== b[j] ? 1 : 0;
     return count;
   }
   function variance() {
@@ -309,6 +360,50 @@ try {
       render();
     }, 500);
   });
+
+  // Motion mode: a time slider over the samples, play / pause in real time at a chosen speed.
+  var modeSelect = document.getElementById('mode'), mode = 'states', raf = 0, playFrom = 0, playStart = 0;
+  var mplay = document.getElementById('mplay'), tslider = document.getElementById('tslider');
+  var speedSelect = document.getElementById('speed');
+  function mstop() {
+    if (raf) cancelAnimationFrame(raf);
+    raf = 0;
+    mplay.textContent = 'play';
+  }
+  function tick(now) {
+    var k = playFrom + Math.max(0, Math.floor((now - playStart) / 1000 * +speedSelect.value / M.dt));
+    if (k >= nsamples - 1) { setSample(nsamples - 1); render(); mstop(); return; }
+    if (k !== sample) { setSample(k); render(); }
+    raf = requestAnimationFrame(tick);
+  }
+  function restartClock() {
+    playFrom = sample;
+    playStart = performance.now();
+  }
+  function setMode(m) {
+    stop();
+    mstop();
+    mode = m;
+    modeSelect.value = m;
+    document.getElementById('statebar').style.display = m === 'states' ? '' : 'none';
+    document.getElementById('motionbar').style.display = m === 'motion' ? '' : 'none';
+    if (m === 'motion') setSample(sample); else setState(Math.max(current, 0));
+    render();
+  }
+  if (M) {
+    modeSelect.style.display = '';
+    tslider.max = String(nsamples - 1);
+    tslider.addEventListener('input', function () { mstop(); setSample(+tslider.value); render(); });
+    modeSelect.addEventListener('change', function () { setMode(modeSelect.value); });
+    speedSelect.addEventListener('change', function () { if (raf) restartClock(); });
+    mplay.addEventListener('click', function () {
+      if (raf) { mstop(); return; }
+      if (sample >= nsamples - 1) setSample(0);
+      restartClock();
+      mplay.textContent = 'pause';
+      raf = requestAnimationFrame(tick);
+    });
+  }
   window.addEventListener('resize', function () {
     camera.aspect = container.clientWidth / container.clientHeight;
     camera.updateProjectionMatrix();
@@ -319,8 +414,17 @@ try {
   var first = robotPixels(0), last = robotPixels(nstates - 1);
   var hash = /state=(\d+|last)/.exec(location.hash);
   var start = hash ? (hash[1] === 'last' ? nstates - 1 : +hash[1]) : 0;
+  var thash = M ? /[#&]t=(\d*\.?\d+)/.exec(location.hash) : null;
+  if (M) {
+    var opened = thash ? Math.round(+thash[1] / M.dt) : 0;
+    body.setAttribute('data-motion-pixels-moved', String(motionPixelsMoved(opened)));
+    body.setAttribute('data-motion-sample', String(sample));
+  }
   setState(start);
+  if (thash) setMode('motion');
   applyToggles();
+  body.setAttribute('data-motion-samples', String(nsamples));
+  body.setAttribute('data-mode', mode);
   body.setAttribute('data-robot-pixels-first', String(first));
   body.setAttribute('data-robot-pixels-last', String(last));
   body.setAttribute('data-pixel-variance', variance().toFixed(1));

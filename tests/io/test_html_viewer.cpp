@@ -13,6 +13,7 @@
 #include "acyclic/robot/kinematics.hpp"
 #include "acyclic/scene/scene.hpp"
 #include "io/viewer_page.hpp"
+#include "planner/motion_plan_fixture.hpp"
 #include "planner/plan_fixture.hpp"
 
 using namespace acyclic;
@@ -192,4 +193,51 @@ TEST(HtmlViewer, EmbedsReachableVolumesPosedPerState) {
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(p[k], X_WL.translation()[k], 1e-6);
   // Without volumes: none embedded.
   EXPECT_TRUE(pageData(planToHtml(f.problem, f.plan))["volumes"].empty());
+}
+
+TEST(HtmlViewer, EmbedsTheMotionPerSample) {
+  if (!haveThree()) GTEST_SKIP() << "three.js (Debian libjs-three) not installed";
+  const test::HyqMotionFixture f;
+  const Motion& motion = f.plan.motion;
+  ASSERT_FALSE(motion.empty());
+  const nlohmann::json d = pageData(planToHtml(f.problem, f.plan));
+  ASSERT_TRUE(d.contains("motion"));
+  const nlohmann::json& m = d["motion"];
+  const std::size_t n = motion.q.size();
+  EXPECT_EQ(m["samples"].get<std::size_t>(), n);
+  EXPECT_DOUBLE_EQ(m["dt"].get<double>(), motion.dt);
+  EXPECT_DOUBLE_EQ(m["duration"].get<double>(), motion.duration());
+
+  // Poses as the states': X_WG = X_WF * X_FG, 7 floats per geometry and sample.
+  const auto& geoms = f.problem.robot->collision.geometries();
+  const auto poses = decode<float>(m["poses"].get<std::string>());
+  ASSERT_EQ(poses.size(), 7 * geoms.size() * n);
+  const std::size_t k = n / 2, g = geoms.size() - 1;
+  RobotData data(f.problem.robot->model);
+  forwardKinematics(f.problem.robot->model, data, motion.q[k]);
+  const Iso3 X_WG = data.X_WF[geoms[g].frame] * geoms[g].X_FG;
+  const float* p = &poses[7 * (k * geoms.size() + g)];
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[c], X_WG.translation()[c], 1e-6);
+
+  // Each sample's phase: its transition and its held contacts, patches from `contactsOf`.
+  std::size_t nphases = 0;
+  for (const TransitionMotion& t : motion.transitions) nphases += t.phases.size();
+  ASSERT_EQ(m["phases"].size(), nphases);
+  ASSERT_EQ(m["samplePhase"].size(), n);
+  const MotionPhase& last = motion.transitions.back().phases.back();
+  EXPECT_EQ(m["samplePhase"][n - 1].get<int>(), static_cast<int>(nphases) - 1);
+  EXPECT_EQ(m["samplePhase"][0].get<int>(), 0);
+  const nlohmann::json& ph = m["phases"][nphases - 1];
+  EXPECT_EQ(ph["from"].get<int>(), motion.transitions.back().from);
+  EXPECT_EQ(ph["kind"].get<std::string>(), toString(last.kind));
+  ASSERT_EQ(ph["contacts"].size(), last.held.size());
+  const PlanState& s = f.plan.states[static_cast<std::size_t>(last.contactsOf)];
+  for (const PlanContact& c : s.contacts) {
+    if (c.limb == ph["contacts"][0]["limb"].get<std::string>()) {
+      EXPECT_NEAR(ph["contacts"][0]["p"][0].get<double>(), c.placement.translation().x(), 1e-12);
+    }
+  }
+
+  // A plan without motion embeds none.
+  EXPECT_FALSE(pageData(planToHtml(f.base.problem, f.base.plan)).contains("motion"));
 }
