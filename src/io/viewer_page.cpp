@@ -38,6 +38,7 @@ html,body{margin:0;height:100%;overflow:hidden;background:#20242a;font:13px sans
 #view{position:absolute;inset:0}
 #panel{position:absolute;left:0;right:0;bottom:0;padding:6px 10px;background:rgba(0,0,0,.55)}
 #panel input[type=range]{width:35%;vertical-align:middle}
+#panel #tslider{width:22%}
 #info{position:absolute;left:10px;top:8px;background:rgba(0,0,0,.45);padding:4px 8px;white-space:pre}
 #errors{position:absolute;right:10px;top:8px;color:#f66;white-space:pre;max-width:50%}
 label{margin-left:10px}
@@ -256,9 +257,9 @@ try {
     drawContacts(ph ? ph.contacts : [], null);
     document.getElementById('tslider').value = String(k);
     var readout = 't = ' + (k * M.dt).toFixed(2) + ' s / ' + M.duration.toFixed(2) + ' s';
-    document.getElementById('time').textContent = readout + ' (sample ' + k + ' / ' + (nsamples - 1) + ')';
+    document.getElementById('time').textContent = readout;
     document.getElementById('info').textContent =
-        D.title + '\n' + readout + '\n' + phaseText(ph) + '\nheld: ' +
+        D.title + '\n' + readout + ' (sample ' + k + ' / ' + (nsamples - 1) + ')\n' + phaseText(ph) + '\nheld: ' +
         ((ph ? ph.contacts : []).map(function (c) { return c.limb; }).join(', ') || 'none');
   }
 
