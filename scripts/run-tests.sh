@@ -54,10 +54,11 @@ if [[ "${ACYCLIC_SKIP_SANITIZE:-0}" != "1" ]]; then
   }
   run "sanitizer build" configure_sanitize
   # Left out under the sanitizers (minutes each there; they run in 1): the campaign and story
-  # tests, the 20-seed scenario and real-robot runs, the 2e5-sample ROM coverage, and the
+  # tests, the browser test of a plan planned with motion (its plan alone exceeds the problem's
+  # 60 s time limit under ASan), the 20-seed scenario and real-robot runs, the 2e5-sample ROM coverage, and the
   # 12 000 random equilibrium cases (under clang -O1 the dense backend answers one case
   # NumericalFailure where CLP says Infeasible: docs/reliability.md).
-  long='BenchShards\.FourMerged|AtomicWrites\.BenchReport|ReplanningCli\.WholeStory|io\.Scenarios\.|io\.RealRobots\.|RomBuilder\.Converges|RandomCases\.BackendsAgree'
+  long='ViewerBrowser\.MotionPlanPlays|BenchShards\.FourMerged|AtomicWrites\.BenchReport|ReplanningCli\.WholeStory|io\.Scenarios\.|io\.RealRobots\.|RomBuilder\.Converges|RandomCases\.BackendsAgree'
   run "sanitizer tests" ctest --test-dir "$san" --output-on-failure -j"$jobs" --timeout 1800 \
     -LE "packaging|format|bench|python|fuzz" -E "$long"
   run "fuzz runs" ctest --test-dir "$san" --output-on-failure -j"$jobs" -L fuzz
